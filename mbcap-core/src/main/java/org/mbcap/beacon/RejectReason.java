@@ -1,0 +1,21 @@
+package org.mbcap.beacon;
+
+/** Why {@link BeaconCodec#decode} refused a datagram; each reason is counted apart. */
+public enum RejectReason {
+    /** Fewer bytes than the 40-byte header. */
+    TOO_SHORT,
+    /** The point count field is negative or above {@link Beacon#MAX_POINTS}. */
+    BAD_POINT_COUNT,
+    /** The datagram length is not 40 + n times the point size. */
+    LENGTH_MISMATCH,
+    /** The state field names no state of Fig. 2. */
+    UNKNOWN_STATE,
+    /** The landing flag is neither 0 nor 1. */
+    BAD_LANDING_FLAG,
+    /** A speed or a coordinate is NaN or infinite. */
+    NOT_FINITE,
+    /** A speed is negative. */
+    NEGATIVE_SPEED,
+    /** The age of the data is negative. */
+    NEGATIVE_AGE
+}
