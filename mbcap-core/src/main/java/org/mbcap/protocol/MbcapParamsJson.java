@@ -11,7 +11,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Iterator;
 import java.util.Map;
 
 /**
@@ -96,9 +95,7 @@ public final class MbcapParamsJson {
             throw new IllegalArgumentException("parameter overrides must be a JSON object");
         }
         ObjectNode merged = toTree(base);
-        Iterator<Map.Entry<String, JsonNode>> fields = overrides.fields();
-        while (fields.hasNext()) {
-            Map.Entry<String, JsonNode> f = fields.next();
+        for (Map.Entry<String, JsonNode> f : overrides.properties()) {
             if (!merged.has(f.getKey())) {
                 throw new IllegalArgumentException("unknown parameter '" + f.getKey() + "'");
             }

@@ -20,8 +20,12 @@ public final class SafeSpotPlanner {
     /** Margin beyond ds where safe spots are placed (reference §1.2: 7.6 m for ds = 7.5 m). */
     public static final double PLACEMENT_MARGIN = 0.1;
 
-    /** Passes after which the search gives up moving (rules that push back and forth). */
-    private static final int MAX_PASSES = 100;
+    /** Passes after which the rules are taken to push back and forth forever. */
+    private static final int MAX_PASSES = 50;
+    /** Ring search when the rules do not settle: radius step [m], largest radius [m]. */
+    private static final double RING_STEP = 1.0;
+    private static final double RING_MAX = 300.0;
+    private static final int RING_DIRECTIONS = 72;
 
     private final double ds;
 
@@ -49,6 +53,7 @@ public final class SafeSpotPlanner {
 
         UtmPoint p = me;
         boolean moved = false;
+        boolean settled = false;
         for (int pass = 0; pass < MAX_PASSES; pass++) {
             boolean changed = false;
             for (int i = 0; i < n - 1; i++) {
@@ -69,11 +74,49 @@ public final class SafeSpotPlanner {
                 }
             }
             if (!changed) {
+                settled = true;
                 break;
             }
             moved = true;
         }
+        if (!settled) {
+            // Paths closer together than 2 ds leave no spot between them, and the rules push
+            // the UAV from one to the other forever (the reference would loop): take the
+            // nearest spot clear of every segment instead.
+            p = nearestClearSpot(me, otherPath).orElse(p);
+        }
         return moved ? Optional.of(p.withZ(me.z())) : Optional.empty();
+    }
+
+    /** Searches rings around {@code me} for the nearest point more than ds from the path. */
+    private Optional<UtmPoint> nearestClearSpot(UtmPoint me, List<UtmPoint> path) {
+        for (double r = ds + PLACEMENT_MARGIN; r <= RING_MAX; r += RING_STEP) {
+            UtmPoint best = null;
+            double bestClearance = 0;
+            for (int k = 0; k < RING_DIRECTIONS; k++) {
+                double angle = 2 * Math.PI * k / RING_DIRECTIONS;
+                UtmPoint c = new UtmPoint(me.x() + r * Math.cos(angle),
+                        me.y() + r * Math.sin(angle), me.z());
+                double clearance = clearance(c, path);
+                if (clearance > ds && clearance > bestClearance) {
+                    best = c;
+                    bestClearance = clearance;
+                }
+            }
+            if (best != null) {
+                return Optional.of(best);
+            }
+        }
+        return Optional.empty();
+    }
+
+    private static double clearance(UtmPoint p, List<UtmPoint> path) {
+        double min = Double.POSITIVE_INFINITY;
+        for (int i = 0; i + 1 < path.size(); i++) {
+            min = Math.min(min, PlanarGeometry.distanceToSegment(p, path.get(i),
+                    path.get(i + 1)));
+        }
+        return min;
     }
 
     /**

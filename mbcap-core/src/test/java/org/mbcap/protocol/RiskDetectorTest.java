@@ -47,22 +47,22 @@ class RiskDetectorTest {
 
     @ParameterizedTest(name = "{0}")
     @CsvSource(delimiter = '|', textBlock = """
-        # case                                           | state        | land  | speed | y0  | n  | lag | z   | own v | risk
-        both normal, there at the same time              | NORMAL       | false | 10    | -30 | 12 | 0   | 30  | 10    | true
-        both normal, the other 2.5 s later: time differs | NORMAL       | false | 10    | -60 | 12 | 0   | 30  | 10    | false
-        other slow: space only                           | NORMAL       | false | 0.5   | -60 | 12 | 0   | 30  | 10    | true
-        own slow: space only                             | NORMAL       | false | 10    | -60 | 12 | 0   | 30  | 0.5   | true
-        other sends one point: space only                | NORMAL       | false | 10    | -5  | 1  | 0   | 30  | 10    | true
-        other moving aside: space only                   | MOVING_ASIDE | false | 10    | -60 | 12 | 0   | 30  | 10    | true
-        other overtaking: space only                     | OVERTAKING   | false | 10    | -60 | 12 | 0   | 30  | 10    | true
-        other landing                                    | NORMAL       | true  | 10    | -30 | 12 | 0   | 30  | 10    | false
-        other 60 m higher                                | NORMAL       | false | 10    | -30 | 12 | 0   | 90  | 10    | false
-        other 49 m higher                                | NORMAL       | false | 10    | -30 | 12 | 0   | 79  | 10    | true
-        stand still 15 m from the path                   | STAND_STILL  | false | 0     | 15  | 5  | 0   | 30  | 10    | true
-        stand still 25 m away, waypoints on the path     | STAND_STILL  | false | 0     | -25 | 12 | 0   | 30  | 10    | false
-        go on please 25 m away, risk point on the path   | GO_ON_PLEASE | false | 0     | -25 | 6  | 0   | 30  | 10    | false
-        exactly 20 m from the path: not closer than 20   | STAND_STILL  | false | 0     | 20  | 1  | 0   | 30  | 10    | false
-        other data 2.5 s older: times line up again      | NORMAL       | false | 10    | -60 | 12 | 2.5 | 30  | 10    | true
+        # case                            |state       |land |v  |y0 |n |lag|z |own|risk
+        normal, there at the same time    |NORMAL      |false|10 |-30|12|0  |30|10 |true
+        normal, the other 2.5 s later     |NORMAL      |false|10 |-60|12|0  |30|10 |false
+        other slow: space only            |NORMAL      |false|0.5|-60|12|0  |30|10 |true
+        own slow: space only              |NORMAL      |false|10 |-60|12|0  |30|0.5|true
+        other sends one point: space only |NORMAL      |false|10 |-5 |1 |0  |30|10 |true
+        other moving aside: space only    |MOVING_ASIDE|false|10 |-60|12|0  |30|10 |true
+        other overtaking: space only      |OVERTAKING  |false|10 |-60|12|0  |30|10 |true
+        other landing                     |NORMAL      |true |10 |-30|12|0  |30|10 |false
+        other 60 m higher                 |NORMAL      |false|10 |-30|12|0  |90|10 |false
+        other 49 m higher                 |NORMAL      |false|10 |-30|12|0  |79|10 |true
+        stand still 15 m from the path    |STAND_STILL |false|0  |15 |5 |0  |30|10 |true
+        stand still 25 m off, path on mine|STAND_STILL |false|0  |-25|12|0  |30|10 |false
+        go on please 25 m off, risk on mine|GO_ON_PLEASE|false|0  |-25|6 |0  |30|10 |false
+        exactly 20 m off: not below 20    |STAND_STILL |false|0  |20 |1 |0  |30|10 |false
+        other data 2.5 s older: times match|NORMAL      |false|10 |-60|12|2.5|30|10 |true
         """)
     void riskTruthTable(String name, ProtocolState state, boolean landing, double speed,
             double y0, int n, double lag, double z, double ownSpeed, boolean risk) {
