@@ -10,9 +10,11 @@ import java.util.concurrent.ConcurrentMap;
 /**
  * Keeps the newest beacon heard from every other UAV (paper §4.1, the Listener's store;
  * reference §2.3): the receiver's own beacons, which a broadcast socket hears too, are dropped,
- * beacons without points are dropped, and a beacon older than the stored one never replaces
- * it (datagrams may arrive out of order). Entries expire {@code expiryNanos} after their data
- * was captured (10 s by default).
+ * beacons without points are dropped, and a beacon whose data is clearly older than the
+ * stored one's never replaces it (datagrams may arrive out of order). Resends of one
+ * prediction carry the same data time give or take the network's jitter, but fresh state
+ * fields, so within {@link #REORDER_TOLERANCE_NANOS} the later arrival wins. Entries expire
+ * {@code expiryNanos} after their data was captured (10 s by default).
  *
  * <p>Thread-safe: the Listener writes while the CollisionDetector reads.
  */
@@ -29,6 +31,12 @@ public final class BeaconTable {
         /** Older than the one already stored for the sender. */
         OUTDATED
     }
+
+    /**
+     * How much older a beacon's data may look and still replace the stored one: half the
+     * beacon period, above delivery jitter, below the gap between two predictions.
+     */
+    public static final long REORDER_TOLERANCE_NANOS = 100_000_000L;
 
     private static final Comparator<HeardBeacon> HIGHEST_ID_FIRST =
             Comparator.comparingLong(HeardBeacon::senderId).reversed();
@@ -56,7 +64,8 @@ public final class BeaconTable {
         }
         HeardBeacon heard = HeardBeacon.received(beacon, receivedAtNanos);
         HeardBeacon kept = newest.merge(beacon.senderId(), heard,
-                (old, neu) -> neu.dataTimeNanos() >= old.dataTimeNanos() ? neu : old);
+                (old, neu) -> neu.dataTimeNanos() >= old.dataTimeNanos()
+                        - REORDER_TOLERANCE_NANOS ? neu : old);
         return kept == heard ? Offer.STORED : Offer.OUTDATED;
     }
 

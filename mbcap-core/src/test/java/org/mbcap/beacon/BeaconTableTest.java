@@ -54,6 +54,16 @@ class BeaconTableTest {
     }
 
     @Test
+    void aResendDelayedByJitterStillUpdatesTheStateFields() {
+        table.offer(beacon(1, 0, A), 2 * SECOND);
+        Beacon resend = new Beacon(1, 0, ProtocolState.STAND_STILL, true, 5, 10f, 0f,
+                200_000_000L, List.of(A));
+        // Same data, 30 ms less delay than the first: its data time looks 30 ms older.
+        assertThat(table.offer(resend, 2_170_000_000L)).isEqualTo(BeaconTable.Offer.STORED);
+        assertThat(table.latest(1).orElseThrow().beacon().landing()).isTrue();
+    }
+
+    @Test
     void dataTimeIsReceiveTimeMinusAge() {
         table.offer(beacon(1, 300_000_000L, A), 5 * SECOND);
         assertThat(table.latest(1).orElseThrow().dataTimeNanos())

@@ -1,0 +1,485 @@
+package org.mbcap.protocol;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.function.BooleanSupplier;
+import java.util.function.Supplier;
+import org.mbcap.beacon.Beacon;
+import org.mbcap.beacon.BeaconTable;
+import org.mbcap.beacon.HeardBeacon;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.copter.Copter;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.mission.FlightPlan;
+
+/**
+ * The MBCAP-e state machine of paper Fig. 2 (§4.2, §4.5), as the reference runs it in its
+ * CollisionDetector thread (reference §3), one instance per UAV.
+ *
+ * <p>Transitions, with the letters of Fig. 2 and the reference step that takes them:
+ *
+ * <pre>
+ *  a  Normal -> Stand still        risk detected, or adopted after the resume timeout (2.1, 3.1)
+ *  b  Stand still (wait)           SStimeout; a third UAV keeps waiting (3.2, Decision 4)
+ *  c  Stand still -> Go on please  low priority, off the other's path (3.2)
+ *  d  Stand still -> Moving aside  low priority, on the other's path (3.2, §4.5)
+ *  e  Moving aside -> Go on please safe spot reached and stopped (3.4)
+ *  f  Go on please -> Normal       the other's event went up: it has overtaken (3.5)
+ *  g  Stand still -> Normal        the other is landing (1b, 3.2)
+ *  h  Stand still -> Overtaking    high priority, the other grants "go on, please" (3.2)
+ *  i  Overtaking -> Normal         Ptimeout, moving away and more than 20 m apart (3.3)
+ *  j  any -> Normal                global timeout with the other silent (1a, 1b)
+ *  k  Overtaking -> Normal         global timeout while overtaking (1b)
+ *  -> Emergency land               global timeout with the other still there (1c)
+ * </pre>
+ *
+ * <p>Non-blocking (reference Decision 3): a command is issued once and {@link
+ * #onTelemetry(long)} observes its effect; the stop after a risk (Normal -> Stand still)
+ * completes when the UAV has slowed to {@code stabilizationSpeed}, the move aside when it is
+ * within {@code safeSpotTolerance} of the safe spot and stopped. Timings are the paper's.
+ *
+ * <p>Thread-safe: {@link #step} (every risk-check period) and {@link #onTelemetry} (every
+ * sample) may run on different threads; {@link #status()} may be read from any.
+ */
+public final class CollisionDetector {
+
+    /** Counters for metrics (paper Table 4). */
+    public record Stats(int risksDetected, int deadlocksSolved, int deadlocksFailed,
+            int event) {
+    }
+
+    private final long myId;
+    private final MbcapParams params;
+    private final Copter copter;
+    private final BeaconTable beacons;
+    private final MotionTracker motion;
+    private final Supplier<Optional<OwnPrediction>> ownPrediction;
+    private final FlightPlan plan;
+    private final ProtocolListener listener;
+    private final RiskDetector riskDetector;
+    private final SafeSpotPlanner safeSpotPlanner;
+
+    private final long standStillNanos;
+    private final long passingNanos;
+    private final long resumeNanos;
+    private final long recheckNanos;
+    private final long globalNanos;
+    private final long stopNanos;
+    private final long stabilizationNanos;
+
+    private ProtocolState state = ProtocolState.NORMAL;
+    private long stateTime;
+    private boolean started;
+    private long idAvoiding = Beacon.NO_UAV;
+    private int event;
+    private HeardBeacon avoiding;
+    private boolean hasBeenOvertaken;
+    private long prevRiskId = Beacon.NO_UAV;
+    private long prevSolvedTime;
+    private final Map<Long, UtmPoint> impactLocation = new HashMap<>();
+    private UtmPoint safeSpot;
+    private boolean projectPath = true;
+    private int projectionOffSeq = -1;
+
+    /** Set while braking after a risk: the UAV enters Stand still once it has stopped. */
+    private boolean stopping;
+    private long stopIssuedAt;
+    private long stopFor = Beacon.NO_UAV;
+    /** When the UAV first came within tolerance of the safe spot, or -1. */
+    private long arrivedAt = -1;
+
+    private int risksDetected;
+    private int deadlocksSolved;
+    private int deadlocksFailed;
+    private volatile ProtocolStatus status = ProtocolStatus.INITIAL;
+
+    /**
+     * Creates the state machine of UAV {@code myId}.
+     *
+     * @param beacons the Listener's table of the others' beacons
+     * @param motion the own motion, fed by telemetry
+     * @param ownPrediction the prediction of the own last built beacon
+     * @param plan the own mission
+     * @param listener receives every state change, risk and command
+     */
+    public CollisionDetector(long myId, MbcapParams params, Copter copter, BeaconTable beacons,
+            MotionTracker motion, Supplier<Optional<OwnPrediction>> ownPrediction,
+            FlightPlan plan, ProtocolListener listener) {
+        this.myId = myId;
+        this.params = params;
+        this.copter = copter;
+        this.beacons = beacons;
+        this.motion = motion;
+        this.ownPrediction = ownPrediction;
+        this.plan = plan;
+        this.listener = listener;
+        this.riskDetector = new RiskDetector(params);
+        this.safeSpotPlanner = new SafeSpotPlanner(params);
+        this.standStillNanos = MbcapParams.nanos(params.standStillTimeout());
+        this.passingNanos = MbcapParams.nanos(params.passingTimeout());
+        this.resumeNanos = MbcapParams.nanos(params.resumeTimeout());
+        this.recheckNanos = MbcapParams.nanos(params.recheckTimeout());
+        this.globalNanos = MbcapParams.nanos(params.globalTimeout());
+        this.stopNanos = MbcapParams.nanos(params.stopTimeout());
+        this.stabilizationNanos = MbcapParams.nanos(params.stabilizationTimeout());
+    }
+
+    /** Returns what the beacon should say now. */
+    public ProtocolStatus status() {
+        return status;
+    }
+
+    /** Returns the current state. */
+    public synchronized ProtocolState state() {
+        return state;
+    }
+
+    /** Returns the counters. */
+    public synchronized Stats stats() {
+        return new Stats(risksDetected, deadlocksSolved, deadlocksFailed, event);
+    }
+
+    /**
+     * Completes pending commands from the newest telemetry: entering Stand still once the UAV
+     * has stopped after braking, and Go on please once it rests at the safe spot. Call on every
+     * telemetry sample.
+     */
+    public synchronized void onTelemetry(long now) {
+        Optional<MotionState> m = motion.current();
+        if (m.isEmpty()) {
+            return;
+        }
+        MotionState ms = m.get();
+        if (!projectPath && ms.telemetry().lastReachedSeq() > projectionOffSeq) {
+            projectPath = true;  // a waypoint was reached since the move aside (reference 3.4)
+            publish();
+        }
+        if (stopping) {
+            if (ms.speed() <= params.stabilizationSpeed() || now - stopIssuedAt >= stopNanos) {
+                stopping = false;
+                idAvoiding = stopFor;
+                changeState(now, ProtocolState.STAND_STILL, stopFor, "stopped");
+            }
+        } else if (state == ProtocolState.MOVING_ASIDE && avoiding != null && safeSpot != null) {
+            if (ms.position().distance2d(safeSpot) <= params.safeSpotTolerance()) {
+                if (arrivedAt < 0) {
+                    arrivedAt = now;
+                }
+                if (ms.speed() <= params.stabilizationSpeed()
+                        || now - arrivedAt >= stabilizationNanos) {
+                    projectPath = false;
+                    projectionOffSeq = ms.telemetry().lastReachedSeq();
+                    safeSpot = null;
+                    arrivedAt = -1;
+                    changeState(now, ProtocolState.GO_ON_PLEASE, avoiding.senderId(),
+                            "safe spot reached");
+                }
+            }
+        }
+    }
+
+    /** Runs one cycle of the state machine (reference §3.4); call every risk-check period. */
+    public synchronized void step(long now) {
+        Optional<MotionState> m = motion.current();
+        if (m.isEmpty() || !m.get().telemetry().armed()) {
+            return;  // nothing is done while the UAV is not flying (reference §3.3)
+        }
+        MotionState ms = m.get();
+        if (!started) {
+            started = true;
+            stateTime = now;
+        }
+        if (state == ProtocolState.EMERGENCY_LAND || stopping) {
+            return;
+        }
+        ProtocolState s = state;
+        if (globalTimeout(now, s) || otherStartedLanding(now, s)) {
+            return;
+        }
+        Optional<OwnPrediction> own = ownPrediction.get();
+        if (own.isEmpty()) {
+            return;
+        }
+        if (s == ProtocolState.NORMAL) {
+            updateNormal(now, own.get(), ms);
+        } else {
+            updateOther(now, s);
+        }
+        if (avoiding != null) {
+            transition(now, s, ms, own.get());
+        }
+        publish();
+    }
+
+    // ---- Step 1: global timeout, and step 1b: the other UAV started landing ----------------
+
+    private boolean globalTimeout(long now, ProtocolState s) {
+        if (s == ProtocolState.NORMAL || now - stateTime <= globalNanos) {
+            return false;
+        }
+        if (avoiding == null && s != ProtocolState.OVERTAKING) {
+            // (a) The other fell silent: no risk left, resume (Fig. 2 j).
+            if (command(now, "resume", copter::resumeMission)) {
+                impactLocation.clear();
+                finishSituation(now, "global timeout, other UAV silent", true);
+            }
+        } else if (s == ProtocolState.OVERTAKING) {
+            // (b) Overtaking needs no permission to go on (Fig. 2 k).
+            finishSituation(now, "global timeout while overtaking", true);
+        } else {
+            // (c) A deadlock with the other still in range: land (Fig. 2, Emergency land).
+            command(now, "land", copter::land);
+            long other = avoiding.senderId();
+            prevRiskId = other;
+            prevSolvedTime = now;
+            avoiding = null;
+            idAvoiding = Beacon.NO_UAV;
+            event++;
+            deadlocksFailed++;
+            changeState(now, ProtocolState.EMERGENCY_LAND, other, "global timeout, deadlock");
+        }
+        publish();
+        return true;
+    }
+
+    private boolean otherStartedLanding(long now, ProtocolState s) {
+        if (avoiding == null || !avoiding.beacon().landing() || s == ProtocolState.NORMAL) {
+            return false;
+        }
+        if (s == ProtocolState.OVERTAKING || command(now, "resume", copter::resumeMission)) {
+            finishSituation(now, "other UAV is landing", true);
+        }
+        publish();
+        return true;
+    }
+
+    // ---- Step 2: update knowledge -----------------------------------------------------------
+
+    /** Step 2.1: risk checks against every fresh beacon, highest id first. */
+    private void updateNormal(long now, OwnPrediction own, MotionState ms) {
+        if (own.builtIn() != ProtocolState.NORMAL
+                || plan.isFinished(ms.telemetry().lastReachedSeq())) {
+            return;
+        }
+        List<HeardBeacon> fresh = beacons.fresh(now);
+        HeardBeacon risky = null;
+        for (HeardBeacon h : fresh) {
+            long id = h.senderId();
+            if (id == prevRiskId) {
+                if (now - prevSolvedTime < recheckNanos) {
+                    continue;
+                }
+                prevRiskId = Beacon.NO_UAV;
+            }
+            Optional<UtmPoint> risk = riskDetector.firstConflict(own, h);
+            if (risk.isPresent()) {
+                impactLocation.put(id, risk.get());
+                if (risky == null) {
+                    risky = h;  // fresh is sorted highest id first
+                }
+            }
+        }
+        if (risky == null) {
+            if (now - stateTime > resumeNanos && avoiding == null) {
+                // Pulled into a conflict only the other UAV detected (reference 2.1.4).
+                for (HeardBeacon h : fresh) {
+                    if (h.beacon().isAvoiding(myId)) {
+                        avoiding = h;
+                        idAvoiding = h.senderId();
+                        break;
+                    }
+                }
+            }
+        } else if (avoiding == null || avoiding.senderId() < risky.senderId()) {
+            avoiding = risky;
+            idAvoiding = risky.senderId();
+        }
+    }
+
+    /** Step 2.2: follow the UAV being dealt with, or switch to a higher one in Stand still. */
+    private void updateOther(long now, ProtocolState s) {
+        if (s == ProtocolState.STAND_STILL && now - stateTime < standStillNanos) {
+            for (HeardBeacon h : beacons.fresh(now)) {
+                Beacon b = h.beacon();
+                if (b.state() == ProtocolState.STAND_STILL && !b.landing() && b.isAvoiding(myId)
+                        && (avoiding == null || h.senderId() > avoiding.senderId())) {
+                    avoiding = h;
+                    idAvoiding = h.senderId();
+                    return;
+                }
+            }
+        }
+        if (avoiding == null) {
+            return;
+        }
+        HeardBeacon newer = beacons.latest(avoiding.senderId())
+                .filter(h -> now - h.dataTimeNanos() <= MbcapParams.nanos(params.beaconExpiry()))
+                .orElse(null);
+        if (newer != null && s != ProtocolState.STAND_STILL) {
+            hasBeenOvertaken = s == ProtocolState.GO_ON_PLEASE
+                    && Beacon.isNewerEvent(newer.beacon().event(), avoiding.beacon().event());
+            long id = newer.senderId();
+            List<UtmPoint> pts = newer.beacon().points();
+            if (!impactLocation.containsKey(id)
+                    && newer.beacon().state() == ProtocolState.GO_ON_PLEASE && pts.size() > 1) {
+                impactLocation.put(id, pts.get(1));
+            }
+        }
+        avoiding = newer;  // null once the other has been silent past the expiry
+    }
+
+    // ---- Step 3: transitions ----------------------------------------------------------------
+
+    private void transition(long now, ProtocolState s, MotionState ms, OwnPrediction own) {
+        Beacon other = avoiding.beacon();
+        long otherId = other.senderId();
+        switch (s) {
+            case NORMAL -> {
+                if (!plan.isFinished(ms.telemetry().lastReachedSeq())
+                        && ms.telemetry().mode() != FlightMode.LAND) {
+                    risksDetected++;
+                    UtmPoint at = impactLocation.get(otherId);
+                    listener.onEvent(new ProtocolEvent.RiskDetected(now, myId, otherId,
+                            at != null ? at : ms.position()));
+                    if (command(now, "brake", copter::brake)) {
+                        stopping = true;
+                        stopIssuedAt = now;
+                        stopFor = otherId;
+                    }
+                }
+            }
+            case STAND_STILL -> standStill(now, ms, other);
+            case OVERTAKING -> {
+                if (myId > otherId && now - stateTime > passingNanos && overtaken(ms, own,
+                        other)) {
+                    finishSituation(now, "overtaking finished", false);
+                }
+            }
+            case GO_ON_PLEASE -> {
+                if (hasBeenOvertaken) {
+                    hasBeenOvertaken = false;
+                    if (command(now, "resume", copter::resumeMission)) {
+                        finishSituation(now, "overtaken", false);
+                    }
+                }
+            }
+            default -> {
+                // MOVING_ASIDE completes in onTelemetry; EMERGENCY_LAND is terminal.
+            }
+        }
+    }
+
+    /** Step 3.2: after SStimeout, negotiate (Fig. 2 b, c, d, g, h). */
+    private void standStill(long now, MotionState ms, Beacon other) {
+        if (now - stateTime < standStillNanos) {
+            return;
+        }
+        long otherId = other.senderId();
+        if (other.landing()) {
+            if (command(now, "resume", copter::resumeMission)) {
+                finishSituation(now, "other UAV is landing", true);
+            }
+            return;
+        }
+        boolean mutual = other.isAvoiding(myId) && idAvoiding == otherId;
+        if (!mutual) {
+            if (other.idAvoiding() != Beacon.NO_UAV && !other.isAvoiding(myId)) {
+                // The other is busy with a third UAV: wait in Stand still until it is done
+                // (paper §4.2; the reference's branch for this is unreachable, Decision 4).
+                stateTime = now;
+            }
+            return;
+        }
+        if (myId > otherId && other.state() == ProtocolState.GO_ON_PLEASE) {
+            if (command(now, "resume", copter::resumeMission)) {
+                changeState(now, ProtocolState.OVERTAKING, otherId,
+                        "going on permission granted");
+            }
+        } else if (myId < otherId && other.state() == ProtocolState.STAND_STILL) {
+            Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), other.points(),
+                    other.plannedSpeed());
+            if (spot.isPresent()) {
+                if (command(now, "goto", () -> copter.goTo(spot.get()))) {
+                    safeSpot = spot.get();
+                    arrivedAt = -1;
+                    changeState(now, ProtocolState.MOVING_ASIDE, otherId, "on the other's path");
+                }
+            } else {
+                changeState(now, ProtocolState.GO_ON_PLEASE, otherId,
+                        "granting permission to go on");
+            }
+        }
+    }
+
+    /**
+     * Tells whether the overtaking has ended (reference 3.3): moving away from the other and
+     * from the risk point, and more than the risk distance from the other.
+     */
+    private boolean overtaken(MotionState ms, OwnPrediction own, Beacon other) {
+        UtmPoint otherPos = other.position();
+        if (!ms.isMovingAwayFrom(otherPos)) {
+            return false;
+        }
+        UtmPoint risk = impactLocation.get(other.senderId());
+        if (risk != null && !ms.isMovingAwayFrom(risk)) {
+            return false;
+        }
+        return otherPos.distance2d(own.points().get(0)) > params.riskDistance();
+    }
+
+    // ---- helpers ----------------------------------------------------------------------------
+
+    /**
+     * Ends the situation with the UAV being dealt with and returns to Normal; the other is
+     * ignored for the recheck timeout, and the event counter goes up (reference §3.6).
+     */
+    private void finishSituation(long now, String reason, boolean deadlockSolved) {
+        long other = avoiding != null ? avoiding.senderId() : idAvoiding;
+        if (other != Beacon.NO_UAV) {
+            prevRiskId = other;
+            prevSolvedTime = now;
+            impactLocation.remove(other);
+        }
+        avoiding = null;
+        idAvoiding = Beacon.NO_UAV;
+        hasBeenOvertaken = false;
+        safeSpot = null;
+        event++;
+        if (deadlockSolved) {
+            deadlocksSolved++;
+        }
+        changeState(now, ProtocolState.NORMAL, other, reason);
+    }
+
+    private void changeState(long now, ProtocolState to, long otherId, String reason) {
+        ProtocolState from = state;
+        state = to;
+        stateTime = now;
+        listener.onEvent(new ProtocolEvent.StateChanged(now, myId, from, to, otherId, reason));
+        publish();
+    }
+
+    private boolean command(long now, String name, BooleanSupplier action) {
+        boolean ok = action.getAsBoolean();
+        listener.onEvent(new ProtocolEvent.CommandIssued(now, myId, name, ok));
+        return ok;
+    }
+
+    private void publish() {
+        UtmPoint risk = idAvoiding == Beacon.NO_UAV ? null : impactLocation.get(idAvoiding);
+        ProtocolStatus next = new ProtocolStatus(state, event & 0xFFFF, idAvoiding,
+                Optional.ofNullable(risk), Optional.ofNullable(safeSpot), projectPath);
+        if (!next.equals(status)) {
+            status = next;
+        }
+    }
+
+    /** Returns the ids of the UAVs with a stored risk point, for tests and logs. */
+    synchronized List<Long> markedUavs() {
+        return new ArrayList<>(impactLocation.keySet());
+    }
+}

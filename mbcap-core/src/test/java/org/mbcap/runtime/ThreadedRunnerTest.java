@@ -1,0 +1,91 @@
+package org.mbcap.runtime;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.net.DatagramSocket;
+import java.net.InetAddress;
+import java.util.List;
+import java.util.Set;
+import java.util.stream.Collectors;
+import org.junit.jupiter.api.Test;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.mission.FlightPlan;
+import org.mbcap.mission.PlanWaypoint;
+import org.mbcap.net.UdpBroadcastRadio;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.protocol.ProtocolListener;
+import org.mbcap.testkit.ScriptedCopter;
+
+/** Three named threads per UAV, beacons over real UDP between two nodes. */
+class ThreadedRunnerTest {
+
+    private static FlightPlan plan(double x) {
+        return new FlightPlan(List.of(new PlanWaypoint(1, new UtmPoint(x, 0, 30)),
+                new PlanWaypoint(2, new UtmPoint(x + 1000, 0, 30))), 2);
+    }
+
+    @Test
+    void twoNodesOnThreadsHearEachOtherOverUdp() throws Exception {
+        int port;
+        try (DatagramSocket s = new DatagramSocket(0)) {
+            port = s.getLocalPort();
+        }
+        InetAddress bcast = InetAddress.getByName("127.255.255.255");
+        Clock clock = Clock.system();
+        try (UdpBroadcastRadio ra = UdpBroadcastRadio.open(bcast, port);
+                UdpBroadcastRadio rb = UdpBroadcastRadio.open(bcast, port)) {
+            ScriptedCopter ca = new ScriptedCopter(plan(0), 10);
+            ScriptedCopter cb = new ScriptedCopter(plan(300), 10);
+            UavNode a = new UavNode(41, MbcapParams.MBCAP_E, ca, ra, plan(0), 10,
+                    ProtocolListener.IGNORE);
+            UavNode b = new UavNode(42, MbcapParams.MBCAP_E, cb, rb, plan(300), 10,
+                    ProtocolListener.IGNORE);
+            ca.emitTelemetry(clock.nanoTime());  // a hovering copter: one sample suffices
+            cb.emitTelemetry(clock.nanoTime());
+            try (ThreadedRunner runA = new ThreadedRunner(a, clock, ra);
+                    ThreadedRunner runB = new ThreadedRunner(b, clock, rb)) {
+                runA.start();
+                runB.start();
+                assertThat(runA.threadNames()).containsExactly("uav-41-beaconing",
+                        "uav-41-listener", "uav-41-detector");
+                Set<String> live = Thread.getAllStackTraces().keySet().stream()
+                        .map(Thread::getName).collect(Collectors.toSet());
+                assertThat(live).contains("uav-42-beaconing", "uav-42-listener",
+                        "uav-42-detector");
+                long deadline = System.nanoTime() + 3_000_000_000L;
+                while ((a.beacons().latest(42).isEmpty() || b.beacons().latest(41).isEmpty())
+                        && System.nanoTime() < deadline) {
+                    Thread.sleep(20);
+                }
+                assertThat(a.beacons().latest(42)).hasValueSatisfying(h -> assertThat(
+                        h.beacon().position()).isEqualTo(new UtmPoint(300, 0, 30)));
+                assertThat(b.beacons().latest(41)).isPresent();
+                Thread.sleep(1000);
+                // 5 beacons a second each, and each also hears its own.
+                assertThat(b.listener().stats().stored()).isGreaterThanOrEqualTo(4);
+                assertThat(b.listener().stats().own()).isGreaterThanOrEqualTo(4);
+                assertThat(runA.taskFailures()).isZero();
+            }
+        }
+    }
+
+    @Test
+    void aTaskThatThrowsIsCountedAndItsThreadGoesOn() throws Exception {
+        ScriptedCopter c = new ScriptedCopter(plan(0), 10);
+        int[] sends = {0};
+        UavNode n = new UavNode(5, MbcapParams.MBCAP_E, c, (d, o, l) -> {
+            sends[0]++;
+            throw new IllegalStateException("boom");
+        }, plan(0), 10, ProtocolListener.IGNORE);
+        c.emitTelemetry(System.nanoTime());
+        try (ThreadedRunner run = new ThreadedRunner(n, Clock.system(), buffer -> {
+            throw new IOException("no radio in this test");
+        })) {
+            run.start();
+            Thread.sleep(700);
+            assertThat(run.taskFailures()).isGreaterThanOrEqualTo(2);
+            assertThat(sends[0]).isGreaterThanOrEqualTo(3);
+        }
+    }
+}
