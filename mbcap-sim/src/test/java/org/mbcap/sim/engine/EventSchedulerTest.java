@@ -1,0 +1,87 @@
+package org.mbcap.sim.engine;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class EventSchedulerTest {
+
+    @Test
+    void eventsRunByTimeThenPhaseThenInsertion() {
+        EventScheduler s = new EventScheduler(0);
+        List<String> log = new ArrayList<>();
+        s.at(20, Phase.PHYSICS, t -> log.add("physics@20"));
+        s.at(10, Phase.DETECTOR, t -> log.add("detector@10 first"));
+        s.at(10, Phase.DETECTOR, t -> log.add("detector@10 second"));
+        s.at(10, Phase.PHYSICS, t -> log.add("physics@10"));
+        s.at(10, Phase.RADIO, t -> log.add("radio@10"));
+        s.runUntil(100);
+        assertThat(log).containsExactly("physics@10", "radio@10", "detector@10 first",
+                "detector@10 second", "physics@20");
+        assertThat(s.now()).isEqualTo(100);
+    }
+
+    @Test
+    void theClockReadsTheEventTimeWhileItRuns() {
+        EventScheduler s = new EventScheduler(5);
+        List<Long> seen = new ArrayList<>();
+        s.at(7, Phase.MONITOR, t -> seen.add(s.nanoTime()));
+        s.at(9, Phase.MONITOR, seen::add);
+        s.runUntil(8);
+        assertThat(seen).containsExactly(7L);
+        assertThat(s.now()).isEqualTo(8);
+        s.runUntil(9);
+        assertThat(seen).containsExactly(7L, 9L);
+    }
+
+    @Test
+    void repeatingEventsRunAtAFixedRateUntilCancelled() {
+        EventScheduler s = new EventScheduler(0);
+        List<Long> runs = new ArrayList<>();
+        Cancellable c = s.every(3, 10, Phase.BEACONING, runs::add);
+        s.runUntil(35);
+        assertThat(runs).containsExactly(3L, 13L, 23L, 33L);
+        c.cancel();
+        s.runUntil(100);
+        assertThat(runs).hasSize(4);
+    }
+
+    @Test
+    void aTaskCanScheduleAndCancelOthers() {
+        EventScheduler s = new EventScheduler(0);
+        List<String> log = new ArrayList<>();
+        Cancellable later = s.at(50, Phase.MONITOR, t -> log.add("never"));
+        s.at(10, Phase.MONITOR, t -> {
+            later.cancel();
+            s.after(5, Phase.MONITOR, u -> log.add("at " + u));
+        });
+        s.runUntil(100);
+        assertThat(log).containsExactly("at 15");
+        assertThat(s.executed()).isEqualTo(2);
+    }
+
+    @Test
+    void stopEndsTheRunAfterTheCurrentEvent() {
+        EventScheduler s = new EventScheduler(0);
+        List<Long> runs = new ArrayList<>();
+        s.every(0, 10, Phase.PHYSICS, t -> {
+            runs.add(t);
+            if (t == 20) {
+                s.stop();
+            }
+        });
+        s.runUntil(1000);
+        assertThat(runs).containsExactly(0L, 10L, 20L);
+        assertThat(s.now()).isEqualTo(20);
+    }
+
+    @Test
+    void refusesThePast() {
+        EventScheduler s = new EventScheduler(100);
+        assertThatThrownBy(() -> s.at(99, Phase.PHYSICS, t -> { }))
+                .isInstanceOf(IllegalArgumentException.class);
+    }
+}
