@@ -20,21 +20,21 @@ import org.mbcap.mission.FlightPlan;
  * The MBCAP-e state machine of paper Fig. 2 (§4.2, §4.5), as the reference runs it in its
  * CollisionDetector thread (reference §3), one instance per UAV.
  *
- * <p>Transitions, with the letters of Fig. 2 and the reference step that takes them:
+ * <p>Transitions, with the letters of Fig. 2 (as §4.2 and §5.4.2 use them) and the reference
+ * step that takes them:
  *
  * <pre>
- *  a  Normal -> Stand still        risk detected, or adopted after the resume timeout (2.1, 3.1)
- *  b  Stand still (wait)           SStimeout; a third UAV keeps waiting (3.2, Decision 4)
- *  c  Stand still -> Go on please  low priority, off the other's path (3.2)
- *  d  Stand still -> Moving aside  low priority, on the other's path (3.2, §4.5)
- *  e  Moving aside -> Go on please safe spot reached and stopped (3.4)
- *  f  Go on please -> Normal       the other's event went up: it has overtaken (3.5)
- *  g  Stand still -> Normal        the other is landing (1b, 3.2)
- *  h  Stand still -> Overtaking    high priority, the other grants "go on, please" (3.2)
- *  i  Overtaking -> Normal         Ptimeout, moving away and more than 20 m apart (3.3)
- *  j  any -> Normal                global timeout with the other silent (1a, 1b)
- *  k  Overtaking -> Normal         global timeout while overtaking (1b)
- *  -> Emergency land               global timeout with the other still there (1c)
+ *  a  Normal -> Stand still         risk detected, or adopted after the resume timeout (2.1, 3.1)
+ *  b  Stand still (wait)            SStimeout; a third UAV keeps waiting (3.2, Decision 4)
+ *  c  Stand still -> Go on please   low priority, off the other's path (3.2)
+ *  d  Stand still -> Moving aside   low priority, on the other's path (3.2, §4.5)
+ *  e  Moving aside -> Go on please  safe spot reached and stopped (3.4)
+ *  f  Go on please -> Normal        the other's event went up (3.5); or Gtimeout, other gone
+ *  g  any -> Emergency land         Gtimeout with the other still there: a deadlock (1c)
+ *  h  Stand still -> Overtaking     high priority, the other grants "go on, please" (3.2)
+ *  i  Overtaking -> Normal          Ptimeout, moving away, more than 20 m apart (3.3); Gtimeout
+ *  j  Stand still -> Normal         the other is landing (1b, 3.2); or Gtimeout, other gone
+ *  k  Moving aside -> Normal        the other is landing (1b); or Gtimeout, other gone (1a)
  * </pre>
  *
  * <p>Non-blocking (reference Decision 3): a command is issued once and {@link
