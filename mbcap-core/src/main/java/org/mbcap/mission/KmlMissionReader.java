@@ -1,0 +1,190 @@
+package org.mbcap.mission;
+
+import java.io.CharConversionException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.Reader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import javax.xml.stream.XMLInputFactory;
+import javax.xml.stream.XMLStreamException;
+import javax.xml.stream.XMLStreamReader;
+import org.mbcap.geo.GeoPoint;
+import org.mbcap.mission.KmlLineStrings.LineString;
+
+/**
+ * Reads Google Earth KML files in which every {@code <LineString>} is the path of one UAV
+ * (reference §9.2).
+ *
+ * <p>The first coordinate becomes the take-off at that position, every later one a waypoint;
+ * all items use frame GLOBAL_RELATIVE_ALT, so altitudes are above home. The
+ * {@link KmlMissionOptions} raise low altitudes, set the hover delay and may append a LAND or
+ * RTL. KML has no home, so {@link Mission#home()} is empty.
+ *
+ * <p>Differs from ArduSim: low altitudes are raised without a warning (a library does not
+ * print), and there is no altitude override (KMLOVERRIDEALTITUDE).
+ */
+public final class KmlMissionReader {
+
+    private static final GeoPoint NO_POSITION = new GeoPoint(0, 0, 0);
+
+    private final KmlMissionOptions options;
+
+    /** Creates a reader with {@link KmlMissionOptions#DEFAULTS}. */
+    public KmlMissionReader() {
+        this(KmlMissionOptions.DEFAULTS);
+    }
+
+    /** Creates a reader that turns paths into missions as {@code options} say. */
+    public KmlMissionReader(KmlMissionOptions options) {
+        this.options = Objects.requireNonNull(options, "options");
+    }
+
+    /** Reads one mission per {@code <LineString>} in {@code file}, in document order. */
+    public List<Mission> read(Path file) throws MissionFormatException {
+        return missions(file, scan(file));
+    }
+
+    /**
+     * Reads one mission per {@code <LineString>} from {@code in} (encoding from the XML
+     * declaration), naming it {@code name} in errors. Does not close {@code in}.
+     */
+    public List<Mission> read(String name, InputStream in) throws MissionFormatException {
+        Path file = Path.of(name);
+        return missions(file, scan(file, factory -> factory.createXMLStreamReader(in)));
+    }
+
+    /** Reads one mission per {@code <LineString>} from {@code in}. Does not close {@code in}. */
+    public List<Mission> read(String name, Reader in) throws MissionFormatException {
+        Path file = Path.of(name);
+        return missions(file, scan(file, factory -> factory.createXMLStreamReader(in)));
+    }
+
+    /** Reads the mission of a file that holds exactly one {@code <LineString>}. */
+    public Mission readSingle(Path file) throws MissionFormatException {
+        return single(file, scan(file));
+    }
+
+    /** Reads the mission of a stream that holds exactly one {@code <LineString>}. */
+    public Mission readSingle(String name, InputStream in) throws MissionFormatException {
+        Path file = Path.of(name);
+        return single(file, scan(file, factory -> factory.createXMLStreamReader(in)));
+    }
+
+    /** Reads the mission of characters that hold exactly one {@code <LineString>}. */
+    public Mission readSingle(String name, Reader in) throws MissionFormatException {
+        Path file = Path.of(name);
+        return single(file, scan(file, factory -> factory.createXMLStreamReader(in)));
+    }
+
+    private KmlLineStrings.Scan scan(Path file) throws MissionFormatException {
+        try (InputStream in = Files.newInputStream(file)) {
+            return scan(file, factory -> factory.createXMLStreamReader(in));
+        } catch (IOException e) {
+            throw MissionFormatException.cannotRead(file, e);
+        }
+    }
+
+    /** Opens the input, bytes or characters, with the given factory. */
+    @FunctionalInterface
+    private interface Opener {
+        XMLStreamReader open(XMLInputFactory factory) throws XMLStreamException;
+    }
+
+    private static KmlLineStrings.Scan scan(Path file, Opener opener)
+            throws MissionFormatException {
+        XMLStreamReader xml = null;
+        try {
+            xml = opener.open(KmlLineStrings.safeFactory());
+            return KmlLineStrings.scan(file, xml);
+        } catch (XMLStreamException e) {
+            throw notXml(file, e, xml);
+        } finally {
+            close(xml);
+        }
+    }
+
+    private static MissionFormatException notXml(Path file, XMLStreamException e,
+            XMLStreamReader xml) {
+        if (e.getNestedException() instanceof IOException io
+                && !(io instanceof CharConversionException)) {
+            return MissionFormatException.cannotRead(file, io);
+        }
+        int line = e.getLocation() != null ? e.getLocation().getLineNumber() : 0;
+        if (line <= 0 && xml != null) {
+            line = xml.getLocation().getLineNumber();
+        }
+        // The JDK's message starts with "ParseError at [row,col]:[r,c]\nMessage: ".
+        String message = String.valueOf(e.getMessage());
+        int start = message.indexOf("Message: ");
+        String reason = start >= 0 ? message.substring(start + "Message: ".length()) : message;
+        return new MissionFormatException(file, line, "not well-formed XML: " + reason, e);
+    }
+
+    private static void close(XMLStreamReader xml) {
+        if (xml == null) {
+            return;
+        }
+        try {
+            xml.close();
+        } catch (XMLStreamException ignored) {
+            // Closing frees parser state only; the input stays open and was read to its end.
+        }
+    }
+
+    private List<Mission> missions(Path file, KmlLineStrings.Scan scan)
+            throws MissionFormatException {
+        if (scan.paths().isEmpty()) {
+            throw new MissionFormatException(file, scan.endLine(),
+                    "no <LineString> in the file; draw each UAV's path as a path in Google Earth");
+        }
+        List<Mission> missions = new ArrayList<>(scan.paths().size());
+        for (LineString path : scan.paths()) {
+            missions.add(mission(path.points()));
+        }
+        return missions;
+    }
+
+    private Mission single(Path file, KmlLineStrings.Scan scan) throws MissionFormatException {
+        if (scan.paths().size() > 1) {
+            throw new MissionFormatException(file, scan.paths().get(1).line(),
+                    "expected one <LineString> (one UAV), found " + scan.paths().size());
+        }
+        return missions(file, scan).get(0);
+    }
+
+    /** Turns the points of one path into a mission (reference §9.2, simulation variant). */
+    private Mission mission(List<GeoPoint> points) {
+        List<MissionItem> items = new ArrayList<>(points.size() + 1);
+        items.add(MissionItem.of(MissionCommand.TAKEOFF, MissionFrame.GLOBAL_RELATIVE_ALT,
+                raised(points.get(0))));
+        for (GeoPoint point : points.subList(1, points.size())) {
+            items.add(new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL_RELATIVE_ALT,
+                    raised(point), options.waypointDelay(), 0, 0, 0, true));
+        }
+        switch (options.missionEnd()) {
+            case LAND -> items.add(end(MissionCommand.LAND));
+            case RTL -> items.add(end(MissionCommand.RETURN_TO_LAUNCH));
+            case UNMODIFIED -> {
+                // Reference §9.2: the default appends nothing.
+            }
+        }
+        return new Mission(items);
+    }
+
+    /** Returns the KML end item: all zeros and autocontinue off, as ArduSim appends it. */
+    private static MissionItem end(MissionCommand command) {
+        return new MissionItem(command, MissionFrame.GLOBAL_RELATIVE_ALT, NO_POSITION,
+                0, 0, 0, 0, false);
+    }
+
+    private GeoPoint raised(GeoPoint point) {
+        if (point.altitude() >= options.minimumAltitude()) {
+            return point;
+        }
+        return new GeoPoint(point.latitudeDeg(), point.longitudeDeg(), options.minimumAltitude());
+    }
+}
