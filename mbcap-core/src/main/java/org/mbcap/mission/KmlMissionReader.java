@@ -8,7 +8,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
@@ -30,6 +33,8 @@ import org.mbcap.mission.KmlLineStrings.LineString;
 public final class KmlMissionReader {
 
     private static final GeoPoint NO_POSITION = new GeoPoint(0, 0, 0);
+    private static final Pattern UNBOUND_PREFIX =
+            Pattern.compile("#(Element|Attribute)PrefixUnbound\\?[^&]*&([^&]+)");
 
     private final KmlMissionOptions options;
 
@@ -121,6 +126,12 @@ public final class KmlMissionReader {
         String message = String.valueOf(e.getMessage());
         int start = message.indexOf("Message: ");
         String reason = start >= 0 ? message.substring(start + "Message: ".length()) : message;
+        // For an unbound prefix the JDK gives only a key into the Namespaces spec.
+        Matcher unbound = UNBOUND_PREFIX.matcher(reason);
+        if (unbound.find()) {
+            reason = "the prefix of " + unbound.group(1).toLowerCase(Locale.ROOT) + " "
+                    + unbound.group(2) + " is not bound to a namespace (xmlns:...)";
+        }
         return new MissionFormatException(file, line, "not well-formed XML: " + reason, e);
     }
 

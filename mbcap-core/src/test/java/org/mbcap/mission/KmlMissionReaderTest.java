@@ -155,6 +155,8 @@ class KmlMissionReaderTest {
             not xml at all | 1 | not well-formed XML
             <kml><LineString><coordinates>1,2 &bad; 3,4</coordinates></LineString></kml> | 1 | \
             not well-formed XML: The entity "bad" was referenced, but not declared.
+            <kml>\\n<gx:LineString/></kml> | 2 | \
+            not well-formed XML: the prefix of element gx:LineString is not bound to a namespace
             """)
     void badDocumentIsRejectedAtItsLine(String document, int line, String reason) {
         checkRejected(document.replace("\\n", "\n"), line, reason);
