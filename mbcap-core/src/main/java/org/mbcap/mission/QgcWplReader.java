@@ -2,6 +2,7 @@ package org.mbcap.mission;
 
 import java.io.BufferedReader;
 import java.io.IOException;
+import java.io.InputStream;
 import java.io.InputStreamReader;
 import java.io.Reader;
 import java.nio.charset.StandardCharsets;
@@ -30,7 +31,7 @@ public final class QgcWplReader {
 
     /** The header line the format starts with. */
     static final String HEADER = "QGC WPL 110";
-    static final int FIELD_COUNT = 12;
+    private static final int FIELD_COUNT = 12;
 
     // Tabs are the format; QGC-exported files sometimes carry runs of spaces instead.
     private static final Pattern SEPARATOR = Pattern.compile("[\t ]+");
@@ -50,6 +51,14 @@ public final class QgcWplReader {
         } catch (IOException e) {
             throw MissionFormatException.cannotRead(file, e);
         }
+    }
+
+    /**
+     * Reads a mission from {@code in}, decoded as UTF-8, naming it {@code name} in errors (for
+     * embedded resources). Does not close {@code in}.
+     */
+    public static Mission read(String name, InputStream in) throws MissionFormatException {
+        return read(Path.of(name), new InputStreamReader(in, StandardCharsets.UTF_8));
     }
 
     /**

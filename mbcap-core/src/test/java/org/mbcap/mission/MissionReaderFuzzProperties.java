@@ -5,7 +5,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.StringReader;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
@@ -41,8 +40,7 @@ class MissionReaderFuzzProperties {
     void arbitraryBytesGiveAMissionOrAFormatException(@ForAll byte[] bytes) throws Exception {
         // Every line but the first takes at least one byte, in any encoding.
         int lines = bytes.length + 1;
-        check(lines, () -> QgcWplReader.read("fuzz.waypoints",
-                new InputStreamReader(new ByteArrayInputStream(bytes), StandardCharsets.UTF_8)));
+        check(lines, () -> QgcWplReader.read("fuzz.waypoints", new ByteArrayInputStream(bytes)));
         check(lines, () -> QgcPlanReader.read("fuzz.plan", new ByteArrayInputStream(bytes)));
         check(lines, () -> new KmlMissionReader().read("fuzz.kml",
                 new ByteArrayInputStream(bytes)));

@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.catchThrowableOfType;
 
 import java.io.IOException;
+import java.io.InputStream;
 import java.io.Reader;
 import java.io.StringReader;
 import java.net.URISyntaxException;
@@ -38,6 +39,14 @@ class QgcWplReaderTest {
         MissionItem last = mission.items().get(6);
         assertThat(last.command()).isEqualTo(MissionCommand.LAND);
         assertThat(last.hasCoordinates()).isFalse();
+    }
+
+    @Test
+    void embeddedResourceIsReadAsUtf8FromAStream() throws Exception {
+        try (InputStream in = getClass().getResourceAsStream("/missions/quad.waypoints")) {
+            assertThat(QgcWplReader.read("quad.waypoints", in))
+                    .isEqualTo(QgcWplReader.read(resource("quad.waypoints")));
+        }
     }
 
     @ParameterizedTest
