@@ -55,7 +55,7 @@ final class KmlLineStrings {
     }
 
     /** Returns the line the parser is at, or the last known one once it has none (at the end). */
-    int line() {
+    private int line() {
         int line = xml.getLocation().getLineNumber();
         if (line > 0) {
             lastLine = line;

@@ -15,7 +15,8 @@ import org.mbcap.geo.GeoPoint;
  * @param home the home position of the file (QGC WPL seq 0, {@code .plan} plannedHomePosition);
  *     empty for KML, which has none
  * @param items the mission items in order, home excluded; never empty
- * @param plannedSpeed the planned horizontal speed [m/s] ({@code .plan} cruiseSpeed), if any
+ * @param plannedSpeed the planned ground speed [m/s] ({@code .plan} cruiseSpeed), if any; the
+ *     beacon carries it as pspeed (paper §4.3)
  */
 public record Mission(Optional<GeoPoint> home, List<MissionItem> items,
         Optional<Double> plannedSpeed) {

@@ -3,7 +3,8 @@ package org.mbcap.mission;
 import java.util.Optional;
 
 /**
- * The MAVLink mission commands ({@code MAV_CMD}) that an mbcap mission may hold (reference §9.1).
+ * Lists the MAVLink mission commands ({@code MAV_CMD}) that an mbcap mission may hold
+ * (reference §9.1).
  *
  * <p>Any other command, such as DO_JUMP (177) or DO_CHANGE_SPEED (178), would change the path
  * or speed behind the protocol's back, so the readers reject it instead of modelling it.

@@ -3,9 +3,9 @@ package org.mbcap.mission;
 import java.util.Optional;
 
 /**
- * The MAVLink coordinate frames ({@code MAV_FRAME}) a mission item may use: the global ones that
- * a {@link org.mbcap.geo.GeoPoint} can express, plus {@link #MISSION} for items without a
- * position.
+ * Lists the MAVLink coordinate frames ({@code MAV_FRAME}) a mission item may use: the global
+ * ones that a {@link org.mbcap.geo.GeoPoint} can express, plus {@link #MISSION} for items
+ * without a position.
  *
  * <p>The frame says what the item's altitude is measured from. Local frames (LOCAL_NED 1, body
  * frames) are not accepted: their x and y are metres, not degrees.

@@ -174,12 +174,8 @@ final class QgcPlanParser {
         return new MissionFormatException(file, line, reason);
     }
 
-    private String describe(JsonToken token) throws IOException {
-        return describe(json, token);
-    }
-
     /** Describes the current token for a reason: its text, or what kind of value it opens. */
-    static String describe(JsonParser json, JsonToken token) throws IOException {
+    private String describe(JsonToken token) throws IOException {
         if (token == null) {
             return "the end of the file";
         }
