@@ -49,15 +49,27 @@ final class MissionRules {
      */
     static GeoPoint position(double latitudeDeg, double longitudeDeg, double altitude, Path file,
             int line) throws MissionFormatException {
+        checkLatitude(latitudeDeg, file, line);
+        checkLongitude(longitudeDeg, file, line);
+        return new GeoPoint(latitudeDeg, longitudeDeg, altitude);
+    }
+
+    /** Rejects the file if {@code latitudeDeg} is outside -90..90. */
+    static void checkLatitude(double latitudeDeg, Path file, int line)
+            throws MissionFormatException {
         if (!(latitudeDeg >= -90 && latitudeDeg <= 90)) {
             throw new MissionFormatException(file, line,
                     "latitude " + latitudeDeg + " is outside -90..90 deg");
         }
+    }
+
+    /** Rejects the file if {@code longitudeDeg} is outside -180..180. */
+    static void checkLongitude(double longitudeDeg, Path file, int line)
+            throws MissionFormatException {
         if (!(longitudeDeg >= -180 && longitudeDeg <= 180)) {
             throw new MissionFormatException(file, line,
                     "longitude " + longitudeDeg + " is outside -180..180 deg");
         }
-        return new GeoPoint(latitudeDeg, longitudeDeg, altitude);
     }
 
     /**

@@ -17,7 +17,9 @@ import org.mbcap.mission.MissionRules.LocatedItem;
 final class QgcPlanItem {
 
     private static final int PARAM_COUNT = 7;
-    private static final int FIRST_POSITION_PARAM = 4;
+    private static final int LATITUDE = 4;
+    private static final int LONGITUDE = 5;
+    private static final int ALTITUDE = 6;
     private static final String[] PARAM_NAMES = {"params[0] (param1)", "params[1] (param2)",
         "params[2] (param3)", "params[3] (param4)", "params[4] (latitude)",
         "params[5] (longitude)", "params[6] (altitude)"};
@@ -78,11 +80,13 @@ final class QgcPlanItem {
         MissionFrame missionFrame = MissionRules.frame(integer(frame, "frame"), file,
                 frame.line());
         double[] values = paramValues();
-        GeoPoint position = MissionRules.position(values[4], values[5], values[6], file,
-                params.get(FIRST_POSITION_PARAM).line());
+        // Each coordinate is checked at its own token: QGC writes one parameter a line.
+        MissionRules.checkLatitude(values[LATITUDE], file, params.get(LATITUDE).line());
+        MissionRules.checkLongitude(values[LONGITUDE], file, params.get(LONGITUDE).line());
+        GeoPoint position = new GeoPoint(values[LATITUDE], values[LONGITUDE], values[ALTITUDE]);
         MissionItem item = new MissionItem(missionCommand, missionFrame, position, values[0],
                 values[1], values[2], values[3], autoContinue());
-        return new LocatedItem(item, command.line(), frame.line(), paramsStart.line());
+        return new LocatedItem(item, command.line(), frame.line(), params.get(ALTITUDE).line());
     }
 
     private void checkType() throws MissionFormatException {
@@ -130,7 +134,10 @@ final class QgcPlanItem {
         paramsStart = new Value(JsonToken.START_ARRAY, null, Double.NaN,
                 json.currentTokenLocation().getLineNr());
         params = new ArrayList<>();
-        while (json.nextToken() != JsonToken.END_ARRAY) {
+        // Jackson reports an unclosed array at the end of input; the null check only makes
+        // sure a parser that does not can never spin here.
+        for (JsonToken token = json.nextToken(); token != JsonToken.END_ARRAY && token != null;
+                token = json.nextToken()) {
             params.add(capture());
         }
     }
@@ -151,7 +158,7 @@ final class QgcPlanItem {
         double[] values = new double[PARAM_COUNT];
         for (int i = 0; i < PARAM_COUNT; i++) {
             Value param = params.get(i);
-            if (param.token() == JsonToken.VALUE_NULL && i < FIRST_POSITION_PARAM) {
+            if (param.token() == JsonToken.VALUE_NULL && i < LATITUDE) {
                 values[i] = 0;
             } else if (!param.isNumber()) {
                 throw reject(param.line(), PARAM_NAMES[i] + " must be a number, found "

@@ -9,6 +9,8 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -118,6 +120,28 @@ class QgcPlanReaderTest {
                 "complexItemType": "survey", "polygon": [[1, 2], [3, 4]],""")
                 .replaceFirst("(?s)(\"complexItemType.*?)\"SimpleItem\"", "$1\"ComplexItem\"");
         checkRejected(complex, 77, "complex items (Survey/Corridor) are not supported");
+    }
+
+    /**
+     * Checks that a broken rule points at the token that breaks it, in the sample as QGC lays it
+     * out: one field, and one parameter, a line.
+     */
+    @ParameterizedTest(name = "{3}")
+    @CsvSource(delimiter = '|', textBlock = """
+            "frame": 3, | "frame": 0, | 46 | the take-off must use frame 3
+            "command": 22, | "command": 16, | 44 | found command 16 (WAYPOINT)
+            -0.346265,\\n                    50 | -0.346265,\\n                    0 | 54 | \
+            the take-off altitude must be > 0 m, found 0.0
+            39.4838512, | 39.4838512e3, | 71 | latitude 39483.8512 is outside
+            -0.3447261, | -200.5, | 72 | longitude -200.5 is outside
+            """)
+    void ruleBreakInTheSampleIsRejectedAtTheLineOfItsToken(String find, String replacement,
+            int line, String reason) throws Exception {
+        String text = Files.readString(QgcWplReaderTest.resource("survey-area.plan"));
+        String broken = text.replaceFirst(Pattern.quote(find.replace("\\n", "\n")),
+                Matcher.quoteReplacement(replacement.replace("\\n", "\n")));
+        assertThat(broken).isNotEqualTo(text);
+        checkRejected(broken, line, reason);
     }
 
     @Test
