@@ -12,6 +12,9 @@ import org.mbcap.geo.GeoPoint;
 /**
  * Writes missions as QGroundControl {@code QGC WPL 110} text (reference §9.1), tab-separated as
  * QGC writes it, with numbers that {@link QgcWplReader} reads back exactly.
+ *
+ * <p>The mission is written as it is: one that breaks the rules of §9.1 (say, no take-off
+ * first) is written, and {@link QgcWplReader} rejects it when it is read back.
  */
 public final class QgcWplWriter {
 
