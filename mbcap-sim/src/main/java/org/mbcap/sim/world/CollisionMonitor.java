@@ -1,0 +1,274 @@
+package org.mbcap.sim.world;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.Iterator;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Watches ground truth for collisions between UAVs (reference Decision 7): a collision is an
+ * event per pair that starts when the pair comes closer than the threshold horizontally (and
+ * closer than the vertical threshold) and ends when it separates beyond it again. Soft events
+ * use 5 m, hard ones 4 m (paper Table 4). It never stops the run.
+ *
+ * <p>Events with a UAV that is landing are counted apart: the protocol is off while a UAV lands
+ * (paper §4.4), as the reference's detector skips them (reference §7.5).
+ *
+ * <p>Cost: pairs are found through a uniform grid, so a check costs about the UAVs that are
+ * close, not the fleet squared. The minimum separation is exact for small fleets and, for
+ * large ones, exact among pairs closer than {@link #NEAR}.
+ */
+public final class CollisionMonitor {
+
+    /** Severity of a collision event. */
+    public enum Severity {
+        /** Closer than the soft threshold (5 m). */
+        SOFT,
+        /** Closer than the hard threshold (4 m). */
+        HARD
+    }
+
+    /** One collision event; {@code end} is NaN while it lasts. */
+    public record Event(long uavA, long uavB, Severity severity, double start, double end,
+            double minDistance, double x, double y, boolean involvesLanding) {
+    }
+
+    /** Pair distances below this are tracked for the minimum separation in large fleets [m]. */
+    public static final double NEAR = 100.0;
+    private static final int EXACT_UP_TO = 64;
+
+    private final long[] ids;
+    private final double soft;
+    private final double hard;
+    private final double vertical;
+    private final Map<Long, Open> open = new HashMap<>();
+    private final List<Event> closed = new ArrayList<>();
+    private final double[] uavMinSeparation;
+    private double minSeparation = Double.POSITIVE_INFINITY;
+    private final Map<Long, int[]> grid = new HashMap<>();
+
+    private static final class Open {
+        final int a;
+        final int b;
+        final double start;
+        double min;
+        double x;
+        double y;
+        boolean landing;
+        boolean hard;
+        double hardStart;
+        double hardMin;
+
+        Open(int a, int b, double start) {
+            this.a = a;
+            this.b = b;
+            this.start = start;
+            this.min = Double.POSITIVE_INFINITY;
+            this.hardMin = Double.POSITIVE_INFINITY;
+        }
+    }
+
+    /**
+     * Creates a monitor of the UAVs {@code ids} with the soft, hard and vertical thresholds [m].
+     */
+    public CollisionMonitor(long[] ids, double soft, double hard, double vertical) {
+        if (!(hard > 0 && soft >= hard && vertical > 0)) {
+            throw new IllegalArgumentException("need 0 < hard <= soft and vertical > 0");
+        }
+        this.ids = ids.clone();
+        this.soft = soft;
+        this.hard = hard;
+        this.vertical = vertical;
+        this.uavMinSeparation = new double[ids.length];
+        Arrays.fill(uavMinSeparation, Double.POSITIVE_INFINITY);
+    }
+
+    /** Creates a monitor with the paper's thresholds: 5 m soft, 4 m hard, 20 m vertical. */
+    public static CollisionMonitor paper(long[] ids) {
+        return new CollisionMonitor(ids, 5.0, 4.0, 20.0);
+    }
+
+    /**
+     * Checks the fleet at time {@code t} [s]: UAV i is at ({@code x[i]}, {@code y[i]},
+     * {@code z[i]}), counts only if {@code airborne[i]}, and is landing if {@code landing[i]}.
+     */
+    public void check(double t, double[] x, double[] y, double[] z, boolean[] airborne,
+            boolean[] landing) {
+        int n = ids.length;
+        if (n <= EXACT_UP_TO) {
+            for (int i = 0; i < n; i++) {
+                for (int j = i + 1; j < n; j++) {
+                    pair(t, i, j, x, y, z, airborne, landing);
+                }
+            }
+        } else {
+            bucket(x, y, airborne);
+            for (Map.Entry<Long, int[]> cell : grid.entrySet()) {
+                long key = cell.getKey();
+                int cx = (int) (key >> 32);
+                int cy = (int) key;
+                int[] members = cell.getValue();
+                for (int dx = 0; dx <= 1; dx++) {
+                    for (int dy = -1; dy <= 1; dy++) {
+                        if (dx == 0 && dy < 0) {
+                            continue;  // visit each neighbouring cell pair once
+                        }
+                        int[] other = dx == 0 && dy == 0 ? members
+                                : grid.get(key(cx + dx, cy + dy));
+                        if (other != null) {
+                            pairs(t, members, other, other == members, x, y, z, airborne,
+                                    landing);
+                        }
+                    }
+                }
+            }
+        }
+        closeSeparated(t, x, y, z, airborne);
+    }
+
+    private void pairs(double t, int[] a, int[] b, boolean same, double[] x, double[] y,
+            double[] z, boolean[] airborne, boolean[] landing) {
+        for (int p = 1; p <= a[0]; p++) {
+            for (int q = same ? p + 1 : 1; q <= b[0]; q++) {
+                int i = Math.min(a[p], b[q]);
+                int j = Math.max(a[p], b[q]);
+                pair(t, i, j, x, y, z, airborne, landing);
+            }
+        }
+    }
+
+    private void pair(double t, int i, int j, double[] x, double[] y, double[] z,
+            boolean[] airborne, boolean[] landing) {
+        if (!airborne[i] || !airborne[j]) {
+            return;
+        }
+        double d = Math.hypot(x[i] - x[j], y[i] - y[j]);
+        if (d < minSeparation) {
+            minSeparation = d;
+        }
+        uavMinSeparation[i] = Math.min(uavMinSeparation[i], d);
+        uavMinSeparation[j] = Math.min(uavMinSeparation[j], d);
+        if (d >= soft || Math.abs(z[i] - z[j]) >= vertical) {
+            return;
+        }
+        long key = (long) i * ids.length + j;
+        Open o = open.get(key);
+        if (o == null) {
+            o = new Open(i, j, t);
+            open.put(key, o);
+        }
+        if (d < o.min) {
+            o.min = d;
+            o.x = (x[i] + x[j]) / 2;
+            o.y = (y[i] + y[j]) / 2;
+        }
+        o.landing |= landing[i] || landing[j];
+        if (d < hard) {
+            if (!o.hard) {
+                o.hard = true;
+                o.hardStart = t;
+                o.hardMin = d;
+            }
+            o.hardMin = Math.min(o.hardMin, d);
+        } else if (o.hard) {
+            closeHard(o, t);
+        }
+    }
+
+    private void closeSeparated(double t, double[] x, double[] y, double[] z,
+            boolean[] airborne) {
+        Iterator<Open> it = open.values().iterator();
+        while (it.hasNext()) {
+            Open o = it.next();
+            int i = o.a;
+            int j = o.b;
+            double d = Math.hypot(x[i] - x[j], y[i] - y[j]);
+            boolean apart = !airborne[i] || !airborne[j] || d >= soft
+                    || Math.abs(z[i] - z[j]) >= vertical;
+            if (o.hard && (apart || d >= hard)) {
+                closeHard(o, t);
+            }
+            if (apart) {
+                closed.add(new Event(ids[i], ids[j], Severity.SOFT, o.start, t, o.min, o.x, o.y,
+                        o.landing));
+                it.remove();
+            }
+        }
+    }
+
+    private void closeHard(Open o, double t) {
+        closed.add(new Event(ids[o.a], ids[o.b], Severity.HARD, o.hardStart, t, o.hardMin, o.x,
+                o.y, o.landing));
+        o.hard = false;
+    }
+
+    /** Ends every open event at {@code t}, as at the end of a run. */
+    public void finish(double t) {
+        for (Open o : open.values()) {
+            if (o.hard) {
+                closeHard(o, t);
+            }
+            closed.add(new Event(ids[o.a], ids[o.b], Severity.SOFT, o.start, t, o.min, o.x, o.y,
+                    o.landing));
+        }
+        open.clear();
+    }
+
+    /** Returns every event, open ones with end NaN, by start time, then by the UAV ids. */
+    public List<Event> events() {
+        List<Event> all = new ArrayList<>(closed);
+        for (Open o : open.values()) {
+            all.add(new Event(ids[o.a], ids[o.b], Severity.SOFT, o.start, Double.NaN, o.min,
+                    o.x, o.y, o.landing));
+        }
+        all.sort(Comparator.comparingDouble(Event::start).thenComparingLong(Event::uavA)
+                .thenComparingLong(Event::uavB).thenComparing(Event::severity));
+        return all;
+    }
+
+    /** Counts the events of {@code severity}, those involving a landing UAV apart or not. */
+    public long count(Severity severity, boolean involvingLanding) {
+        return events().stream().filter(e -> e.severity() == severity
+                && e.involvesLanding() == involvingLanding).count();
+    }
+
+    /** Returns the smallest horizontal distance seen between two airborne UAVs [m]. */
+    public double minSeparation() {
+        return minSeparation;
+    }
+
+    /** Returns the smallest distance UAV {@code index} (in the ids array) came to another. */
+    public double minSeparationOf(int index) {
+        return uavMinSeparation[index];
+    }
+
+    private void bucket(double[] x, double[] y, boolean[] airborne) {
+        for (int[] cell : grid.values()) {
+            cell[0] = 0;
+        }
+        for (int i = 0; i < ids.length; i++) {
+            if (!airborne[i]) {
+                continue;
+            }
+            long k = key((int) Math.floor(x[i] / NEAR), (int) Math.floor(y[i] / NEAR));
+            int[] cell = grid.get(k);
+            if (cell == null) {
+                cell = new int[8];
+                grid.put(k, cell);
+            }
+            if (cell[0] + 1 >= cell.length) {
+                cell = Arrays.copyOf(cell, cell.length * 2);
+                grid.put(k, cell);
+            }
+            cell[++cell[0]] = i;
+        }
+        grid.values().removeIf(c -> c[0] == 0);
+    }
+
+    private static long key(int cx, int cy) {
+        return ((long) cx << 32) | (cy & 0xFFFFFFFFL);
+    }
+}
