@@ -112,7 +112,8 @@ class CollisionMonitorTest {
         m.check(1, x, y, z, air, landing);
         assertThat(m.count(CollisionMonitor.Severity.SOFT, false)).isEqualTo(1);
         assertThat(m.count(CollisionMonitor.Severity.HARD, false)).isEqualTo(1);
-        assertThat(m.minSeparationOf(3)).isEqualTo(200);
+        // Large fleets track separations below NEAR (100 m) only.
+        assertThat(m.minSeparationOf(3)).isInfinite();
         assertThat(m.minSeparationOf(2)).isEqualTo(100);  // UAV 1 moved to 100 m from it
         assertThat(Arrays.stream(ids).count()).isEqualTo(n);
     }
