@@ -167,9 +167,13 @@ final class Autopilot {
         mission.start(this);
     }
 
+    /** Switches to AUTO; already in AUTO it changes nothing, as ArduCopter's set_mode does. */
     void resumeMission() {
         if (!flying()) {
             startMission();
+            return;
+        }
+        if (mode == FlightMode.AUTO) {
             return;
         }
         mode = FlightMode.AUTO;
@@ -177,14 +181,14 @@ final class Autopilot {
     }
 
     void brake() {
-        if (flying()) {
+        if (flying() && mode != FlightMode.BRAKE) {
             mode = FlightMode.BRAKE;
             stopAndHold();
         }
     }
 
     void loiter() {
-        if (flying()) {
+        if (flying() && mode != FlightMode.LOITER) {
             mode = FlightMode.LOITER;
             stopAndHold();
         }
@@ -209,7 +213,7 @@ final class Autopilot {
     }
 
     void returnToLaunch() {
-        if (flying()) {
+        if (flying() && mode != FlightMode.RTL) {
             mode = FlightMode.RTL;
             rtl.start(this);
         }

@@ -136,11 +136,6 @@ final class MissionSequencer {
         return legs.get(Math.min(index, legs.size() - 1)).seq();
     }
 
-    /** Tells whether the copter is landing or returning as part of the mission. */
-    boolean isLanding() {
-        return stage == Stage.LAND_DESCEND || stage == Stage.RTL;
-    }
-
     private void next(Autopilot ap, double nextAccelIn) {
         ap.reached(legs.get(index).seq());
         index++;
