@@ -52,8 +52,15 @@ public final class Listener {
 
     /** Handles one datagram received at {@code now}. */
     public void onDatagram(byte[] data, int offset, int length, long now) {
+        onDecoded(codec.decode(data, offset, length), now);
+    }
+
+    /**
+     * Handles a datagram already decoded with this Listener's codec: a simulated channel that
+     * hands the same bytes to many receivers decodes them once (the outcome is identical).
+     */
+    public void onDecoded(DecodeResult result, long now) {
         counts.incrementAndGet(DATAGRAMS);
-        DecodeResult result = codec.decode(data, offset, length);
         if (result instanceof DecodeResult.Decoded d) {
             switch (table.offer(d.beacon(), now)) {
                 case STORED -> counts.incrementAndGet(STORED);

@@ -7,6 +7,7 @@ import java.util.HashMap;
 import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Consumer;
 
 /**
  * Watches ground truth for collisions between UAVs (reference Decision 7): a collision is an
@@ -49,6 +50,7 @@ public final class CollisionMonitor {
     private final double[] uavMinSeparation;
     private double minSeparation = Double.POSITIVE_INFINITY;
     private final Map<Long, int[]> grid = new HashMap<>();
+    private Consumer<Event> onClose = e -> { };
 
     private static final class Open {
         final int a;
@@ -84,6 +86,11 @@ public final class CollisionMonitor {
         this.vertical = vertical;
         this.uavMinSeparation = new double[ids.length];
         Arrays.fill(uavMinSeparation, Double.POSITIVE_INFINITY);
+    }
+
+    /** Makes {@code listener} hear of every event as it ends. */
+    public void onClose(Consumer<Event> listener) {
+        this.onClose = listener;
     }
 
     /** Creates a monitor with the paper's thresholds: 5 m soft, 4 m hard, 20 m vertical. */
@@ -192,7 +199,7 @@ public final class CollisionMonitor {
                 closeHard(o, t);
             }
             if (apart) {
-                closed.add(new Event(ids[i], ids[j], Severity.SOFT, o.start, t, o.min, o.x, o.y,
+                close(new Event(ids[i], ids[j], Severity.SOFT, o.start, t, o.min, o.x, o.y,
                         o.landing));
                 it.remove();
             }
@@ -200,9 +207,14 @@ public final class CollisionMonitor {
     }
 
     private void closeHard(Open o, double t) {
-        closed.add(new Event(ids[o.a], ids[o.b], Severity.HARD, o.hardStart, t, o.hardMin, o.x,
+        close(new Event(ids[o.a], ids[o.b], Severity.HARD, o.hardStart, t, o.hardMin, o.x,
                 o.y, o.landing));
         o.hard = false;
+    }
+
+    private void close(Event e) {
+        closed.add(e);
+        onClose.accept(e);
     }
 
     /** Ends every open event at {@code t}, as at the end of a run. */
@@ -211,7 +223,7 @@ public final class CollisionMonitor {
             if (o.hard) {
                 closeHard(o, t);
             }
-            closed.add(new Event(ids[o.a], ids[o.b], Severity.SOFT, o.start, t, o.min, o.x, o.y,
+            close(new Event(ids[o.a], ids[o.b], Severity.SOFT, o.start, t, o.min, o.x, o.y,
                     o.landing));
         }
         open.clear();
