@@ -1,0 +1,144 @@
+package org.mbcap.sim.radio;
+
+import java.util.Arrays;
+
+/**
+ * Finds the UAVs within a range of a UAV in time proportional to the UAVs nearby, not the
+ * fleet: a uniform grid whose cells are at least the range wide, so every neighbour lies in
+ * the 3 × 3 cells around the UAV's own. Cells are laid out as one sorted index (counting sort)
+ * rebuilt from a snapshot of positions; nothing is allocated per query.
+ *
+ * <p>The grid holds at most {@code max(4096, 4n)} cells: for a fleet spread far wider than the
+ * range, cells grow (by doubling) instead of memory. An infinite range needs no grid: every
+ * other UAV is a neighbour.
+ */
+final class NeighbourGrid {
+
+    private static final int MIN_CELL_LIMIT = 4096;
+
+    private final double range;
+    private double[] xs = new double[0];
+    private double[] ys = new double[0];
+    private int n;
+    private double cellSize;
+    private double minX;
+    private double minY;
+    private int width;
+    private int height;
+    private int[] cellOf = new int[0];
+    private int[] cellStart = new int[1];
+    private int[] members = new int[0];
+    private int[] fillFrom = new int[0];
+
+    /** Creates an empty grid for neighbours within {@code range} metres (may be infinite). */
+    NeighbourGrid(double range) {
+        if (!(range > 0)) {
+            throw new IllegalArgumentException("range must be > 0 m: " + range);
+        }
+        this.range = range;
+    }
+
+    /** Indexes the first {@code count} positions; the arrays are read, not kept beyond use. */
+    void rebuild(double[] x, double[] y, int count) {
+        this.xs = x;
+        this.ys = y;
+        this.n = count;
+        if (Double.isInfinite(range) || count == 0) {
+            return;
+        }
+        double maxX = Double.NEGATIVE_INFINITY;
+        double maxY = Double.NEGATIVE_INFINITY;
+        minX = Double.POSITIVE_INFINITY;
+        minY = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < count; i++) {
+            minX = Math.min(minX, x[i]);
+            minY = Math.min(minY, y[i]);
+            maxX = Math.max(maxX, x[i]);
+            maxY = Math.max(maxY, y[i]);
+        }
+        long limit = Math.max(MIN_CELL_LIMIT, 4L * count);
+        cellSize = range;
+        while (true) {
+            width = (int) Math.min(Integer.MAX_VALUE / 2, (long) ((maxX - minX) / cellSize) + 1);
+            height = (int) Math.min(Integer.MAX_VALUE / 2, (long) ((maxY - minY) / cellSize) + 1);
+            if ((long) width * height <= limit) {
+                break;
+            }
+            cellSize *= 2;
+        }
+        int cells = width * height;
+        if (cellStart.length < cells + 1) {
+            cellStart = new int[cells + 1];
+            fillFrom = new int[cells];
+        } else {
+            Arrays.fill(cellStart, 0, cells + 1, 0);
+        }
+        if (cellOf.length < count) {
+            cellOf = new int[Math.max(count, 2 * cellOf.length)];
+            members = new int[cellOf.length];
+        }
+        for (int i = 0; i < count; i++) {
+            int c = cellY(y[i]) * width + cellX(x[i]);
+            cellOf[i] = c;
+            cellStart[c + 1]++;
+        }
+        for (int c = 0; c < cells; c++) {
+            cellStart[c + 1] += cellStart[c];
+        }
+        // Place members back to front so each cell lists its UAVs in index order.
+        System.arraycopy(cellStart, 1, fillFrom, 0, cells);
+        for (int i = count - 1; i >= 0; i--) {
+            members[--fillFrom[cellOf[i]]] = i;
+        }
+    }
+
+    /**
+     * Writes the indices of the UAVs within the range of UAV {@code i} (itself excluded) and
+     * their distances [m] into {@code out} and {@code dist}, which must hold {@code n − 1}
+     * entries; returns how many. The order is deterministic. Distances are horizontal; with an
+     * infinite range they are not computed and read 0.
+     */
+    int query(int i, int[] out, double[] dist) {
+        int found = 0;
+        if (Double.isInfinite(range)) {
+            for (int j = 0; j < n; j++) {
+                if (j != i) {
+                    out[found] = j;
+                    dist[found++] = 0.0;
+                }
+            }
+            return found;
+        }
+        double x = xs[i];
+        double y = ys[i];
+        int cx = cellX(x);
+        int cy = cellY(y);
+        for (int gy = Math.max(0, cy - 1); gy <= Math.min(height - 1, cy + 1); gy++) {
+            for (int gx = Math.max(0, cx - 1); gx <= Math.min(width - 1, cx + 1); gx++) {
+                int c = gy * width + gx;
+                for (int k = cellStart[c]; k < cellStart[c + 1]; k++) {
+                    int j = members[k];
+                    if (j == i) {
+                        continue;
+                    }
+                    double dx = xs[j] - x;
+                    double dy = ys[j] - y;
+                    double d = Math.sqrt(dx * dx + dy * dy);
+                    if (d <= range) {
+                        out[found] = j;
+                        dist[found++] = d;
+                    }
+                }
+            }
+        }
+        return found;
+    }
+
+    private int cellX(double x) {
+        return Math.min(width - 1, (int) ((x - minX) / cellSize));
+    }
+
+    private int cellY(double y) {
+        return Math.min(height - 1, (int) ((y - minY) / cellSize));
+    }
+}
