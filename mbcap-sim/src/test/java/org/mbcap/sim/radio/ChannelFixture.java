@@ -64,6 +64,19 @@ final class ChannelFixture {
         sendAt(id, at, b);
     }
 
+    /**
+     * Makes UAV {@code id} broadcast a {@code bytes}-byte beacon every {@code period} from
+     * {@code first}, reusing one buffer as the Beaconing task does.
+     */
+    void beaconsEvery(long id, long first, long period, int bytes) {
+        byte[] buffer = new byte[bytes];
+        Endpoint radio = radios.get(id);
+        scheduler.every(first, period, Phase.BEACONING, now -> {
+            buffer[0]++;
+            radio.broadcast(buffer, 0, bytes);
+        });
+    }
+
     List<Reception> heardBy(long id) {
         return heard.get(id);
     }

@@ -353,6 +353,45 @@ class ChannelTest {
     }
 
     @Test
+    void aReplyStartedInACallbackDoesNotSpoilAnotherFrameEndingAtThatInstant() {
+        // 1 hears 0's frame and replies at once (no carrier sense); the reply starts the very
+        // instant 0's frame ends, so at 2 the two frames touch but do not overlap.
+        ChannelFixture f = new ChannelFixture(NO_SENSING, 1);
+        f.place(0, 0, 0);
+        byte[] reply = new byte[40];
+        Endpoint[] one = new Endpoint[1];
+        one[0] = f.channel.attach(1, () -> new UtmPoint(100, 0, 50),
+                (from, data, length, now) -> one[0].broadcast(reply, 0, reply.length));
+        f.place(2, 0, 100); // after 1 in the delivery order
+        f.beaconAt(0, 0);
+        f.runUntil(10 * MILLIS);
+        assertThat(f.heardBy(2)).extracting(Reception::from, Reception::at).containsExactly(
+                tuple(0L, BEACON_AIRTIME), tuple(1L, BEACON_AIRTIME + 152 * MICROS));
+        assertThat(f.stats(2).lostToCollision()).isZero();
+    }
+
+    @Test
+    void aReceiverThatStartsSendingInACallbackStillReceivesAFrameEndingThatInstant() {
+        // Two frames end together at 2 (no collision detection); 2 replies to the first at
+        // once, so it is on the air when the second is handed over: it still overlapped none.
+        ChannelFixture f = new ChannelFixture(NO_SENSING.withCollisionDetection(false), 1);
+        f.place(0, 0, 0);
+        f.place(1, 100, 0);
+        byte[] reply = new byte[40];
+        Endpoint[] two = new Endpoint[1];
+        two[0] = f.channel.attach(2, () -> new UtmPoint(0, 100, 50), (from, data, length, now) -> {
+            if (from == 0) {
+                two[0].broadcast(reply, 0, reply.length);
+            }
+        });
+        f.beaconAt(0, 0);
+        f.beaconAt(1, 0);
+        f.runUntil(10 * MILLIS);
+        assertThat(two[0].stats().received()).isEqualTo(2);
+        assertThat(two[0].stats().lostWhileSending()).isZero();
+    }
+
+    @Test
     void misuseIsRejected() {
         ChannelFixture f = new ChannelFixture(DEFAULTS, 1);
         Endpoint a = f.place(0, 0, 0);
