@@ -6,7 +6,9 @@ import java.util.Arrays;
  * Finds the UAVs within a range of a UAV in time proportional to the UAVs nearby, not the
  * fleet: a uniform grid whose cells are at least the range wide, so every neighbour lies in
  * the 3 × 3 cells around the UAV's own. Cells are laid out as one sorted index (counting sort)
- * rebuilt from a snapshot of positions; nothing is allocated per query.
+ * rebuilt from a snapshot of positions, with the coordinates copied in cell order so that a
+ * query reads three contiguous runs of memory (a row of three cells each); nothing is
+ * allocated per query.
  *
  * <p>The grid holds at most {@code max(4096, 4n)} cells: for a fleet spread far wider than the
  * range, cells grow (by doubling) instead of memory. An infinite range needs no grid: every
@@ -29,6 +31,8 @@ final class NeighbourGrid {
     private int[] cellStart = new int[1];
     private int[] members = new int[0];
     private int[] fillFrom = new int[0];
+    private double[] sortedX = new double[0];
+    private double[] sortedY = new double[0];
 
     /** Creates an empty grid for neighbours within {@code range} metres (may be infinite). */
     NeighbourGrid(double range) {
@@ -76,6 +80,8 @@ final class NeighbourGrid {
         if (cellOf.length < count) {
             cellOf = new int[Math.max(count, 2 * cellOf.length)];
             members = new int[cellOf.length];
+            sortedX = new double[cellOf.length];
+            sortedY = new double[cellOf.length];
         }
         for (int i = 0; i < count; i++) {
             int c = cellY(y[i]) * width + cellX(x[i]);
@@ -89,6 +95,10 @@ final class NeighbourGrid {
         System.arraycopy(cellStart, 1, fillFrom, 0, cells);
         for (int i = count - 1; i >= 0; i--) {
             members[--fillFrom[cellOf[i]]] = i;
+        }
+        for (int k = 0; k < count; k++) {
+            sortedX[k] = x[members[k]];
+            sortedY[k] = y[members[k]];
         }
     }
 
@@ -111,20 +121,24 @@ final class NeighbourGrid {
         }
         double x = xs[i];
         double y = ys[i];
+        // A generous square test skips the sqrt for most non-neighbours; hits are confirmed
+        // on the distance itself, so "in range" means exactly distance <= range.
+        double prefilter = range * range * (1 + 1e-9);
         int cx = cellX(x);
         int cy = cellY(y);
+        int fromX = Math.max(0, cx - 1);
+        int toX = Math.min(width - 1, cx + 1);
         for (int gy = Math.max(0, cy - 1); gy <= Math.min(height - 1, cy + 1); gy++) {
-            for (int gx = Math.max(0, cx - 1); gx <= Math.min(width - 1, cx + 1); gx++) {
-                int c = gy * width + gx;
-                for (int k = cellStart[c]; k < cellStart[c + 1]; k++) {
+            // The cells of one row are adjacent in the index: one run covers all three.
+            int last = cellStart[gy * width + toX + 1];
+            for (int k = cellStart[gy * width + fromX]; k < last; k++) {
+                double dx = sortedX[k] - x;
+                double dy = sortedY[k] - y;
+                double d2 = dx * dx + dy * dy;
+                if (d2 <= prefilter) {
                     int j = members[k];
-                    if (j == i) {
-                        continue;
-                    }
-                    double dx = xs[j] - x;
-                    double dy = ys[j] - y;
-                    double d = Math.sqrt(dx * dx + dy * dy);
-                    if (d <= range) {
+                    double d = Math.sqrt(d2);
+                    if (j != i && d <= range) {
                         out[found] = j;
                         dist[found++] = d;
                     }
