@@ -33,6 +33,13 @@ import org.mbcap.sim.engine.Phase;
  * {@link ChannelConfig#positionRefreshNanos()} (or on {@link #refreshPositions()}), into a
  * {@link NeighbourGrid}: a frame costs about its neighbours, not the fleet.
  *
+ * <p>Wiring, one channel per run and one endpoint per UAV:
+ * <pre>{@code
+ * Channel channel = new Channel(ChannelConfig.defaults(), scheduler, runSeed);
+ * Endpoint radio = channel.attach(id, copter::position, listener::onDatagram);
+ * // radio is the org.mbcap.net.Radio the UAV's Beaconing task sends through
+ * }</pre>
+ *
  * <p>Single-threaded: call it from the scheduler's thread only.
  */
 public final class Channel {
