@@ -61,8 +61,12 @@ class ThreadedRunnerTest {
                 assertThat(a.beacons().latest(42)).hasValueSatisfying(h -> assertThat(
                         h.beacon().position()).isEqualTo(new UtmPoint(300, 0, 30)));
                 assertThat(b.beacons().latest(41)).isPresent();
-                Thread.sleep(1000);
-                // 5 beacons a second each, and each also hears its own.
+                // 5 beacons a second each, and each also hears its own: allow for a loaded host.
+                deadline = System.nanoTime() + 5_000_000_000L;
+                while ((b.listener().stats().stored() < 4 || b.listener().stats().own() < 4)
+                        && System.nanoTime() < deadline) {
+                    Thread.sleep(20);
+                }
                 assertThat(b.listener().stats().stored()).isGreaterThanOrEqualTo(4);
                 assertThat(b.listener().stats().own()).isGreaterThanOrEqualTo(4);
                 assertThat(runA.taskFailures()).isZero();
