@@ -35,13 +35,21 @@ public final class RandomStreams {
         return new SplittableRandom(h);
     }
 
+    /** Returns a double in [0, 1) from the top 53 bits of {@code bits}. */
+    public static double unit(long bits) {
+        return (bits >>> 11) * 0x1.0p-53;
+    }
+
     /** Returns a new generator for run-wide stream {@code name}. */
     public RandomGenerator stream(String name) {
         return stream(name, 0);
     }
 
-    /** SplitMix64's finaliser: a bijective scramble of 64 bits. */
-    private static long mix(long z) {
+    /**
+     * Returns SplitMix64's finaliser of {@code z} (Steele, Lea and Flood, OOPSLA 2014): a
+     * bijective scramble of 64 bits, for hash-based draws that must not allocate.
+     */
+    public static long mix(long z) {
         z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
         z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
         return z ^ (z >>> 31);

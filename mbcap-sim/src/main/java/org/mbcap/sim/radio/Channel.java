@@ -8,6 +8,7 @@ import java.util.Objects;
 import java.util.Optional;
 import java.util.function.Supplier;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.Phase;
 
@@ -68,7 +69,7 @@ public final class Channel {
 
     /** Creates an empty channel whose random streams derive from {@code seed}. */
     public Channel(ChannelConfig config, EventScheduler scheduler, long seed) {
-        this(config, scheduler, RandomStreams.seeded(seed));
+        this(config, scheduler, new RandomStreams(seed));
     }
 
     /** Creates an empty channel that draws its randomness from {@code streams}. */

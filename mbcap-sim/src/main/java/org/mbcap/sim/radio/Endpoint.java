@@ -5,6 +5,7 @@ import java.util.function.Supplier;
 import java.util.random.RandomGenerator;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.net.Radio;
+import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.engine.Cancellable;
 import org.mbcap.sim.engine.EventScheduler;
 

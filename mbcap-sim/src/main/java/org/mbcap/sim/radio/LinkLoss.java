@@ -1,5 +1,7 @@
 package org.mbcap.sim.radio;
 
+import org.mbcap.sim.engine.RandomStreams;
+
 /**
  * Decides whether a frame that reached a receiver in audible range is lost for range. Only
  * {@link RangeModel#WIFI_5GHZ} draws: the audible range of the other models is exact.
@@ -37,7 +39,8 @@ final class LinkLoss {
             long lo = Math.min(from.uavId, to.uavId);
             long hi = Math.max(from.uavId, to.uavId);
             long second = Math.floorDiv(start, NANOS_PER_SECOND);
-            u = SeedMix.unit(SeedMix.mix(SeedMix.mix(SeedMix.mix(pairSeed ^ lo) ^ hi) ^ second));
+            long key = RandomStreams.mix(RandomStreams.mix(pairSeed ^ lo) ^ hi);
+            u = RandomStreams.unit(RandomStreams.mix(key ^ second));
         } else {
             u = to.lossRandom.nextDouble();
         }

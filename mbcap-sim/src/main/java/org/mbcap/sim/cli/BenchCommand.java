@@ -1,0 +1,116 @@
+package org.mbcap.sim.cli;
+
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import java.io.PrintWriter;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.Wind;
+import org.mbcap.sim.experiment.Protocol;
+import org.mbcap.sim.experiment.RandomFleetSpec;
+import org.mbcap.sim.experiment.RunOptions;
+import org.mbcap.sim.experiment.Scenario;
+import org.mbcap.sim.experiment.ScenarioLoader;
+import org.mbcap.sim.experiment.Simulation;
+import org.mbcap.sim.experiment.SimulationResult;
+import org.mbcap.sim.radio.ChannelConfig;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code mbcap-sim bench}: how fast the fast-time engine flies random fleets of the paper's
+ * §5.4.1 on a 5 x 5 km area, in simulated seconds per wall second, with peak heap. A benchmark
+ * command, not a timed test.
+ */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        header = "Measures simulation speed for random fleets (Algorithms 1-2).",
+        description = {"Flies a random fleet of each size for --seconds of simulated time "
+                + "(MBCAP-e, 800 m fixed-range channel, no recording) and prints simulated "
+                + "seconds per wall second and the peak heap.", ""})
+public final class BenchCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Option(names = "--uavs", split = ",", paramLabel = "N[,N...]",
+            defaultValue = "25,100,400,1000",
+            description = "Fleet sizes (default: ${DEFAULT-VALUE}).")
+    private List<Integer> sizes;
+
+    @Option(names = "--seconds", paramLabel = "S", defaultValue = "300",
+            description = "Simulated seconds per size (default: ${DEFAULT-VALUE}).")
+    private double seconds;
+
+    @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|none",
+            defaultValue = "mbcap-e", description = "Protocol (default: ${DEFAULT-VALUE}).")
+    private String protocol;
+
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1",
+            description = "Seed (default: ${DEFAULT-VALUE}).")
+    private long seed;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        Optional<Protocol> p = Protocol.parse(protocol);
+        if (p.isEmpty() || !(seconds > 0) || sizes.stream().anyMatch(n -> n < 1)) {
+            spec.commandLine().getErr().println("mbcap-sim: bad --protocol, --seconds or "
+                    + "--uavs");
+            return ExitCodes.USAGE;
+        }
+        out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size, "
+                + "%d cores%n", p.get().label(), seed, seconds,
+                Runtime.getRuntime().availableProcessors());
+        run(scenario(25, Math.min(seconds, 120), p.get()));  // warm the JIT up
+        out.println("  UAVs   sim s/wall s   wall s   events/s   deliveries   peak heap");
+        for (int n : sizes) {
+            System.gc();
+            resetPeaks();
+            SimulationResult r = run(scenario(n, seconds, p.get()));
+            out.printf(Locale.ROOT, "  %4d   %12.1f   %6.1f   %8.2fM   %10d   %6.0f MB%n", n,
+                    r.realTimeFactor(), r.wallSeconds(), r.schedulerEvents() / r.wallSeconds()
+                            / 1e6, r.channel().received(), peakHeapBytes() / 1e6);
+            out.flush();
+        }
+        return ExitCodes.OK;
+    }
+
+    private Scenario scenario(int n, double limit, Protocol p) {
+        return new Scenario("bench", "bench-" + n, "random fleet of " + n, seed, p,
+                JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, limit, 0.05,
+                ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, List.of(),
+                Optional.of(RandomFleetSpec.paper(n)));
+    }
+
+    private static SimulationResult run(Scenario s) {
+        RunOptions quiet = new RunOptions(0, false, Optional.empty(), Optional.empty(),
+                () -> false);
+        return new Simulation(s, quiet).run();
+    }
+
+    private static void resetPeaks() {
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP) {
+                pool.resetPeakUsage();
+            }
+        }
+    }
+
+    private static long peakHeapBytes() {
+        long sum = 0;
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP) {
+                sum += pool.getPeakUsage().getUsed();
+            }
+        }
+        return sum;
+    }
+}

@@ -1,0 +1,29 @@
+package org.mbcap.sim.cli;
+
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
+
+/** The root command; without a subcommand it flies the built-in demo scenario. */
+@Command(name = "mbcap-sim", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        header = "Simulates fleets of multicopters flying missions under MBCAP.",
+        description = {"Without a command, flies the built-in demo: two UAVs face to face "
+                + "under MBCAP-e, in fast time, and writes its outputs to mbcap-out/demo.", ""},
+        subcommands = {RunCommand.class, BrakeTestCommand.class, BenchCommand.class,
+            CommandLine.HelpCommand.class},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:success", "1:internal error", "2:bad command line",
+            "3:bad input file", "5:a check failed", "130:interrupted (outputs written)"})
+public final class MbcapSimCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        return spec.commandLine().getSubcommands().get("run").execute("--demo");
+    }
+}

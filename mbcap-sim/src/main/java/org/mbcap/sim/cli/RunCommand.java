@@ -1,0 +1,219 @@
+package org.mbcap.sim.cli;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
+import org.mbcap.log.JsonlEventLog;
+import org.mbcap.sim.experiment.Protocol;
+import org.mbcap.sim.experiment.RunMetrics;
+import org.mbcap.sim.experiment.RunOptions;
+import org.mbcap.sim.experiment.RunOutputs;
+import org.mbcap.sim.experiment.Scenario;
+import org.mbcap.sim.experiment.ScenarioException;
+import org.mbcap.sim.experiment.ScenarioLoader;
+import org.mbcap.sim.experiment.SimUav;
+import org.mbcap.sim.experiment.Simulation;
+import org.mbcap.sim.experiment.SimulationResult;
+import org.mbcap.sim.export.StateSpan;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code mbcap-sim run SCENARIO.json}: flies a scenario and writes its outputs. */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        header = "Flies a scenario in fast time and writes its outputs.",
+        description = {"Loads SCENARIO.json (see scenarios/README.md), flies it on a virtual "
+                + "clock and writes run.json, metrics.json, events.jsonl, paths, KMZ, NS-2, "
+                + "BonnMotion, GeoJSON, beacon and prediction-error CSVs and report.html to "
+                + "--out. The same scenario and seed give the same results to the bit. "
+                + "Ctrl-C stops the run and still writes every output.", ""},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:success", "1:internal error", "2:bad command line",
+            "3:bad scenario or mission file", "130:interrupted (outputs written)"})
+public final class RunCommand implements Callable<Integer> {
+
+    private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO.json",
+            description = "The scenario to fly.")
+    private Path scenarioFile;
+
+    @Option(names = "--demo", description = "Fly the built-in demo scenario instead.")
+    private boolean demo;
+
+    @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|none",
+            description = "Override the scenario's protocol.")
+    private String protocol;
+
+    @Option(names = "--seed", paramLabel = "N", description = "Override the scenario's seed.")
+    private Long seed;
+
+    @Option(names = "--time-limit", paramLabel = "SECONDS",
+            description = "Override the scenario's time limit.")
+    private Double timeLimit;
+
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Output folder (default: mbcap-out/<scenario name>).")
+    private Path out;
+
+    @Option(names = "--no-report", description = "Skip the file outputs but run.json, "
+            + "metrics.json and events.jsonl.")
+    private boolean noReport;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter stdout = spec.commandLine().getOut();
+        Scenario scenario;
+        try {
+            scenario = load();
+        } catch (ScenarioException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            err.println("The scenario format is described in scenarios/README.md.");
+            return ExitCodes.BAD_INPUT;
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.USAGE;
+        }
+        Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
+        List<String> commandLine = new ArrayList<>(spec.commandLine().getParseResult()
+                .originalArgs());
+        commandLine.add(0, "run");
+        stdout.printf(Locale.ROOT, "mbcap-sim %s: scenario %s, protocol %s, seed %d, %s%n",
+                VersionProvider.version(), scenario.name(), scenario.protocol().label(),
+                scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
+                        .orElse(scenario.uavs().size() + " UAVs"));
+        stdout.flush();
+        RunOutputs.writeManifest(scenario, VersionProvider.version(), commandLine, dir);
+
+        AtomicBoolean interrupted = new AtomicBoolean();
+        CountDownLatch written = new CountDownLatch(1);
+        Thread hook = new Thread(() -> {
+            interrupted.set(true);
+            try {
+                // Let the main thread stop the run and write its outputs before the JVM goes.
+                written.await(60, TimeUnit.SECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }, "mbcap-sim-shutdown");
+        Runtime.getRuntime().addShutdownHook(hook);
+        try (JsonlEventLog events = JsonlEventLog.create(dir.resolve("events.jsonl"), 0,
+                JsonlEventLog.Flush.BUFFERED)) {
+            int trackEvery = scenario.randomFleet().map(f -> f.uavs() > 50 ? 4 : 1).orElse(1);
+            boolean beacons = scenario.randomFleet().map(f -> f.uavs() <= 10).orElse(true);
+            RunOptions options = new RunOptions(trackEvery, beacons, Optional.of(events),
+                    Optional.of(this::progress), interrupted::get);
+            SimulationResult result = new Simulation(scenario, options).run();
+            events.flush();
+            RunMetrics metrics = noReport
+                    ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(), commandLine,
+                            dir)
+                    : RunOutputs.write(result, VersionProvider.version(), commandLine, dir);
+            summarise(result, metrics, dir, stdout);
+            return result.interrupted() ? ExitCodes.INTERRUPTED : ExitCodes.OK;
+        } finally {
+            written.countDown();
+            if (!interrupted.get()) {
+                try {
+                    Runtime.getRuntime().removeShutdownHook(hook);
+                } catch (IllegalStateException shuttingDown) {
+                    // The JVM is already exiting; the hook is released by the latch.
+                }
+            }
+        }
+    }
+
+    private Scenario load() throws ScenarioException, IOException {
+        Scenario s;
+        if (demo || scenarioFile == null) {
+            if (scenarioFile != null) {
+                throw new IllegalArgumentException("give a SCENARIO.json or --demo, not both");
+            }
+            try (InputStream in = RunCommand.class.getResourceAsStream(DEMO)) {
+                if (in == null) {
+                    throw new IllegalStateException("the demo scenario is missing from the jar");
+                }
+                s = ScenarioLoader.parse(Path.of("built-in demo"), new String(in.readAllBytes(),
+                        StandardCharsets.UTF_8));
+            }
+            demo = true;
+        } else {
+            s = ScenarioLoader.load(scenarioFile);
+        }
+        if (protocol != null) {
+            s = s.withProtocol(Protocol.parse(protocol).orElseThrow(() ->
+                    new IllegalArgumentException("--protocol must be mbcap-e, mbcap-i or "
+                            + "none, was " + protocol)));
+        }
+        if (seed != null) {
+            s = s.withSeed(seed);
+        }
+        if (timeLimit != null) {
+            if (!(timeLimit > 0)) {
+                throw new IllegalArgumentException("--time-limit must be > 0 s");
+            }
+            s = s.withTimeLimit(timeLimit);
+        }
+        return s;
+    }
+
+    private void progress(double sim, double limit, double factor, long soft, long hard,
+            int flying) {
+        PrintWriter err = spec.commandLine().getErr();
+        err.printf(Locale.ROOT, "\r  t = %7.0f s of %.0f s  %6.0fx real time  %d UAVs flying  "
+                + "collisions %d soft / %d hard   ", sim, limit, factor, flying, soft, hard);
+        err.flush();
+    }
+
+    private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out) {
+        spec.commandLine().getErr().print("\r");
+        RunMetrics.Fleet f = m.fleet();
+        out.printf(Locale.ROOT, "%s after %.1f s simulated in %.2f s wall time (%.0fx real "
+                + "time).%n", r.interrupted() ? "Interrupted" : r.allFinished()
+                        ? "All UAVs finished" : "Time limit reached", r.simulatedSeconds(),
+                r.wallSeconds(), r.realTimeFactor());
+        int shown = 0;
+        for (SimUav u : r.uavs()) {
+            if (shown++ == 10) {
+                out.println("  ... " + (r.uavs().size() - 10) + " more UAVs in metrics.json");
+                break;
+            }
+            StringBuilder states = new StringBuilder();
+            for (StateSpan span : u.states()) {
+                if (states.length() > 0) {
+                    states.append(" > ");
+                }
+                states.append(span.state().label());
+            }
+            out.printf(Locale.ROOT, "  UAV %d: %s; %s%n", u.id(), Double.isNaN(u.finishedAt())
+                    ? "did not finish" : String.format(Locale.ROOT, "finished in %.1f s",
+                            u.finishedAt() - u.takeoffAt()), states.length() == 0 ? "no protocol"
+                    : states.toString());
+        }
+        out.printf(Locale.ROOT, "Collisions: %d soft (< 5 m), %d hard (< 4 m); minimum "
+                + "separation %s; risks detected %d; deadlocks %d avoided, %d failed.%n",
+                f.softCollisions(), f.hardCollisions(), f.minSeparation() == null ? "n/a"
+                        : String.format(Locale.ROOT, "%.2f m", f.minSeparation()),
+                f.risksDetected(), f.deadlocksSolved(), f.deadlocksFailed());
+        out.println("Outputs in " + dir.toAbsolutePath().normalize() + (noReport ? ""
+                : " (open report.html)"));
+        out.flush();
+    }
+}

@@ -1,0 +1,158 @@
+package org.mbcap.sim.experiment;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.function.LongToDoubleFunction;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.protocol.OwnPrediction;
+import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.VirtualCopter;
+import org.mbcap.sim.export.BuiltBeacon;
+import org.mbcap.sim.export.StateSpan;
+import org.mbcap.sim.export.TrackPoint;
+import org.mbcap.sim.radio.Endpoint;
+import org.mbcap.sim.world.UavSetup;
+
+/**
+ * One UAV of a simulated fleet: its setup, its virtual copter, its protocol node (absent when
+ * the fleet flies without protocol), its radio, and what is recorded of it.
+ */
+public final class SimUav {
+
+    private final UavSetup setup;
+    private final VirtualCopter copter;
+    private final UavNode node;
+    private Endpoint radio;
+    private final List<TrackPoint> track = new ArrayList<>();
+    private final List<StateSpan> states = new ArrayList<>();
+    private final List<BuiltBeacon> beacons = new ArrayList<>();
+    private ProtocolState state = ProtocolState.NORMAL;
+    private double stateSince = Double.NaN;
+    private Optional<OwnPrediction> lastPrediction = Optional.empty();
+    private double takeoffAt = Double.NaN;
+    private double finishedAt = Double.NaN;
+    private boolean emergencyLanded;
+    private int samples;
+
+    SimUav(UavSetup setup, VirtualCopter copter, UavNode node) {
+        this.setup = setup;
+        this.copter = copter;
+        this.node = node;
+    }
+
+    /** Returns the UAV id. */
+    public long id() {
+        return setup.id();
+    }
+
+    /** Returns how the UAV was set up. */
+    public UavSetup setup() {
+        return setup;
+    }
+
+    /** Returns the virtual copter. */
+    public VirtualCopter copter() {
+        return copter;
+    }
+
+    /** Returns the protocol node, if the fleet flies with a protocol. */
+    public Optional<UavNode> node() {
+        return Optional.ofNullable(node);
+    }
+
+    /** Returns the radio, if the fleet flies with a protocol. */
+    public Optional<Endpoint> radio() {
+        return Optional.ofNullable(radio);
+    }
+
+    void attach(Endpoint endpoint) {
+        this.radio = endpoint;
+    }
+
+    /** Returns the flown track, as recorded. */
+    public List<TrackPoint> track() {
+        return track;
+    }
+
+    /** Returns the protocol states over time, as closed spans. */
+    public List<StateSpan> states() {
+        return states;
+    }
+
+    /** Returns the beacons built (not the resends), if recorded. */
+    public List<BuiltBeacon> beacons() {
+        return beacons;
+    }
+
+    /** Returns when it took off [s], NaN before. */
+    public double takeoffAt() {
+        return takeoffAt;
+    }
+
+    /** Returns when it had landed and disarmed after its mission [s], NaN before. */
+    public double finishedAt() {
+        return finishedAt;
+    }
+
+    /** Tells whether it ended in the protocol's emergency landing. */
+    public boolean emergencyLanded() {
+        return emergencyLanded;
+    }
+
+    /** Returns its current protocol state. */
+    public ProtocolState state() {
+        return state;
+    }
+
+    void tookOff(double t) {
+        takeoffAt = t;
+        stateSince = t;
+    }
+
+    void finished(double t) {
+        finishedAt = t;
+    }
+
+    void stateChanged(double t, ProtocolState to) {
+        if (!Double.isNaN(stateSince) && t > stateSince) {
+            states.add(new StateSpan(stateSince, t, state));
+        }
+        state = to;
+        stateSince = t;
+        if (to == ProtocolState.EMERGENCY_LAND) {
+            emergencyLanded = true;
+        }
+    }
+
+    void closeStates(double t) {
+        if (!Double.isNaN(stateSince) && t > stateSince) {
+            states.add(new StateSpan(stateSince, t, state));
+            stateSince = t;
+        }
+    }
+
+    /** Records a telemetry sample every {@code every}-th call. */
+    void sample(double t, int every) {
+        if (every <= 0 || samples++ % every != 0 || !copter.hasFlown() && !copter.armed()) {
+            return;
+        }
+        UtmPoint p = copter.truePosition();
+        track.add(new TrackPoint(t, p, copter.telemetry().map(x -> x.heading()).orElse(0.0),
+                copter.trueGroundSpeed(), copter.trueVerticalSpeed()));
+    }
+
+    /** Records the own prediction if a new one was built, with {@code toSeconds}. */
+    void recordPrediction(LongToDoubleFunction toSeconds) {
+        if (node == null) {
+            return;
+        }
+        Optional<OwnPrediction> p = node.beaconing().ownPrediction();
+        if (p.isPresent() && (lastPrediction.isEmpty() || p.get() != lastPrediction.get())) {
+            beacons.add(new BuiltBeacon(id(), toSeconds.applyAsDouble(p.get().captureNanos()),
+                    p.get().points()));
+        }
+        lastPrediction = p;
+    }
+}

@@ -1,0 +1,259 @@
+package org.mbcap.sim.experiment;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.random.RandomGenerator;
+import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.protocol.ProtocolEvent;
+import org.mbcap.protocol.ProtocolListener;
+import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.CopterConfig;
+import org.mbcap.sim.copter.VirtualCopter;
+import org.mbcap.sim.engine.EventScheduler;
+import org.mbcap.sim.engine.Phase;
+import org.mbcap.sim.engine.RandomStreams;
+import org.mbcap.sim.export.Marker;
+import org.mbcap.sim.export.MarkerKind;
+import org.mbcap.sim.radio.Channel;
+import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.UavSetup;
+
+/**
+ * A fast-time run of one scenario (ARCHITECTURE.md, "Data through the system"): virtual
+ * copters, the protocol nodes and the channel, driven by one {@link EventScheduler} on a
+ * virtual clock. Physics steps, telemetry at 4 Hz, beacons at 5 Hz, the state machine at 1 Hz
+ * (each UAV with its own seeded phase) and the channel's deliveries are events; the collision
+ * monitor watches ground truth every 100 ms. The same scenario and seed give the same run to
+ * the bit.
+ */
+public final class Simulation {
+
+    /** Ground truth is checked for collisions this often [ns]. */
+    public static final long MONITOR_PERIOD = 100_000_000L;
+    private static final long SECOND = 1_000_000_000L;
+
+    private final Scenario scenario;
+    private final RunOptions options;
+    private final EventScheduler scheduler = new EventScheduler(0);
+    private final RandomStreams streams;
+    private final List<SimUav> uavs = new ArrayList<>();
+    private final Map<Long, SimUav> byId = new HashMap<>();
+    private final List<Marker> markers = new ArrayList<>();
+    private final Channel channel;
+    private final CollisionMonitor monitor;
+    private final BeaconCodec codec;
+    private final double[] xs;
+    private final double[] ys;
+    private final double[] zs;
+    private final boolean[] airborne;
+    private final boolean[] landing;
+    private byte[] lastDatagram;
+    private DecodeResult lastDecoded;
+    private int flying;
+    private boolean interrupted;
+    private long wallStart;
+    private long lastProgress;
+
+    /** Prepares a run of {@code scenario}; {@link #run()} flies it. */
+    public Simulation(Scenario scenario, RunOptions options) {
+        this.scenario = scenario;
+        this.options = options;
+        this.streams = new RandomStreams(scenario.seed());
+        MbcapParams params = scenario.params().orElse(null);
+        this.codec = params == null ? null : new BeaconCodec(params.pointEncoding());
+        this.channel = new Channel(scenario.channel(), scheduler, streams);
+        List<UavSetup> setups = FleetBuilder.build(scenario);
+        long[] ids = new long[setups.size()];
+        for (int i = 0; i < setups.size(); i++) {
+            UavSetup s = setups.get(i);
+            ids[i] = s.id();
+            CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
+            VirtualCopter copter = new VirtualCopter(s.id(), config, s.copterMission(),
+                    scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), 0);
+            UavNode node = null;
+            SimUav uav;
+            if (params != null) {
+                SimUav[] self = new SimUav[1];
+                ProtocolListener events = e -> onProtocolEvent(self[0], e);
+                node = new UavNode(s.id(), params, copter, (d, o, l) -> self[0].radio()
+                        .orElseThrow().broadcast(d, o, l), s.flightPlan(), s.speed(), events);
+                uav = new SimUav(s, copter, node);
+                self[0] = uav;
+                UavNode n = node;
+                uav.attach(channel.attach(s.id(), copter::truePosition,
+                        (from, data, len, now) -> deliver(n, data, len, now)));
+            } else {
+                uav = new SimUav(s, copter, null);
+            }
+            uavs.add(uav);
+            byId.put(s.id(), uav);
+        }
+        this.monitor = CollisionMonitor.paper(ids);
+        monitor.onClose(this::onCollision);
+        int n = uavs.size();
+        xs = new double[n];
+        ys = new double[n];
+        zs = new double[n];
+        airborne = new boolean[n];
+        landing = new boolean[n];
+        schedule(params);
+    }
+
+    private void schedule(MbcapParams params) {
+        long dtNanos = Math.round(scenario.physicsStep() * 1e9);
+        double dt = dtNanos / 1e9;
+        scheduler.every(dtNanos, dtNanos, Phase.PHYSICS, now -> {
+            for (SimUav u : uavs) {
+                u.copter().advance(now, dt);
+            }
+        });
+        for (SimUav u : uavs) {
+            RandomGenerator phase = streams.stream("phase", u.id());
+            long start = Math.round(u.setup().startDelay() * 1e9);
+            scheduler.at(start, Phase.PHYSICS, now -> takeOff(u, now));
+            long telemetryPeriod = u.copter().config().telemetryPeriodNanos();
+            scheduler.every(start + phase.nextLong(telemetryPeriod), telemetryPeriod,
+                    Phase.TELEMETRY, now -> {
+                        u.copter().sample(now);
+                        u.sample(seconds(now), options.trackEvery());
+                    });
+            if (params != null) {
+                UavNode node = u.node().orElseThrow();
+                long beaconPeriod = params.beaconPeriodNanos();
+                scheduler.every(start + phase.nextLong(beaconPeriod), beaconPeriod,
+                        Phase.BEACONING, now -> {
+                            node.beaconing().step(now);
+                            if (options.recordBeacons()) {
+                                u.recordPrediction(this::seconds);
+                            }
+                        });
+                long checkPeriod = params.riskCheckPeriodNanos();
+                scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
+                        Phase.DETECTOR, now -> node.detector().step(now));
+            }
+        }
+        scheduler.every(MONITOR_PERIOD, MONITOR_PERIOD, Phase.MONITOR, this::monitor);
+    }
+
+    private void takeOff(SimUav u, long now) {
+        VirtualCopter c = u.copter();
+        c.setSpeed(u.setup().speed());
+        c.arm();
+        c.startMission();
+        u.tookOff(seconds(now));
+        flying++;
+        options.eventLog().ifPresent(l -> l.record(now, u.id(), "takeoff"));
+    }
+
+    /** Decodes each transmission once: every receiver of it gets the same array. */
+    private void deliver(UavNode node, byte[] data, int length, long now) {
+        if (data != lastDatagram) {
+            lastDatagram = data;
+            lastDecoded = codec.decode(data, 0, length);
+        }
+        node.listener().onDecoded(lastDecoded, now);
+    }
+
+    private void onProtocolEvent(SimUav u, ProtocolEvent e) {
+        options.eventLog().ifPresent(l -> l.onEvent(e));
+        double t = seconds(e.timeNanos());
+        if (e instanceof ProtocolEvent.StateChanged s) {
+            u.stateChanged(t, s.to());
+            if (s.from() == ProtocolState.NORMAL && s.to() == ProtocolState.STAND_STILL) {
+                markers.add(new Marker(MarkerKind.STOP, t, u.copter().truePosition(),
+                        List.of(u.id(), s.otherId()), "stopped for UAV " + s.otherId()));
+            } else if (s.to() == ProtocolState.EMERGENCY_LAND) {
+                markers.add(new Marker(MarkerKind.EMERGENCY_LAND, t, u.copter().truePosition(),
+                        List.of(u.id()), s.reason()));
+            }
+        } else if (e instanceof ProtocolEvent.RiskDetected r) {
+            markers.add(new Marker(MarkerKind.RISK, t, r.location(), List.of(u.id(),
+                    r.otherId()), "risk with UAV " + r.otherId()));
+        }
+    }
+
+    private void onCollision(CollisionMonitor.Event e) {
+        long now = Math.round(e.end() * 1e9);
+        options.eventLog().ifPresent(l -> l.record(now, e.uavA(), "collision", "other",
+                e.uavB(), "severity", e.severity().name(), "start", e.start(), "end", e.end(),
+                "minDistance", e.minDistance(), "landing", e.involvesLanding()));
+        MarkerKind kind = e.severity() == CollisionMonitor.Severity.HARD
+                ? MarkerKind.HARD_COLLISION : MarkerKind.SOFT_COLLISION;
+        markers.add(new Marker(kind, e.start(), new UtmPoint(e.x(), e.y(), 0), List.of(e.uavA(),
+                e.uavB()), String.format(java.util.Locale.ROOT, "%.2f m", e.minDistance())));
+    }
+
+    private void monitor(long now) {
+        double t = seconds(now);
+        for (int i = 0; i < uavs.size(); i++) {
+            SimUav u = uavs.get(i);
+            VirtualCopter c = u.copter();
+            UtmPoint p = c.truePosition();
+            xs[i] = p.x();
+            ys[i] = p.y();
+            zs[i] = p.z();
+            airborne[i] = c.armed() && !c.landed();
+            landing[i] = c.mode() == org.mbcap.copter.FlightMode.LAND;
+            if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
+                u.finished(t);
+                flying--;
+                options.eventLog().ifPresent(l -> l.record(now, u.id(), "finished"));
+            }
+        }
+        monitor.check(t, xs, ys, zs, airborne, landing);
+        if (now % SECOND == 0) {
+            everySecond(now);
+        }
+    }
+
+    private void everySecond(long now) {
+        boolean allDone = uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
+        if (allDone || options.interrupted().getAsBoolean()) {
+            interrupted = !allDone;
+            scheduler.stop();
+            return;
+        }
+        if (options.progress().isPresent()) {
+            long wall = System.nanoTime();
+            if (wall - lastProgress > 2 * SECOND) {
+                lastProgress = wall;
+                double wallSeconds = (wall - wallStart) / 1e9;
+                options.progress().get().report(seconds(now), scenario.timeLimit(),
+                        seconds(now) / Math.max(wallSeconds, 1e-9),
+                        monitor.count(CollisionMonitor.Severity.SOFT, false),
+                        monitor.count(CollisionMonitor.Severity.HARD, false), flying);
+            }
+        }
+    }
+
+    /** Flies the scenario to its end, its time limit or an interruption; returns the result. */
+    public SimulationResult run() {
+        wallStart = System.nanoTime();
+        lastProgress = wallStart;
+        scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
+        long end = scheduler.now();
+        double t = seconds(end);
+        for (SimUav u : uavs) {
+            u.closeStates(t);
+        }
+        monitor.finish(t);
+        double wall = (System.nanoTime() - wallStart) / 1e9;
+        double[] perUav = new double[uavs.size()];
+        for (int i = 0; i < perUav.length; i++) {
+            perUav[i] = monitor.minSeparationOf(i);
+        }
+        return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
+                monitor.minSeparation(), perUav, channel.stats(), List.copyOf(markers), t, wall,
+                interrupted, scheduler.executed());
+    }
+
+    private double seconds(long nanos) {
+        return nanos / 1e9;
+    }
+}

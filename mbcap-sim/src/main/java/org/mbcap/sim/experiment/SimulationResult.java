@@ -1,0 +1,50 @@
+package org.mbcap.sim.experiment;
+
+import java.util.List;
+import org.mbcap.sim.export.Marker;
+import org.mbcap.sim.radio.ChannelStats;
+import org.mbcap.sim.world.CollisionMonitor;
+
+/**
+ * What a run produced: the UAVs with their recordings, the collision events, the channel's
+ * counters and the run's times.
+ *
+ * @param scenario the scenario flown
+ * @param uavs every UAV, in order of id
+ * @param collisions every collision event (soft and hard)
+ * @param minSeparation smallest horizontal distance between two airborne UAVs [m]
+ * @param uavMinSeparations the smallest distance of each UAV (same order) to another [m]
+ * @param channel the channel's counters over the run
+ * @param markers risks, stops, emergency landings and collisions, for maps
+ * @param simulatedSeconds simulated time at the end [s]
+ * @param wallSeconds wall time the run took [s]
+ * @param interrupted whether the run ended early (Ctrl-C) rather than complete or timed out
+ * @param schedulerEvents events the scheduler ran
+ */
+public record SimulationResult(Scenario scenario, List<SimUav> uavs,
+        List<CollisionMonitor.Event> collisions, double minSeparation,
+        double[] uavMinSeparations, ChannelStats channel,
+        List<Marker> markers, double simulatedSeconds, double wallSeconds, boolean interrupted,
+        long schedulerEvents) {
+
+    /** Returns the smallest distance UAV {@code index} came to another airborne UAV [m]. */
+    public double uavMinSeparation(int index) {
+        return uavMinSeparations[index];
+    }
+
+    /** Returns the real-time factor: simulated seconds per wall second. */
+    public double realTimeFactor() {
+        return simulatedSeconds / Math.max(wallSeconds, 1e-9);
+    }
+
+    /** Tells whether every UAV finished its mission (landed and disarmed). */
+    public boolean allFinished() {
+        return uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
+    }
+
+    /** Counts the collision events of {@code severity}, leaving out those with a landing UAV. */
+    public long collisions(CollisionMonitor.Severity severity) {
+        return collisions.stream().filter(e -> e.severity() == severity
+                && !e.involvesLanding()).count();
+    }
+}
