@@ -32,8 +32,8 @@ import picocli.CommandLine.Spec;
                 + "the distance from the command to standstill. Writes brake-test.csv and "
                 + "brake-test.svg with the preset's fit drawn over the measurements.", ""},
         exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:every speed within 20 % of the fit", "2:bad command line",
-            "5:some speed off the fit by more than 20 %"})
+        exitCodeList = {"0:every speed within 20 %% of the fit", "2:bad command line",
+            "5:some speed off the fit by more than 20 %%"})
 public final class BrakeTestCommand implements Callable<Integer> {
 
     @Spec

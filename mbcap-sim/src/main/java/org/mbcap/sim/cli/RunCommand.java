@@ -13,6 +13,7 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.mbcap.beacon.ProtocolState;
 import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.experiment.Protocol;
 import org.mbcap.sim.experiment.RunMetrics;
@@ -182,6 +183,26 @@ public final class RunCommand implements Callable<Integer> {
         err.flush();
     }
 
+    /** Describes a UAV's protocol states: the sequence if short, counts if long. */
+    private static String describe(SimUav u) {
+        List<StateSpan> spans = u.states();
+        if (u.node().isEmpty()) {
+            return "no protocol";
+        }
+        if (spans.size() <= 6) {
+            StringBuilder b = new StringBuilder();
+            for (StateSpan span : spans) {
+                b.append(b.length() == 0 ? "" : " > ").append(span.state().label());
+            }
+            return b.length() == 0 ? "never left Normal" : b.toString();
+        }
+        long stops = spans.stream().filter(x -> x.state() == ProtocolState.STAND_STILL).count();
+        long aside = spans.stream().filter(x -> x.state() == ProtocolState.MOVING_ASIDE).count();
+        long over = spans.stream().filter(x -> x.state() == ProtocolState.OVERTAKING).count();
+        return String.format(Locale.ROOT, "%d stops: %d moved aside, %d overtook%s", stops,
+                aside, over, u.emergencyLanded() ? ", emergency landing" : "");
+    }
+
     private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out) {
         spec.commandLine().getErr().print("\r");
         RunMetrics.Fleet f = m.fleet();
@@ -195,17 +216,9 @@ public final class RunCommand implements Callable<Integer> {
                 out.println("  ... " + (r.uavs().size() - 10) + " more UAVs in metrics.json");
                 break;
             }
-            StringBuilder states = new StringBuilder();
-            for (StateSpan span : u.states()) {
-                if (states.length() > 0) {
-                    states.append(" > ");
-                }
-                states.append(span.state().label());
-            }
             out.printf(Locale.ROOT, "  UAV %d: %s; %s%n", u.id(), Double.isNaN(u.finishedAt())
                     ? "did not finish" : String.format(Locale.ROOT, "finished in %.1f s",
-                            u.finishedAt() - u.takeoffAt()), states.length() == 0 ? "no protocol"
-                    : states.toString());
+                            u.finishedAt() - u.takeoffAt()), describe(u));
         }
         out.printf(Locale.ROOT, "Collisions: %d soft (< 5 m), %d hard (< 4 m); minimum "
                 + "separation %s; risks detected %d; deadlocks %d avoided, %d failed.%n",

@@ -80,7 +80,8 @@ public final class RunOutputs {
         KmzWriter.write(s.name(), tracks, result.markers(), geo, dir.resolve(s.name()
                 + ".kmz"));
         GeoJsonWriter.write(tracks, result.markers(), geo, dir.resolve(s.name() + ".geojson"));
-        if (s.params().isPresent()) {
+        if (s.params().isPresent() && result.uavs().stream().anyMatch(u -> !u.beacons()
+                .isEmpty())) {
             double hop = s.params().get().hopTime();
             Path beacons = Files.createDirectories(dir.resolve("beacons"));
             for (int i = 0; i < tracks.size(); i++) {

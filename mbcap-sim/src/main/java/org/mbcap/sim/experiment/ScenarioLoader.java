@@ -198,7 +198,7 @@ public final class ScenarioLoader {
         if (n < 1 || n > 100_000) {
             throw g.fail("uavs", "must be within 1-100000, was " + n);
         }
-        RandomFleetSpec d = RandomFleetSpec.paper((int) n);
+        RandomFleetSpec d = RandomFleetSpec.paper(1);  // the paper's values as defaults
         long wps = g.integer("waypoints", d.waypoints());
         if (wps < 2 || wps > 10_000) {
             throw g.fail("waypoints", "must be within 2-10000, was " + wps);

@@ -1,0 +1,124 @@
+package org.mbcap.sim.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+/** The CLI in-process (picocli's setOut/execute), with real files. */
+class RunCommandTest {
+
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private record Outcome(int code, String out, String err) {
+    }
+
+    private static Outcome run(String... args) {
+        CommandLine cmd = Main.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cmd.setOut(new PrintWriter(out));
+        cmd.setErr(new PrintWriter(err));
+        int code = cmd.execute(args);
+        return new Outcome(code, out.toString(), err.toString());
+    }
+
+    @Test
+    void theDemoFliesAndWritesEveryOutput(@TempDir Path dir) throws Exception {
+        Outcome o = run("run", "--demo", "--out", dir.toString());
+        assertThat(o.code()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains("seed 1").contains("All UAVs finished")
+                .contains("0 soft (< 5 m), 0 hard (< 4 m)").contains("Moving aside");
+        for (String f : new String[] {"run.json", "metrics.json", "events.jsonl", "report.html",
+            "demo-face-to-face.kmz", "demo-face-to-face.geojson", "paths/1_path.csv",
+            "paths/2_path.csv", "mobility/1_mobility_NS2.txt", "mobility/2_mobility_NS2_3D.txt",
+            "mobility/mobility_OMNeT-INET-BonnMotion.txt", "beacons/1_beacons.csv",
+            "beacons/1_error_per_beacon.csv", "beacons/2_error_per_time.csv"}) {
+            assertThat(dir.resolve(f)).as(f).isNotEmptyFile();
+        }
+        JsonNode manifest = JSON.readTree(dir.resolve("run.json").toFile());
+        assertThat(manifest.get("seed").asLong()).isEqualTo(1);
+        assertThat(manifest.get("params").get("name").asText()).isEqualTo("MBCAP-e");
+        assertThat(manifest.get("run").get("wallSeconds").asDouble()).isPositive();
+        JsonNode metrics = JSON.readTree(dir.resolve("metrics.json").toFile());
+        assertThat(metrics.get("fleet").get("finished").asInt()).isEqualTo(2);
+        for (String line : Files.readAllLines(dir.resolve("events.jsonl"))) {
+            assertThat(JSON.readTree(line).has("event")).isTrue();
+        }
+    }
+
+    @Test
+    void theSameSeedWritesIdenticalMetricsAndEvents(@TempDir Path dir) throws Exception {
+        String scenario = "../scenarios/examples/perpendicular.json";
+        Path a = dir.resolve("a");
+        Path b = dir.resolve("b");
+        Path c = dir.resolve("c");
+        assertThat(run("run", scenario, "--seed", "7", "--no-report", "--out", a.toString())
+                .code()).isZero();
+        assertThat(run("run", scenario, "--seed", "7", "--no-report", "--out", b.toString())
+                .code()).isZero();
+        assertThat(run("run", scenario, "--seed", "8", "--no-report", "--out", c.toString())
+                .code()).isZero();
+        for (String f : new String[] {"metrics.json", "events.jsonl"}) {
+            assertThat(Files.readAllBytes(a.resolve(f))).as(f)
+                    .isEqualTo(Files.readAllBytes(b.resolve(f)));
+        }
+        assertThat(Files.readAllBytes(c.resolve("events.jsonl")))
+                .isNotEqualTo(Files.readAllBytes(a.resolve("events.jsonl")));
+    }
+
+    @Test
+    void withoutTheProtocolTheDemoPairCollides(@TempDir Path dir) {
+        Outcome o = run("run", "--demo", "--protocol", "none", "--no-report", "--out",
+                dir.toString());
+        assertThat(o.code()).isZero();
+        assertThat(o.out()).contains("protocol none").containsPattern("Collisions: [1-9]");
+    }
+
+    @Test
+    void aBadScenarioExitsWithThree(@TempDir Path dir) throws Exception {
+        Path bad = dir.resolve("bad.json");
+        Files.writeString(bad, "{\"name\": \"x\", \"uavs\": [{\"id\": 1, \"speed\": 20, "
+                + "\"waypoints\": [{\"east\": 0, \"north\": 0}, {\"east\": 9, \"north\": 0}]}]}");
+        Outcome o = run("run", bad.toString(), "--out", dir.resolve("o").toString());
+        assertThat(o.code()).isEqualTo(ExitCodes.BAD_INPUT);
+        assertThat(o.err()).contains("bad.json: uavs[0].speed: must be within 0-15 m/s, was 20")
+                .contains("scenarios/README.md");
+        assertThat(dir.resolve("o")).doesNotExist();
+    }
+
+    @Test
+    void aBadProtocolIsAUsageError(@TempDir Path dir) {
+        Outcome o = run("run", "--demo", "--protocol", "tcas", "--out", dir.toString());
+        assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(o.err()).contains("mbcap-e, mbcap-i or none");
+    }
+
+    @Test
+    void brakeTestWritesFigure4(@TempDir Path dir) throws Exception {
+        Outcome o = run("brake-test", "--out", dir.toString());
+        assertThat(o.code()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains("within 20 % of the fit");
+        assertThat(Files.readAllLines(dir.resolve("brake-test.csv")).get(0))
+                .isEqualTo("speed_ms,measured_m,fit_m,error_pct");
+        assertThat(Files.readString(dir.resolve("brake-test.svg"))).contains("<svg")
+                .contains("Fitted curve").contains("Measured distance");
+    }
+
+    @Test
+    void everyCommandHasHelp() {
+        for (String c : new String[] {"run", "brake-test", "bench"}) {
+            Outcome o = run(c, "--help");
+            assertThat(o.code()).as(c).isZero();
+            assertThat(o.out()).as(c).contains("Usage: mbcap-sim " + c);
+        }
+        assertThat(run("--help").out()).contains("Exit codes:");
+    }
+}

@@ -1,0 +1,101 @@
+package org.mbcap.sim.experiment;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.Optional;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.junit.jupiter.api.Test;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.log.JsonlEventLog;
+import org.mbcap.sim.world.CollisionMonitor;
+
+/** End to end in fast time: the basic encounters of paper §5.2, with and without MBCAP. */
+class SimulationTest {
+
+    static Scenario example(String name) throws ScenarioException {
+        return ScenarioLoader.load(Path.of("../scenarios/examples/" + name + ".json"));
+    }
+
+    static SimulationResult fly(Scenario s) {
+        return new Simulation(s, RunOptions.quiet()).run();
+    }
+
+    @ParameterizedTest(name = "{0} at 10 m/s")
+    @ValueSource(strings = {"face-to-face", "perpendicular", "takeover"})
+    void encountersResolveWithoutCollisionAndBothUavsFinish(String name) throws Exception {
+        SimulationResult r = fly(example(name));
+        assertThat(r.allFinished()).isTrue();
+        assertThat(r.collisions()).isEmpty();
+        assertThat(r.minSeparation()).isGreaterThan(7.0);
+        RunMetrics m = RunMetrics.of(r);
+        assertThat(m.fleet().risksDetected()).isEqualTo(2);
+        assertThat(m.fleet().deadlocksFailed()).isZero();
+        // UAV 1 gives way: it spends time in Go on please; UAV 2 overtakes.
+        assertThat(m.uavs().get(0).secondsInState().get(ProtocolState.GO_ON_PLEASE.name()))
+                .isPositive();
+        assertThat(m.uavs().get(1).secondsInState().get(ProtocolState.OVERTAKING.name()))
+                .isGreaterThan(5.0);
+        assertThat(m.fleet().beaconMinBytes()).isGreaterThanOrEqualTo(64);
+        assertThat(m.fleet().beaconMaxBytes()).isLessThanOrEqualTo(448);
+    }
+
+    @Test
+    void withoutTheProtocolTheFaceToFacePairCollides() throws Exception {
+        SimulationResult r = fly(example("face-to-face").withProtocol(Protocol.NONE));
+        assertThat(r.collisions(CollisionMonitor.Severity.HARD)).isGreaterThanOrEqualTo(1);
+        assertThat(r.minSeparation()).isLessThan(1.0);
+        assertThat(RunMetrics.of(r).fleet().beaconsSent()).isZero();
+    }
+
+    @Test
+    void mbcapIAlsoResolvesTheFaceToFaceEncounter() throws Exception {
+        SimulationResult r = fly(example("face-to-face").withProtocol(Protocol.MBCAP_I));
+        assertThat(r.collisions()).isEmpty();
+        assertThat(r.allFinished()).isTrue();
+        // 50 float points: 640-byte beacons while flying (paper §4.4).
+        assertThat(RunMetrics.of(r).fleet().beaconMaxBytes()).isEqualTo(640);
+    }
+
+    @Test
+    void theSameSeedGivesTheSameRunAndAnotherSeedAnother() throws Exception {
+        Scenario s = example("perpendicular");
+        Run a = runWithEvents(s);
+        Run b = runWithEvents(s);
+        Run c = runWithEvents(s.withSeed(2));
+        assertThat(a.metrics()).isEqualTo(b.metrics());
+        assertThat(a.events()).isEqualTo(b.events());
+        assertThat(c.events()).isNotEqualTo(a.events());
+    }
+
+    private record Run(RunMetrics metrics, String events) {
+    }
+
+    private static Run runWithEvents(Scenario s) throws Exception {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        RunMetrics m;
+        try (JsonlEventLog log = new JsonlEventLog(bytes, 0, JsonlEventLog.Flush.BUFFERED)) {
+            RunOptions o = new RunOptions(1, true, Optional.of(log), Optional.empty(),
+                    () -> false);
+            m = RunMetrics.of(new Simulation(s, o).run());
+        }
+        return new Run(m, bytes.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void aRandomFleetFliesWithoutProtocolFailures() throws Exception {
+        Scenario s = example("random-fleet-25");
+        Scenario small = new Scenario(s.source(), "rf-small", "", 3, Protocol.MBCAP_E,
+                s.paramOverrides(), s.origin(), 1800, s.physicsStep(), s.channel(), s.wind(),
+                s.gpsError(), java.util.List.of(), Optional.of(new RandomFleetSpec(12, 2000,
+                        100, 250, 500, 0.75, 12, 30, 10)));
+        SimulationResult r = fly(small);
+        assertThat(r.uavs()).hasSize(12);
+        assertThat(r.allFinished()).isTrue();
+        assertThat(RunMetrics.of(r).fleet().deadlocksFailed()).isZero();
+        assertThat(r.channel().sent()).isPositive();
+    }
+}
