@@ -34,7 +34,7 @@ public final class JsonlEventLog implements ProtocolListener, Closeable {
     private static final JsonFactory JSON = new JsonFactory();
 
     private final JsonGenerator out;
-    private final long originNanos;
+    private long originNanos;
     private final Flush flush;
     private boolean closed;
 
@@ -107,6 +107,14 @@ public final class JsonlEventLog implements ProtocolListener, Closeable {
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write the event log", e);
         }
+    }
+
+    /**
+     * Counts later lines' times from {@code newOriginNanos}: a real-time run learns its clock's
+     * origin only when it starts.
+     */
+    public synchronized void rebase(long newOriginNanos) {
+        this.originNanos = newOriginNanos;
     }
 
     /** Hands every buffered line to the operating system. */

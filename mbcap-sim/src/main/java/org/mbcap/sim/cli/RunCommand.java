@@ -16,6 +16,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.experiment.Protocol;
+import org.mbcap.sim.experiment.RealTimeSimulation;
 import org.mbcap.sim.experiment.RunMetrics;
 import org.mbcap.sim.experiment.RunOptions;
 import org.mbcap.sim.experiment.RunOutputs;
@@ -35,7 +36,7 @@ import picocli.CommandLine.Spec;
 /** {@code mbcap-sim run SCENARIO.json}: flies a scenario and writes its outputs. */
 @Command(name = "run", mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
-        header = "Flies a scenario in fast time and writes its outputs.",
+        header = "Flies a scenario (fast time, or real time) and writes its outputs.",
         description = {"Loads SCENARIO.json (see scenarios/README.md), flies it on a virtual "
                 + "clock and writes run.json, metrics.json, events.jsonl, paths, KMZ, NS-2, "
                 + "BonnMotion, GeoJSON, beacon and prediction-error CSVs and report.html to "
@@ -73,6 +74,14 @@ public final class RunCommand implements Callable<Integer> {
             description = "Output folder (default: mbcap-out/<scenario name>).")
     private Path out;
 
+    @Option(names = "--realtime", description = "Fly in real time on threads and the system "
+            + "clock (three threads per UAV, as on a Raspberry Pi) instead of fast time.")
+    private boolean realtime;
+
+    @Option(names = "--udp", description = "With --realtime: beacons over real UDP broadcast "
+            + "on the loopback network instead of the simulated channel.")
+    private boolean udp;
+
     @Option(names = "--no-report", description = "Skip the file outputs but run.json, "
             + "metrics.json and events.jsonl.")
     private boolean noReport;
@@ -90,6 +99,10 @@ public final class RunCommand implements Callable<Integer> {
             return ExitCodes.BAD_INPUT;
         } catch (IllegalArgumentException e) {
             err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.USAGE;
+        }
+        if (udp && !realtime) {
+            err.println("mbcap-sim: --udp needs --realtime");
             return ExitCodes.USAGE;
         }
         Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
@@ -121,7 +134,9 @@ public final class RunCommand implements Callable<Integer> {
             boolean beacons = scenario.randomFleet().map(f -> f.uavs() <= 10).orElse(true);
             RunOptions options = new RunOptions(trackEvery, beacons, Optional.of(events),
                     Optional.of(this::progress), interrupted::get);
-            SimulationResult result = new Simulation(scenario, options).run();
+            SimulationResult result = realtime
+                    ? new RealTimeSimulation(scenario, options, udp).run()
+                    : new Simulation(scenario, options).run();
             events.flush();
             RunMetrics metrics = noReport
                     ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(), commandLine,

@@ -17,7 +17,8 @@ import org.mbcap.sim.world.UavSetup;
 
 /**
  * One UAV of a simulated fleet: its setup, its virtual copter, its protocol node (absent when
- * the fleet flies without protocol), its radio, and what is recorded of it.
+ * the fleet flies without protocol), its radio, and what is recorded of it. The recording
+ * methods are synchronized, for real-time runs where protocol threads report state changes.
  */
 public final class SimUav {
 
@@ -106,16 +107,16 @@ public final class SimUav {
         return state;
     }
 
-    void tookOff(double t) {
+    synchronized void tookOff(double t) {
         takeoffAt = t;
         stateSince = t;
     }
 
-    void finished(double t) {
+    synchronized void finished(double t) {
         finishedAt = t;
     }
 
-    void stateChanged(double t, ProtocolState to) {
+    synchronized void stateChanged(double t, ProtocolState to) {
         if (!Double.isNaN(stateSince) && t > stateSince) {
             states.add(new StateSpan(stateSince, t, state));
         }
@@ -126,7 +127,7 @@ public final class SimUav {
         }
     }
 
-    void closeStates(double t) {
+    synchronized void closeStates(double t) {
         if (!Double.isNaN(stateSince) && t > stateSince) {
             states.add(new StateSpan(stateSince, t, state));
             stateSince = t;
@@ -134,7 +135,7 @@ public final class SimUav {
     }
 
     /** Records a telemetry sample every {@code every}-th call. */
-    void sample(double t, int every) {
+    synchronized void sample(double t, int every) {
         if (every <= 0 || samples++ % every != 0 || !copter.hasFlown() && !copter.armed()) {
             return;
         }
@@ -144,7 +145,7 @@ public final class SimUav {
     }
 
     /** Records the own prediction if a new one was built, with {@code toSeconds}. */
-    void recordPrediction(LongToDoubleFunction toSeconds) {
+    synchronized void recordPrediction(LongToDoubleFunction toSeconds) {
         if (node == null) {
             return;
         }

@@ -7,10 +7,8 @@ import java.util.Map;
 import java.util.random.RandomGenerator;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
-import org.mbcap.beacon.ProtocolState;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.protocol.MbcapParams;
-import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
@@ -18,8 +16,6 @@ import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.Phase;
 import org.mbcap.sim.engine.RandomStreams;
-import org.mbcap.sim.export.Marker;
-import org.mbcap.sim.export.MarkerKind;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
@@ -44,7 +40,7 @@ public final class Simulation {
     private final RandomStreams streams;
     private final List<SimUav> uavs = new ArrayList<>();
     private final Map<Long, SimUav> byId = new HashMap<>();
-    private final List<Marker> markers = new ArrayList<>();
+    private final RunRecorder recorder;
     private final Channel channel;
     private final CollisionMonitor monitor;
     private final BeaconCodec codec;
@@ -65,6 +61,7 @@ public final class Simulation {
         this.scenario = scenario;
         this.options = options;
         this.streams = new RandomStreams(scenario.seed());
+        this.recorder = new RunRecorder(options.eventLog(), 0, u -> u.copter().truePosition());
         MbcapParams params = scenario.params().orElse(null);
         this.codec = params == null ? null : new BeaconCodec(params.pointEncoding());
         this.channel = new Channel(scenario.channel(), scheduler, streams);
@@ -80,7 +77,7 @@ public final class Simulation {
             SimUav uav;
             if (params != null) {
                 SimUav[] self = new SimUav[1];
-                ProtocolListener events = e -> onProtocolEvent(self[0], e);
+                ProtocolListener events = e -> recorder.onProtocolEvent(self[0], e);
                 node = new UavNode(s.id(), params, copter, (d, o, l) -> self[0].radio()
                         .orElseThrow().broadcast(d, o, l), s.flightPlan(), s.speed(), events);
                 uav = new SimUav(s, copter, node);
@@ -95,7 +92,7 @@ public final class Simulation {
             byId.put(s.id(), uav);
         }
         this.monitor = CollisionMonitor.paper(ids);
-        monitor.onClose(this::onCollision);
+        monitor.onClose(recorder::onCollision);
         int n = uavs.size();
         xs = new double[n];
         ys = new double[n];
@@ -148,7 +145,7 @@ public final class Simulation {
         c.startMission();
         u.tookOff(seconds(now));
         flying++;
-        options.eventLog().ifPresent(l -> l.record(now, u.id(), "takeoff"));
+        recorder.record(now, u.id(), "takeoff");
     }
 
     /** Decodes each transmission once: every receiver of it gets the same array. */
@@ -158,35 +155,6 @@ public final class Simulation {
             lastDecoded = codec.decode(data, 0, length);
         }
         node.listener().onDecoded(lastDecoded, now);
-    }
-
-    private void onProtocolEvent(SimUav u, ProtocolEvent e) {
-        options.eventLog().ifPresent(l -> l.onEvent(e));
-        double t = seconds(e.timeNanos());
-        if (e instanceof ProtocolEvent.StateChanged s) {
-            u.stateChanged(t, s.to());
-            if (s.from() == ProtocolState.NORMAL && s.to() == ProtocolState.STAND_STILL) {
-                markers.add(new Marker(MarkerKind.STOP, t, u.copter().truePosition(),
-                        List.of(u.id(), s.otherId()), "stopped for UAV " + s.otherId()));
-            } else if (s.to() == ProtocolState.EMERGENCY_LAND) {
-                markers.add(new Marker(MarkerKind.EMERGENCY_LAND, t, u.copter().truePosition(),
-                        List.of(u.id()), s.reason()));
-            }
-        } else if (e instanceof ProtocolEvent.RiskDetected r) {
-            markers.add(new Marker(MarkerKind.RISK, t, r.location(), List.of(u.id(),
-                    r.otherId()), "risk with UAV " + r.otherId()));
-        }
-    }
-
-    private void onCollision(CollisionMonitor.Event e) {
-        long now = Math.round(e.end() * 1e9);
-        options.eventLog().ifPresent(l -> l.record(now, e.uavA(), "collision", "other",
-                e.uavB(), "severity", e.severity().name(), "start", e.start(), "end", e.end(),
-                "minDistance", e.minDistance(), "landing", e.involvesLanding()));
-        MarkerKind kind = e.severity() == CollisionMonitor.Severity.HARD
-                ? MarkerKind.HARD_COLLISION : MarkerKind.SOFT_COLLISION;
-        markers.add(new Marker(kind, e.start(), new UtmPoint(e.x(), e.y(), 0), List.of(e.uavA(),
-                e.uavB()), String.format(java.util.Locale.ROOT, "%.2f m", e.minDistance())));
     }
 
     private void monitor(long now) {
@@ -203,7 +171,7 @@ public final class Simulation {
             if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
                 u.finished(t);
                 flying--;
-                options.eventLog().ifPresent(l -> l.record(now, u.id(), "finished"));
+                recorder.record(now, u.id(), "finished");
             }
         }
         monitor.check(t, xs, ys, zs, airborne, landing);
@@ -249,11 +217,11 @@ public final class Simulation {
             perUav[i] = monitor.minSeparationOf(i);
         }
         return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
-                monitor.minSeparation(), perUav, channel.stats(), List.copyOf(markers), t, wall,
+                monitor.minSeparation(), perUav, channel.stats(), recorder.markers(), t, wall,
                 interrupted, scheduler.executed());
     }
 
     private double seconds(long nanos) {
-        return nanos / 1e9;
+        return recorder.seconds(nanos);
     }
 }

@@ -1,0 +1,305 @@
+package org.mbcap.sim.experiment;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.net.DatagramSocket;
+import java.net.InetAddress;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.TimeUnit;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.net.DatagramSource;
+import org.mbcap.net.Radio;
+import org.mbcap.net.UdpBroadcastRadio;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.ThreadedRunner;
+import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.CopterConfig;
+import org.mbcap.sim.copter.SynchronizedCopter;
+import org.mbcap.sim.copter.VirtualCopter;
+import org.mbcap.sim.engine.EventScheduler;
+import org.mbcap.sim.engine.RandomStreams;
+import org.mbcap.sim.radio.Channel;
+import org.mbcap.sim.radio.ChannelStats;
+import org.mbcap.sim.radio.ReceiveQueue;
+import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.UavSetup;
+
+/**
+ * A real-time run of one scenario: the same protocol nodes as on a UAV, each on its three
+ * {@link ThreadedRunner} threads and the system clock, over virtual copters stepped by a
+ * physics thread. Beacons travel over the simulated channel (driven by its own thread in step
+ * with the wall clock) or, with {@code udp}, over real UDP broadcast on the loopback network.
+ * Not reproducible to the bit (threads and the wall clock decide the order), but the outcome
+ * should match the fast-time run's.
+ */
+public final class RealTimeSimulation {
+
+    private static final long PHYSICS_PERIOD = 20_000_000L;
+    private static final long MONITOR_PERIOD = 100_000_000L;
+
+    private final Scenario scenario;
+    private final RunOptions options;
+    private final boolean udp;
+    private final Clock clock = Clock.system();
+
+    /** Prepares a real-time run; with {@code udp}, beacons go over real loopback UDP. */
+    public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp) {
+        this.scenario = scenario;
+        this.options = options;
+        this.udp = udp;
+    }
+
+    /** Flies the scenario in real time and returns the result. */
+    public SimulationResult run() throws IOException {
+        MbcapParams params = scenario.params().orElse(null);
+        RandomStreams streams = new RandomStreams(scenario.seed());
+        long t0 = clock.nanoTime();
+        options.eventLog().ifPresent(l -> l.rebase(t0));
+        Map<Long, SynchronizedCopter> byId = new ConcurrentHashMap<>();
+        RunRecorder recorder = new RunRecorder(options.eventLog(), t0,
+                u -> byId.get(u.id()).truePosition());
+        List<UavSetup> setups = FleetBuilder.build(scenario);
+        List<SimUav> uavs = new ArrayList<>();
+        List<SynchronizedCopter> copters = new ArrayList<>();
+        List<ThreadedRunner> runners = new ArrayList<>();
+        List<AutoCloseable> radios = new ArrayList<>();
+        Object channelLock = new Object();
+        EventScheduler channelClock = new EventScheduler(0);
+        Channel channel = new Channel(scenario.channel(), channelClock, streams);
+        InetAddress loopback = InetAddress.getByName("127.255.255.255");
+        int port = udp ? freePort() : 0;
+        long[] ids = new long[setups.size()];
+        for (int i = 0; i < setups.size(); i++) {
+            UavSetup s = setups.get(i);
+            ids[i] = s.id();
+            CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
+            VirtualCopter vc = new VirtualCopter(s.id(), config, s.copterMission(),
+                    scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), t0);
+            SynchronizedCopter copter = new SynchronizedCopter(vc);
+            copters.add(copter);
+            byId.put(s.id(), copter);
+            if (params == null) {
+                uavs.add(new SimUav(s, vc, null));
+                continue;
+            }
+            SimUav[] self = new SimUav[1];
+            Radio radio;
+            DatagramSource source;
+            if (udp) {
+                UdpBroadcastRadio r = UdpBroadcastRadio.open(loopback, port);
+                radios.add(r);
+                radio = r;
+                source = r;
+            } else {
+                ReceiveQueue queue = new ReceiveQueue();
+                radios.add(queue);
+                var endpoint = channel.attach(s.id(), copter::truePosition, queue);
+                radio = (d, o, l) -> {
+                    synchronized (channelLock) {
+                        endpoint.broadcast(d, o, l);
+                    }
+                };
+                source = queue;
+            }
+            UavNode node = new UavNode(s.id(), params, copter, radio, s.flightPlan(), s.speed(),
+                    e -> recorder.onProtocolEvent(self[0], e));
+            self[0] = new SimUav(s, vc, node);
+            uavs.add(self[0]);
+            runners.add(new ThreadedRunner(node, clock, source));
+        }
+        CollisionMonitor monitor = CollisionMonitor.paper(ids);
+        monitor.onClose(recorder::onCollision);
+        Physics physics = new Physics(uavs, copters, monitor, recorder, t0);
+        Thread channelThread = new Thread(() -> driveChannel(channelClock, channelLock, t0,
+                physics), "sim-channel");
+        channelThread.setDaemon(true);
+        long wallStart = System.nanoTime();
+        runners.forEach(ThreadedRunner::start);
+        if (!udp && params != null) {
+            channelThread.start();
+        }
+        boolean interrupted = physics.runUntilDone(Math.round(scenario.timeLimit() * 1e9));
+        for (ThreadedRunner r : runners) {
+            r.close();
+        }
+        for (AutoCloseable r : radios) {
+            try {
+                r.close();
+            } catch (Exception e) {
+                throw new IllegalStateException("cannot close a radio", e);
+            }
+        }
+        try {
+            channelThread.join(1000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        double t = recorder.seconds(clock.nanoTime());
+        for (SimUav u : uavs) {
+            u.closeStates(t);
+        }
+        monitor.finish(t);
+        double[] perUav = new double[uavs.size()];
+        for (int i = 0; i < perUav.length; i++) {
+            perUav[i] = monitor.minSeparationOf(i);
+        }
+        ChannelStats stats;
+        synchronized (channelLock) {
+            stats = udp ? udpStats(radios, t) : channel.stats();
+        }
+        double wall = (System.nanoTime() - wallStart) / 1e9;
+        return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
+                monitor.minSeparation(), perUav, stats, recorder.markers(), t, wall,
+                interrupted, 0);
+    }
+
+    /** The physics thread's work: motion, telemetry, take-offs, the collision monitor. */
+    private final class Physics {
+        private final List<SimUav> uavs;
+        private final List<SynchronizedCopter> copters;
+        private final CollisionMonitor monitor;
+        private final RunRecorder recorder;
+        private final long t0;
+        private final long[] nextTelemetry;
+        private final boolean[] started;
+        private volatile boolean done;
+
+        Physics(List<SimUav> uavs, List<SynchronizedCopter> copters, CollisionMonitor monitor,
+                RunRecorder recorder, long t0) {
+            this.uavs = uavs;
+            this.copters = copters;
+            this.monitor = monitor;
+            this.recorder = recorder;
+            this.t0 = t0;
+            this.nextTelemetry = new long[uavs.size()];
+            this.started = new boolean[uavs.size()];
+            for (int i = 0; i < nextTelemetry.length; i++) {
+                // Stagger the 4 Hz samples over the period, as flight controllers are not
+                // synchronised.
+                nextTelemetry[i] = t0 + (250_000_000L * i) / Math.max(1, uavs.size());
+            }
+        }
+
+        /** Runs until every UAV finished, the time limit, or an interruption (true). */
+        boolean runUntilDone(long limitNanos) {
+            int n = uavs.size();
+            double[] xs = new double[n];
+            double[] ys = new double[n];
+            double[] zs = new double[n];
+            boolean[] air = new boolean[n];
+            boolean[] landing = new boolean[n];
+            long last = clock.nanoTime();
+            long nextMonitor = last + MONITOR_PERIOD;
+            long nextPoll = last + 1_000_000_000L;
+            while (true) {
+                long now = clock.nanoTime();
+                double dt = Math.min(0.1, Math.max(1e-6, (now - last) / 1e9));
+                last = now;
+                for (int i = 0; i < n; i++) {
+                    SimUav u = uavs.get(i);
+                    SynchronizedCopter c = copters.get(i);
+                    if (!started[i] && now - t0 >= Math.round(u.setup().startDelay() * 1e9)) {
+                        started[i] = true;
+                        c.setSpeed(u.setup().speed());
+                        c.arm();
+                        c.startMission();
+                        u.tookOff(recorder.seconds(now));
+                        recorder.record(now, u.id(), "takeoff");
+                    }
+                    c.advance(now, dt);
+                    if (now >= nextTelemetry[i]) {
+                        nextTelemetry[i] += 250_000_000L;
+                        c.sampleAndDispatch(now);
+                        synchronized (c) {
+                            u.sample(recorder.seconds(now), options.trackEvery());
+                        }
+                    }
+                }
+                if (now >= nextMonitor) {
+                    nextMonitor += MONITOR_PERIOD;
+                    for (int i = 0; i < n; i++) {
+                        SynchronizedCopter c = copters.get(i);
+                        UtmPoint p = c.truePosition();
+                        xs[i] = p.x();
+                        ys[i] = p.y();
+                        zs[i] = p.z();
+                        air[i] = c.armed() && !c.landed();
+                        landing[i] = c.mode() == FlightMode.LAND;
+                        SimUav u = uavs.get(i);
+                        if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
+                            u.finished(recorder.seconds(now));
+                            recorder.record(now, u.id(), "finished");
+                        }
+                    }
+                    monitor.check(recorder.seconds(now), xs, ys, zs, air, landing);
+                }
+                if (now >= nextPoll) {
+                    nextPoll += 1_000_000_000L;
+                    boolean all = uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
+                    if (all || now - t0 >= limitNanos) {
+                        done = true;
+                        return false;
+                    }
+                    if (options.interrupted().getAsBoolean()) {
+                        done = true;
+                        return true;
+                    }
+                    double s = recorder.seconds(now);
+                    options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(), 1.0,
+                            monitor.count(CollisionMonitor.Severity.SOFT, false),
+                            monitor.count(CollisionMonitor.Severity.HARD, false),
+                            (int) uavs.stream().filter(u -> Double.isNaN(u.finishedAt()))
+                                    .count()));
+                }
+                sleepUntil(now + PHYSICS_PERIOD);
+            }
+        }
+    }
+
+    /** Keeps the channel's virtual clock in step with the wall clock, 1 ms at a time. */
+    private void driveChannel(EventScheduler scheduler, Object lock, long t0, Physics physics) {
+        while (!physics.done) {
+            synchronized (lock) {
+                scheduler.runUntil(Math.max(scheduler.now(), clock.nanoTime() - t0));
+            }
+            sleepUntil(clock.nanoTime() + 1_000_000L);
+        }
+    }
+
+    private void sleepUntil(long when) {
+        long wait = when - clock.nanoTime();
+        if (wait > 0) {
+            try {
+                TimeUnit.NANOSECONDS.sleep(wait);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+    }
+
+    private static ChannelStats udpStats(List<AutoCloseable> radios, double seconds) {
+        long sent = 0;
+        long received = 0;
+        for (AutoCloseable r : radios) {
+            UdpBroadcastRadio u = (UdpBroadcastRadio) r;
+            sent += u.sentCount();
+            received += u.receivedCount();
+        }
+        // Every socket also hears its own broadcasts; those are not deliveries.
+        return new ChannelStats(sent, 0, 0, 0, 0, 0, 0, Math.max(0, received - sent), 0,
+                Math.round(seconds * 1e9));
+    }
+
+    private static int freePort() {
+        try (DatagramSocket s = new DatagramSocket(0)) {
+            return s.getLocalPort();
+        } catch (IOException e) {
+            throw new UncheckedIOException("no free UDP port", e);
+        }
+    }
+}
