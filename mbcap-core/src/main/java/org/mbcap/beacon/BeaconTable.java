@@ -4,8 +4,6 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.ConcurrentMap;
 
 /**
  * Keeps the newest beacon heard from every other UAV (paper §4.1, the Listener's store;
@@ -16,7 +14,11 @@ import java.util.concurrent.ConcurrentMap;
  * fields, so within {@link #REORDER_TOLERANCE_NANOS} the later arrival wins. Entries expire
  * {@code expiryNanos} after their data was captured (10 s by default).
  *
- * <p>Thread-safe: the Listener writes while the CollisionDetector reads.
+ * <p>Thread-safe for one writer (the Listener) and any number of readers (the
+ * CollisionDetector). The store is an open-addressing table of immutable entries keyed by the
+ * sender id: an offer costs a probe and one reference store, no boxing, which matters in
+ * fleets where a UAV hears hundreds of beacons a second. Readers see a consistent snapshot of
+ * each slot (entries are immutable, so publishing them by a plain store is safe).
  */
 public final class BeaconTable {
 
@@ -40,10 +42,17 @@ public final class BeaconTable {
 
     private static final Comparator<HeardBeacon> HIGHEST_ID_FIRST =
             Comparator.comparingLong(HeardBeacon::senderId).reversed();
+    private static final int INITIAL_SLOTS = 16;
+
+    /** A slot's content: immutable, so a racing reader sees it whole. */
+    private record Entry(long id, long dataTimeNanos, HeardBeacon heard) {
+    }
 
     private final long ownId;
     private final long expiryNanos;
-    private final ConcurrentMap<Long, HeardBeacon> newest = new ConcurrentHashMap<>();
+    /** Power-of-two sized; null slots are free. Replaced whole on growth and purge. */
+    private volatile Entry[] slots = new Entry[INITIAL_SLOTS];
+    private volatile int size;
 
     /** Creates an empty table for UAV {@code ownId}. */
     public BeaconTable(long ownId, long expiryNanos) {
@@ -62,50 +71,106 @@ public final class BeaconTable {
         if (beacon.points().isEmpty()) {
             return Offer.EMPTY;
         }
-        HeardBeacon heard = HeardBeacon.received(beacon, receivedAtNanos);
-        HeardBeacon kept = newest.merge(beacon.senderId(), heard,
-                (old, neu) -> neu.dataTimeNanos() >= old.dataTimeNanos()
-                        - REORDER_TOLERANCE_NANOS ? neu : old);
-        return kept == heard ? Offer.STORED : Offer.OUTDATED;
+        long id = beacon.senderId();
+        long dataTime = receivedAtNanos - beacon.ageNanos();
+        Entry[] s = slots;
+        int i = find(s, id);
+        Entry old = s[i];
+        if (old != null && dataTime < old.dataTimeNanos() - REORDER_TOLERANCE_NANOS) {
+            return Offer.OUTDATED;
+        }
+        s[i] = new Entry(id, dataTime, new HeardBeacon(beacon, receivedAtNanos, dataTime));
+        if (old == null && ++size * 2 > s.length) {
+            slots = rehash(s, s.length * 2, Long.MIN_VALUE);
+        }
+        return Offer.STORED;
     }
 
     /** Returns the newest beacon of {@code senderId}, whatever its age. */
     public Optional<HeardBeacon> latest(long senderId) {
-        return Optional.ofNullable(newest.get(senderId));
+        Entry[] s = slots;
+        Entry e = s[find(s, senderId)];
+        return e == null ? Optional.empty() : Optional.of(e.heard());
     }
 
     /** Returns the beacons not yet expired at {@code nowNanos}, highest sender id first. */
     public List<HeardBeacon> fresh(long nowNanos) {
-        List<HeardBeacon> out = new ArrayList<>(newest.size());
-        for (HeardBeacon h : newest.values()) {
-            if (!isExpired(h, nowNanos)) {
-                out.add(h);
+        List<HeardBeacon> out = new ArrayList<>(size);
+        collectFresh(nowNanos, out);
+        out.sort(HIGHEST_ID_FIRST);
+        return out;
+    }
+
+    /**
+     * Adds the beacons not yet expired at {@code nowNanos} to {@code into}, in no particular
+     * order: for callers that scan them all and keep a scratch list.
+     */
+    public void collectFresh(long nowNanos, List<HeardBeacon> into) {
+        for (Entry e : slots) {
+            if (e != null && nowNanos - e.dataTimeNanos() <= expiryNanos) {
+                into.add(e.heard());
+            }
+        }
+    }
+
+    /** Returns every stored beacon, expired or not, highest sender id first. */
+    public List<HeardBeacon> all() {
+        List<HeardBeacon> out = new ArrayList<>(size);
+        for (Entry e : slots) {
+            if (e != null) {
+                out.add(e.heard());
             }
         }
         out.sort(HIGHEST_ID_FIRST);
         return out;
     }
 
-    /** Returns every stored beacon, expired or not, highest sender id first. */
-    public List<HeardBeacon> all() {
-        List<HeardBeacon> out = new ArrayList<>(newest.values());
-        out.sort(HIGHEST_ID_FIRST);
-        return out;
-    }
-
     /** Removes the beacons expired at {@code nowNanos} and returns how many went. */
     public int purge(long nowNanos) {
-        int before = newest.size();
-        newest.values().removeIf(h -> isExpired(h, nowNanos));
-        return before - newest.size();
+        Entry[] s = slots;
+        int expired = 0;
+        for (Entry e : s) {
+            if (e != null && nowNanos - e.dataTimeNanos() > expiryNanos) {
+                expired++;
+            }
+        }
+        if (expired > 0) {
+            slots = rehash(s, s.length, nowNanos - expiryNanos);
+            size -= expired;
+        }
+        return expired;
     }
 
     /** Returns the number of senders stored. */
     public int size() {
-        return newest.size();
+        return size;
     }
 
-    private boolean isExpired(HeardBeacon h, long nowNanos) {
-        return nowNanos - h.dataTimeNanos() > expiryNanos;
+    /** Returns the slot of {@code id}: where it is, or the free slot where it would go. */
+    private static int find(Entry[] s, long id) {
+        int mask = s.length - 1;
+        int i = (int) mix(id) & mask;
+        while (s[i] != null && s[i].id() != id) {
+            i = (i + 1) & mask;
+        }
+        return i;
+    }
+
+    /** Copies the entries with data time at or after {@code keepFrom} into a new table. */
+    private static Entry[] rehash(Entry[] from, int length, long keepFrom) {
+        Entry[] to = new Entry[length];
+        for (Entry e : from) {
+            if (e != null && e.dataTimeNanos() >= keepFrom) {
+                to[find(to, e.id())] = e;
+            }
+        }
+        return to;
+    }
+
+    /** SplitMix64's finaliser: spreads ids such as consecutive small numbers or MACs. */
+    private static long mix(long z) {
+        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
+        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
+        return z ^ (z >>> 31);
     }
 }

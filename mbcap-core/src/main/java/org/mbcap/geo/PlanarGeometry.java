@@ -105,6 +105,14 @@ public final class PlanarGeometry {
         return h < 0 ? h + 2 * Math.PI : h;
     }
 
+    /**
+     * Returns sqrt(dx² + dy²): what {@link Math#hypot} returns for the magnitudes of a UAV's
+     * world, without its care for overflow, which costs several times more on hot paths.
+     */
+    public static double hypot(double dx, double dy) {
+        return Math.sqrt(dx * dx + dy * dy);
+    }
+
     private static Coordinate xy(UtmPoint p) {
         return new Coordinate(p.x(), p.y());
     }

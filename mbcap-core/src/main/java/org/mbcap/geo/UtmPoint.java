@@ -23,7 +23,9 @@ public record UtmPoint(double x, double y, double z) {
 
     /** Returns the horizontal (2-D) distance to {@code other} [m]. */
     public double distance2d(UtmPoint other) {
-        return Math.hypot(other.x - x, other.y - y);
+        double dx = other.x - x;
+        double dy = other.y - y;
+        return Math.sqrt(dx * dx + dy * dy);
     }
 
     /** Returns the 3-D distance to {@code other} [m]. */

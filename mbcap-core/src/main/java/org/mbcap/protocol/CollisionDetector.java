@@ -81,6 +81,7 @@ public final class CollisionDetector {
     private long prevRiskId = Beacon.NO_UAV;
     private long prevSolvedTime;
     private final Map<Long, UtmPoint> impactLocation = new HashMap<>();
+    private final List<HeardBeacon> scratch = new ArrayList<>();
     private UtmPoint safeSpot;
     private boolean projectPath = true;
     private int projectionOffSeq = -1;
@@ -259,13 +260,17 @@ public final class CollisionDetector {
 
     // ---- Step 2: update knowledge -----------------------------------------------------------
 
-    /** Step 2.1: risk checks against every fresh beacon, highest id first. */
+    /**
+     * Step 2.1: risk checks against every fresh beacon. The reference scans them highest id
+     * first and keeps the first; keeping the highest-id match in any order is the same.
+     */
     private void updateNormal(long now, OwnPrediction own, MotionState ms) {
         if (own.builtIn() != ProtocolState.NORMAL
                 || plan.isFinished(ms.telemetry().lastReachedSeq())) {
             return;
         }
-        List<HeardBeacon> fresh = beacons.fresh(now);
+        List<HeardBeacon> fresh = freshBeacons(now);
+        RiskDetector.Reach reach = riskDetector.reach(own);
         HeardBeacon risky = null;
         for (HeardBeacon h : fresh) {
             long id = h.senderId();
@@ -275,23 +280,27 @@ public final class CollisionDetector {
                 }
                 prevRiskId = Beacon.NO_UAV;
             }
-            Optional<UtmPoint> risk = riskDetector.firstConflict(own, h);
+            Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
             if (risk.isPresent()) {
                 impactLocation.put(id, risk.get());
-                if (risky == null) {
-                    risky = h;  // fresh is sorted highest id first
+                if (risky == null || id > risky.senderId()) {
+                    risky = h;
                 }
             }
         }
         if (risky == null) {
             if (now - stateTime > resumeNanos && avoiding == null) {
                 // Pulled into a conflict only the other UAV detected (reference 2.1.4).
+                HeardBeacon pulling = null;
                 for (HeardBeacon h : fresh) {
-                    if (h.beacon().isAvoiding(myId)) {
-                        avoiding = h;
-                        idAvoiding = h.senderId();
-                        break;
+                    if (h.beacon().isAvoiding(myId)
+                            && (pulling == null || h.senderId() > pulling.senderId())) {
+                        pulling = h;
                     }
+                }
+                if (pulling != null) {
+                    avoiding = pulling;
+                    idAvoiding = pulling.senderId();
                 }
             }
         } else if (avoiding == null || avoiding.senderId() < risky.senderId()) {
@@ -303,14 +312,20 @@ public final class CollisionDetector {
     /** Step 2.2: follow the UAV being dealt with, or switch to a higher one in Stand still. */
     private void updateOther(long now, ProtocolState s) {
         if (s == ProtocolState.STAND_STILL && now - stateTime < standStillNanos) {
-            for (HeardBeacon h : beacons.fresh(now)) {
+            // The highest-id UAV in Stand still that targets me and outranks my partner.
+            HeardBeacon higher = null;
+            for (HeardBeacon h : freshBeacons(now)) {
                 Beacon b = h.beacon();
                 if (b.state() == ProtocolState.STAND_STILL && !b.landing() && b.isAvoiding(myId)
-                        && (avoiding == null || h.senderId() > avoiding.senderId())) {
-                    avoiding = h;
-                    idAvoiding = h.senderId();
-                    return;
+                        && (avoiding == null || h.senderId() > avoiding.senderId())
+                        && (higher == null || h.senderId() > higher.senderId())) {
+                    higher = h;
                 }
+            }
+            if (higher != null) {
+                avoiding = higher;
+                idAvoiding = higher.senderId();
+                return;
             }
         }
         if (avoiding == null) {
@@ -432,6 +447,13 @@ public final class CollisionDetector {
     }
 
     // ---- helpers ----------------------------------------------------------------------------
+
+    /** Returns the fresh beacons in a scratch list this detector reuses every cycle. */
+    private List<HeardBeacon> freshBeacons(long now) {
+        scratch.clear();
+        beacons.collectFresh(now, scratch);
+        return scratch;
+    }
 
     /**
      * Ends the situation with the UAV being dealt with and returns to Normal; the other is

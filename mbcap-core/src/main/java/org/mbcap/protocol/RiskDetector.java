@@ -29,10 +29,49 @@ public final class RiskDetector {
     }
 
     /**
+     * The own prediction's bounding box widened by the risk distance: no point outside it can
+     * clash with the prediction. Computed once per check cycle, not once per neighbour.
+     */
+    public record Reach(double minX, double maxX, double minY, double maxY) {
+
+        /** Tells whether some of the first {@code count} points lie inside. */
+        boolean containsAny(List<UtmPoint> points, int count) {
+            for (int j = 0; j < count; j++) {
+                UtmPoint q = points.get(j);
+                if (q.x() > minX && q.x() < maxX && q.y() > minY && q.y() < maxY) {
+                    return true;
+                }
+            }
+            return false;
+        }
+    }
+
+    /** Returns the reach of {@code own}: where another UAV's point could clash with it. */
+    public Reach reach(OwnPrediction own) {
+        double r = params.riskDistance();
+        double minX = Double.POSITIVE_INFINITY;
+        double maxX = Double.NEGATIVE_INFINITY;
+        double minY = Double.POSITIVE_INFINITY;
+        double maxY = Double.NEGATIVE_INFINITY;
+        for (UtmPoint p : own.points()) {
+            minX = Math.min(minX, p.x());
+            maxX = Math.max(maxX, p.x());
+            minY = Math.min(minY, p.y());
+            maxY = Math.max(maxY, p.y());
+        }
+        return new Reach(minX - r, maxX + r, minY - r, maxY + r);
+    }
+
+    /**
      * Returns the first own predicted point that clashes with {@code other}'s beacon, scanning
      * own points in order, or empty if none does.
      */
     public Optional<UtmPoint> firstConflict(OwnPrediction own, HeardBeacon other) {
+        return firstConflict(own, reach(own), other);
+    }
+
+    /** As {@link #firstConflict(OwnPrediction, HeardBeacon)}, with the own reach given. */
+    public Optional<UtmPoint> firstConflict(OwnPrediction own, Reach reach, HeardBeacon other) {
         List<UtmPoint> mine = own.points();
         Beacon b = other.beacon();
         List<UtmPoint> theirs = b.points();
@@ -42,7 +81,7 @@ public final class RiskDetector {
         boolean shortTerm = b.state() == ProtocolState.STAND_STILL
                 || b.state() == ProtocolState.GO_ON_PLEASE;
         int theirCount = shortTerm ? 1 : theirs.size();
-        if (!boxesMayMeet(mine, mine.size(), theirs, theirCount)) {
+        if (!reach.containsAny(theirs, theirCount)) {
             return Optional.empty();
         }
         boolean checkTime = b.state() == ProtocolState.NORMAL
@@ -83,31 +122,10 @@ public final class RiskDetector {
     }
 
     private boolean clash(UtmPoint p, UtmPoint q) {
-        return p.distance2d(q) < params.riskDistance()
-                && Math.abs(p.z() - q.z()) < params.riskAltitudeDifference();
-    }
-
-    /** Quick reject: the bounding boxes, widened by the risk distance, do not overlap. */
-    private boolean boxesMayMeet(List<UtmPoint> a, int na, List<UtmPoint> b, int nb) {
+        double dx = p.x() - q.x();
+        double dy = p.y() - q.y();
         double r = params.riskDistance();
-        double aMinX = Double.POSITIVE_INFINITY;
-        double aMaxX = Double.NEGATIVE_INFINITY;
-        double aMinY = Double.POSITIVE_INFINITY;
-        double aMaxY = Double.NEGATIVE_INFINITY;
-        for (int i = 0; i < na; i++) {
-            UtmPoint p = a.get(i);
-            aMinX = Math.min(aMinX, p.x());
-            aMaxX = Math.max(aMaxX, p.x());
-            aMinY = Math.min(aMinY, p.y());
-            aMaxY = Math.max(aMaxY, p.y());
-        }
-        for (int j = 0; j < nb; j++) {
-            UtmPoint q = b.get(j);
-            if (q.x() > aMinX - r && q.x() < aMaxX + r && q.y() > aMinY - r
-                    && q.y() < aMaxY + r) {
-                return true;
-            }
-        }
-        return false;
+        return dx * dx + dy * dy < r * r
+                && Math.abs(p.z() - q.z()) < params.riskAltitudeDifference();
     }
 }

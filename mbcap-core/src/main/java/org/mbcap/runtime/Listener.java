@@ -31,17 +31,16 @@ public final class Listener {
         }
     }
 
-    private static final int DATAGRAMS = 0;
-    private static final int STORED = 1;
-    private static final int OWN = 2;
-    private static final int EMPTY = 3;
-    private static final int OUTDATED = 4;
-    private static final int REJECTED = 5;
-
     private final BeaconCodec codec;
     private final BeaconTable table;
-    private final AtomicLongArray counts =
-            new AtomicLongArray(REJECTED + RejectReason.values().length);
+    // One writer (the listener thread): volatile fields, next to the table reference, rather
+    // than an atomic array elsewhere in memory, keep a delivery to one cache line here.
+    private volatile long datagrams;
+    private volatile long stored;
+    private volatile long own;
+    private volatile long empty;
+    private volatile long outdated;
+    private final AtomicLongArray rejected = new AtomicLongArray(RejectReason.values().length);
     private long lastPurge = Long.MIN_VALUE;
 
     /** Creates a Listener decoding with {@code codec} into {@code table}. */
@@ -60,17 +59,17 @@ public final class Listener {
      * hands the same bytes to many receivers decodes them once (the outcome is identical).
      */
     public void onDecoded(DecodeResult result, long now) {
-        counts.incrementAndGet(DATAGRAMS);
+        datagrams++;
         if (result instanceof DecodeResult.Decoded d) {
             switch (table.offer(d.beacon(), now)) {
-                case STORED -> counts.incrementAndGet(STORED);
-                case OWN -> counts.incrementAndGet(OWN);
-                case EMPTY -> counts.incrementAndGet(EMPTY);
-                case OUTDATED -> counts.incrementAndGet(OUTDATED);
+                case STORED -> stored++;
+                case OWN -> own++;
+                case EMPTY -> empty++;
+                case OUTDATED -> outdated++;
                 default -> throw new IllegalStateException("unknown offer result");
             }
         } else {
-            counts.incrementAndGet(REJECTED + ((DecodeResult.Rejected) result).reason().ordinal());
+            rejected.incrementAndGet(((DecodeResult.Rejected) result).reason().ordinal());
         }
         if (lastPurge == Long.MIN_VALUE || now - lastPurge >= PURGE_PERIOD_NANOS) {
             table.purge(now);
@@ -80,11 +79,10 @@ public final class Listener {
 
     /** Returns the counters. */
     public Stats stats() {
-        Map<RejectReason, Long> rejected = new EnumMap<>(RejectReason.class);
+        Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
         for (RejectReason r : RejectReason.values()) {
-            rejected.put(r, counts.get(REJECTED + r.ordinal()));
+            byReason.put(r, rejected.get(r.ordinal()));
         }
-        return new Stats(counts.get(DATAGRAMS), counts.get(STORED), counts.get(OWN),
-                counts.get(EMPTY), counts.get(OUTDATED), Map.copyOf(rejected));
+        return new Stats(datagrams, stored, own, empty, outdated, Map.copyOf(byReason));
     }
 }

@@ -1,5 +1,7 @@
 package org.mbcap.sim.copter;
 
+import org.mbcap.geo.PlanarGeometry;
+
 /**
  * The copter's body: true position and ground velocity, moved by the acceleration its
  * controllers command within what the airframe can do in the wind.
@@ -38,12 +40,12 @@ final class Airframe {
             double leanAccel, double drag) {
         double ux = vx - wx;
         double uy = vy - wy;
-        double air = Math.hypot(ux, uy);
+        double air = PlanarGeometry.hypot(ux, uy);
         double dragX = -drag * air * ux;
         double dragY = -drag * air * uy;
         double tx = ax - dragX;
         double ty = ay - dragY;
-        double thrust = Math.hypot(tx, ty);
+        double thrust = PlanarGeometry.hypot(tx, ty);
         if (thrust > leanAccel) {
             tx *= leanAccel / thrust;
             ty *= leanAccel / thrust;
@@ -60,10 +62,10 @@ final class Airframe {
         vx = nvx;
         vy = nvy;
         vz = nvz;
-        return Math.hypot(dx, dy);
+        return PlanarGeometry.hypot(dx, dy);
     }
 
     double groundSpeed() {
-        return Math.hypot(vx, vy);
+        return PlanarGeometry.hypot(vx, vy);
     }
 }

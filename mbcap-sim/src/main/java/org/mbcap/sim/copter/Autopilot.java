@@ -2,6 +2,7 @@ package org.mbcap.sim.copter;
 
 import java.util.function.IntConsumer;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.PlanarGeometry;
 
 /**
  * The flight controller of the virtual copter: the current mode and what it asks of the
@@ -280,7 +281,7 @@ final class Autopilot {
 
     /** Tells whether the copter is within WPNAV_RADIUS of a point (and near its altitude). */
     boolean within(double x, double y, double z) {
-        return Math.hypot(x - body.x, y - body.y) <= config.wpRadius()
+        return PlanarGeometry.hypot(x - body.x, y - body.y) <= config.wpRadius()
                 && Math.abs(z - body.z) <= Math.max(ALTITUDE_TOLERANCE, config.wpRadius());
     }
 
@@ -345,7 +346,7 @@ final class Autopilot {
             nav.advance(dt * scaler);
             double cx = POS_XY_P * (nav.px - body.x);
             double cy = POS_XY_P * (nav.py - body.y);
-            double c = Math.hypot(cx, cy);
+            double c = PlanarGeometry.hypot(cx, cy);
             if (c > MAX_CORRECTION_XY) {
                 cx *= MAX_CORRECTION_XY / c;
                 cy *= MAX_CORRECTION_XY / c;
@@ -356,7 +357,7 @@ final class Autopilot {
         } else if (horizontal == Horizontal.HOLD) {
             double cx = POS_XY_P * (holdX - body.x);
             double cy = POS_XY_P * (holdY - body.y);
-            double c = Math.hypot(cx, cy);
+            double c = PlanarGeometry.hypot(cx, cy);
             if (c > MAX_CORRECTION_XY) {
                 cx *= MAX_CORRECTION_XY / c;
                 cy *= MAX_CORRECTION_XY / c;

@@ -168,7 +168,7 @@ final class MissionSequencer {
                 flyWaypoint(ap, leg);
             }
             case LAND -> {
-                boolean elsewhere = leg.point().map(p -> Math.hypot(p.x() - nav.endX(),
+                boolean elsewhere = leg.point().map(p -> PlanarGeometry.hypot(p.x() - nav.endX(),
                         p.y() - nav.endY()) > c.wpRadius()).orElse(false);
                 if (elsewhere) {
                     UtmPoint at = leg.point().orElseThrow();

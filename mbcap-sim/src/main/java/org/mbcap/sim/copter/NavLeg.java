@@ -1,5 +1,7 @@
 package org.mbcap.sim.copter;
 
+import org.mbcap.geo.PlanarGeometry;
+
 /**
  * One straight 3-D piece of the navigation reference: an {@link SCurve} along the line from
  * {@code origin} toward a target, with its own clock. Horizontal limits apply to the
@@ -48,7 +50,7 @@ final class NavLeg {
         if (len < EPS) {
             return new NavLeg(ox, oy, oz, 0, 0, 0, SCurve.plan(0, 1, 1, 1, 1), blendOut);
         }
-        double h = Math.hypot(dx, dy);
+        double h = PlanarGeometry.hypot(dx, dy);
         double vz = dz > 0 ? c.climbSpeed() : c.descentSpeed();
         double v = limit(speed, vz, h, dz, len);
         double ain = limit(accelIn, c.accelZ(), h, dz, len);
@@ -66,7 +68,7 @@ final class NavLeg {
     static NavLeg stop(double px, double py, double pz, double vx, double vy, double vz,
             CopterConfig c) {
         double speed = Math.sqrt(vx * vx + vy * vy + vz * vz);
-        double h = Math.hypot(vx, vy);
+        double h = PlanarGeometry.hypot(vx, vy);
         double accel = limit(c.wpAccel(), c.accelZ(), h, vz, speed);
         double jerk = limit(c.wpJerk(), c.jerkZ(), h, vz, speed);
         return new NavLeg(px, py, pz, vx / speed, vy / speed, vz / speed,

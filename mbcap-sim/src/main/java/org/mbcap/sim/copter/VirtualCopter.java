@@ -12,6 +12,7 @@ import org.mbcap.copter.Copter;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.PlanarGeometry;
 
 /**
  * An ArduCopter-like multicopter for the fast-time simulator: the protocol drives it through
@@ -126,7 +127,7 @@ public final class VirtualCopter implements Copter {
         gps.draw(now);
         double vx = delayed[3];
         double vy = delayed[4];
-        double speed = Math.hypot(vx, vy);
+        double speed = PlanarGeometry.hypot(vx, vy);
         if (speed > HEADING_MIN_SPEED) {
             double h = Math.atan2(vx, vy);
             heading = h < 0 ? h + 2 * Math.PI : h;

@@ -39,34 +39,69 @@ public final class RandomFleet {
     }
 
     /**
-     * Algorithm 1: random points, redrawn until every pair is at least minDistance apart.
-     * A conflicting point is redrawn (lines 12-14) and the check starts over.
+     * Algorithm 1: random points, each redrawn while it lies closer than minDistance to
+     * another. The paper's loop restarts its pairwise scan after every redraw, which is
+     * O(n^3); here each point is drawn in turn and checked against the ones before it through
+     * a grid of minDistance cells, which accepts the same configurations (every pair at least
+     * minDistance apart, each point uniform over what remains) in about O(n).
      */
     private static double[][] randomLocations(RandomFleetSpec spec, double minX, double minY,
             RandomGenerator rng) {
         int n = spec.uavs();
         double side = spec.areaSide();
+        double d = spec.minDistance();
         double[][] p = new double[n][];
-        for (int i = 0; i < n; i++) {
-            p[i] = new double[] {minX + rng.nextDouble() * side, minY + rng.nextDouble() * side};
+        if (d <= 0) {
+            for (int i = 0; i < n; i++) {
+                p[i] = new double[] {minX + rng.nextDouble() * side,
+                    minY + rng.nextDouble() * side};
+            }
+            return p;
         }
-        double d2 = spec.minDistance() * spec.minDistance();
-        boolean success = false;
-        while (!success) {
-            success = true;
-            for (int i = 0; i < n && success; i++) {
-                for (int j = i + 1; j < n && success; j++) {
-                    double dx = p[i][0] - p[j][0];
-                    double dy = p[i][1] - p[j][1];
-                    if (dx * dx + dy * dy < d2) {
-                        p[i] = new double[] {minX + rng.nextDouble() * side,
-                            minY + rng.nextDouble() * side};
-                        success = false;
+        int cells = (int) Math.ceil(side / d) + 1;
+        List<List<Integer>> grid = new ArrayList<>(cells * cells);
+        for (int c = 0; c < cells * cells; c++) {
+            grid.add(null);
+        }
+        double d2 = d * d;
+        for (int i = 0; i < n; i++) {
+            while (true) {
+                double x = minX + rng.nextDouble() * side;
+                double y = minY + rng.nextDouble() * side;
+                int cx = (int) ((x - minX) / d);
+                int cy = (int) ((y - minY) / d);
+                if (clear(p, grid, cells, cx, cy, x, y, d2)) {
+                    p[i] = new double[] {x, y};
+                    int c = cy * cells + cx;
+                    if (grid.get(c) == null) {
+                        grid.set(c, new ArrayList<>(2));
                     }
+                    grid.get(c).add(i);
+                    break;
                 }
             }
         }
         return p;
+    }
+
+    private static boolean clear(double[][] p, List<List<Integer>> grid, int cells, int cx,
+            int cy, double x, double y, double d2) {
+        for (int gx = Math.max(0, cx - 1); gx <= Math.min(cells - 1, cx + 1); gx++) {
+            for (int gy = Math.max(0, cy - 1); gy <= Math.min(cells - 1, cy + 1); gy++) {
+                List<Integer> members = grid.get(gy * cells + gx);
+                if (members == null) {
+                    continue;
+                }
+                for (int j : members) {
+                    double dx = p[j][0] - x;
+                    double dy = p[j][1] - y;
+                    if (dx * dx + dy * dy < d2) {
+                        return false;
+                    }
+                }
+            }
+        }
+        return true;
     }
 
     /**

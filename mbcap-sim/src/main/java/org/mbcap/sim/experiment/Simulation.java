@@ -49,8 +49,8 @@ public final class Simulation {
     private final double[] zs;
     private final boolean[] airborne;
     private final boolean[] landing;
-    private byte[] lastDatagram;
-    private DecodeResult lastDecoded;
+    private final RepeatFilter repeats;
+    private final Map<Long, Inbox> inboxes = new HashMap<>();
     private int flying;
     private boolean interrupted;
     private long wallStart;
@@ -64,6 +64,7 @@ public final class Simulation {
         this.recorder = new RunRecorder(options.eventLog(), 0, u -> u.copter().truePosition());
         MbcapParams params = scenario.params().orElse(null);
         this.codec = params == null ? null : new BeaconCodec(params.pointEncoding());
+        this.repeats = codec == null ? null : new RepeatFilter(codec);
         this.channel = new Channel(scenario.channel(), scheduler, streams);
         List<UavSetup> setups = FleetBuilder.build(scenario);
         long[] ids = new long[setups.size()];
@@ -82,9 +83,11 @@ public final class Simulation {
                         .orElseThrow().broadcast(d, o, l), s.flightPlan(), s.speed(), events);
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
-                UavNode n = node;
+                Inbox inbox = new Inbox();
+                inboxes.put(s.id(), inbox);
+                int index = i;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
-                        (from, data, len, now) -> deliver(n, data, len, now)));
+                        (from, data, len, now) -> deliver(inbox, index, from, data, len, now)));
             } else {
                 uav = new SimUav(s, copter, null);
             }
@@ -131,8 +134,12 @@ public final class Simulation {
                             }
                         });
                 long checkPeriod = params.riskCheckPeriodNanos();
+                Inbox inbox = inboxes.get(u.id());
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
-                        Phase.DETECTOR, now -> node.detector().step(now));
+                        Phase.DETECTOR, now -> {
+                            inbox.drainTo(node.listener());
+                            node.detector().step(now);
+                        });
             }
         }
         scheduler.every(MONITOR_PERIOD, MONITOR_PERIOD, Phase.MONITOR, this::monitor);
@@ -148,13 +155,12 @@ public final class Simulation {
         recorder.record(now, u.id(), "takeoff");
     }
 
-    /** Decodes each transmission once: every receiver of it gets the same array. */
-    private void deliver(UavNode node, byte[] data, int length, long now) {
-        if (data != lastDatagram) {
-            lastDatagram = data;
-            lastDecoded = codec.decode(data, 0, length);
+    /** Decodes each transmission once and skips copies a receiver already holds. */
+    private void deliver(Inbox inbox, int index, long from, byte[] data, int length, long now) {
+        DecodeResult copy = repeats.accept(from, data, length, index, now);
+        if (copy != null) {
+            inbox.add(copy, now);
         }
-        node.listener().onDecoded(lastDecoded, now);
     }
 
     private void monitor(long now) {
@@ -207,6 +213,9 @@ public final class Simulation {
         scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
         long end = scheduler.now();
         double t = seconds(end);
+        for (SimUav u : uavs) {
+            u.node().ifPresent(n -> inboxes.get(u.id()).drainTo(n.listener()));
+        }
         for (SimUav u : uavs) {
             u.closeStates(t);
         }

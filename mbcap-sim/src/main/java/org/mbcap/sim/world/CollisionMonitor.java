@@ -8,6 +8,8 @@ import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.function.Consumer;
+import org.mbcap.sim.engine.RandomStreams;
+import org.mbcap.geo.PlanarGeometry;
 
 /**
  * Watches ground truth for collisions between UAVs (reference Decision 7): a collision is an
@@ -40,6 +42,8 @@ public final class CollisionMonitor {
     /** Pair distances below this are tracked for the minimum separation in large fleets [m]. */
     public static final double NEAR = 100.0;
     private static final int EXACT_UP_TO = 64;
+    /** A grid cell is {count, cx, cy, members...}. */
+    private static final int CELL_HEADER = 3;
 
     private final long[] ids;
     private final double soft;
@@ -113,11 +117,9 @@ public final class CollisionMonitor {
             }
         } else {
             bucket(x, y, airborne);
-            for (Map.Entry<Long, int[]> cell : grid.entrySet()) {
-                long key = cell.getKey();
-                int cx = (int) (key >> 32);
-                int cy = (int) key;
-                int[] members = cell.getValue();
+            for (int[] members : grid.values()) {
+                int cx = members[1];
+                int cy = members[2];
                 for (int dx = 0; dx <= 1; dx++) {
                     for (int dy = -1; dy <= 1; dy++) {
                         if (dx == 0 && dy < 0) {
@@ -138,8 +140,8 @@ public final class CollisionMonitor {
 
     private void pairs(double t, int[] a, int[] b, boolean same, double[] x, double[] y,
             double[] z, boolean[] airborne, boolean[] landing) {
-        for (int p = 1; p <= a[0]; p++) {
-            for (int q = same ? p + 1 : 1; q <= b[0]; q++) {
+        for (int p = CELL_HEADER; p < CELL_HEADER + a[0]; p++) {
+            for (int q = same ? p + 1 : CELL_HEADER; q < CELL_HEADER + b[0]; q++) {
                 int i = Math.min(a[p], b[q]);
                 int j = Math.max(a[p], b[q]);
                 pair(t, i, j, x, y, z, airborne, landing);
@@ -152,7 +154,7 @@ public final class CollisionMonitor {
         if (!airborne[i] || !airborne[j]) {
             return;
         }
-        double d = Math.hypot(x[i] - x[j], y[i] - y[j]);
+        double d = PlanarGeometry.hypot(x[i] - x[j], y[i] - y[j]);
         if (d < minSeparation) {
             minSeparation = d;
         }
@@ -192,7 +194,7 @@ public final class CollisionMonitor {
             Open o = it.next();
             int i = o.a;
             int j = o.b;
-            double d = Math.hypot(x[i] - x[j], y[i] - y[j]);
+            double d = PlanarGeometry.hypot(x[i] - x[j], y[i] - y[j]);
             boolean apart = !airborne[i] || !airborne[j] || d >= soft
                     || Math.abs(z[i] - z[j]) >= vertical;
             if (o.hard && (apart || d >= hard)) {
@@ -265,22 +267,30 @@ public final class CollisionMonitor {
             if (!airborne[i]) {
                 continue;
             }
-            long k = key((int) Math.floor(x[i] / NEAR), (int) Math.floor(y[i] / NEAR));
+            int cx = (int) Math.floor(x[i] / NEAR);
+            int cy = (int) Math.floor(y[i] / NEAR);
+            long k = key(cx, cy);
             int[] cell = grid.get(k);
             if (cell == null) {
-                cell = new int[8];
+                cell = new int[CELL_HEADER + 5];
+                cell[1] = cx;
+                cell[2] = cy;
                 grid.put(k, cell);
             }
-            if (cell[0] + 1 >= cell.length) {
+            if (CELL_HEADER + cell[0] >= cell.length) {
                 cell = Arrays.copyOf(cell, cell.length * 2);
                 grid.put(k, cell);
             }
-            cell[++cell[0]] = i;
+            cell[CELL_HEADER + cell[0]++] = i;
         }
         grid.values().removeIf(c -> c[0] == 0);
     }
 
+    /**
+     * Returns a unique key for cell (cx, cy), scrambled (a bijection) so that neighbouring
+     * cells do not pile into one hash bucket, as Long's hashCode (cx ^ cy) would make them.
+     */
     private static long key(int cx, int cy) {
-        return ((long) cx << 32) | (cy & 0xFFFFFFFFL);
+        return RandomStreams.mix(((long) cx << 32) | (cy & 0xFFFFFFFFL));
     }
 }

@@ -1,0 +1,56 @@
+package org.mbcap.sim.experiment;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.mbcap.beacon.Beacon;
+import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.PointEncoding;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.geo.UtmPoint;
+
+/** Only copies that would change nothing at the receiver are spared. */
+class RepeatFilterTest {
+
+    private static final BeaconCodec CODEC = new BeaconCodec(PointEncoding.DOUBLE);
+    private static final long MS = 1_000_000L;
+
+    private static byte[] beacon(ProtocolState state, long ageNanos) {
+        return CODEC.encode(new Beacon(7, 0, state, false, Beacon.NO_UAV, 10f, 0f, ageNanos,
+                List.of(new UtmPoint(1, 2, 3))));
+    }
+
+    @Test
+    void aResendIsSkippedOnlyForReceiversThatHoldThePreviousCopy() {
+        RepeatFilter f = new RepeatFilter(CODEC);
+        byte[] first = beacon(ProtocolState.NORMAL, 0);
+        // Receivers 0 and 1 get the first copy; receiver 2 lost it.
+        assertThat(f.accept(7, first, first.length, 0, 1000 * MS)).isNotNull();
+        assertThat(f.accept(7, first, first.length, 1, 1000 * MS)).isNotNull();
+        byte[] resend = beacon(ProtocolState.NORMAL, 200 * MS);
+        assertThat(f.accept(7, resend, resend.length, 0, 1200 * MS)).isNull();
+        assertThat(f.accept(7, resend, resend.length, 2, 1200 * MS)).isNotNull();
+        assertThat(f.skipped()).isEqualTo(1);
+    }
+
+    @Test
+    void aChangedStateIsDelivered() {
+        RepeatFilter f = new RepeatFilter(CODEC);
+        byte[] first = beacon(ProtocolState.NORMAL, 0);
+        f.accept(7, first, first.length, 0, 1000 * MS);
+        byte[] patched = beacon(ProtocolState.STAND_STILL, 200 * MS);
+        assertThat(f.accept(7, patched, patched.length, 0, 1200 * MS)).isNotNull();
+    }
+
+    @Test
+    void aNewPredictionWithTheSameContentIsDelivered() {
+        // A hovering UAV rebuilds the same points a second later: its data is younger.
+        RepeatFilter f = new RepeatFilter(CODEC);
+        byte[] first = beacon(ProtocolState.GO_ON_PLEASE, 0);
+        f.accept(7, first, first.length, 0, 1000 * MS);
+        byte[] rebuilt = beacon(ProtocolState.GO_ON_PLEASE, 0);
+        assertThat(f.accept(7, rebuilt, rebuilt.length, 0, 2000 * MS)).isNotNull();
+        assertThat(f.skipped()).isZero();
+    }
+}
