@@ -8,7 +8,6 @@ import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.function.Consumer;
-import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.geo.PlanarGeometry;
 
 /**
@@ -42,10 +41,15 @@ public final class CollisionMonitor {
     /** Pair distances below this are tracked for the minimum separation in large fleets [m]. */
     public static final double NEAR = 100.0;
     private static final int EXACT_UP_TO = 64;
-    /** A grid cell is {count, cx, cy, members...}. */
-    private static final int CELL_HEADER = 3;
+    private static final int INDEX_BITS = 20;
+    private static final long INDEX_MASK = (1L << INDEX_BITS) - 1;
+    private static final int CELL_BITS = 22;
+    private static final long CELL_MASK = (1L << CELL_BITS) - 1;
+    /** Cells of 100 m numbered from -2^21: covers every UTM coordinate. */
+    private static final int CELL_OFFSET = 1 << 21;
 
     private final long[] ids;
+    private final int exactUpTo;
     private final double soft;
     private final double hard;
     private final double vertical;
@@ -53,7 +57,7 @@ public final class CollisionMonitor {
     private final List<Event> closed = new ArrayList<>();
     private final double[] uavMinSeparation;
     private double minSeparation = Double.POSITIVE_INFINITY;
-    private final Map<Long, int[]> grid = new HashMap<>();
+    private long[] sorted = new long[0];
     private Consumer<Event> onClose = e -> { };
 
     private static final class Open {
@@ -81,10 +85,16 @@ public final class CollisionMonitor {
      * Creates a monitor of the UAVs {@code ids} with the soft, hard and vertical thresholds [m].
      */
     public CollisionMonitor(long[] ids, double soft, double hard, double vertical) {
+        this(ids, soft, hard, vertical, EXACT_UP_TO);
+    }
+
+    /** As the public constructor, pairing all UAVs exactly up to {@code exactUpTo} of them. */
+    CollisionMonitor(long[] ids, double soft, double hard, double vertical, int exactUpTo) {
         if (!(hard > 0 && soft >= hard && vertical > 0)) {
             throw new IllegalArgumentException("need 0 < hard <= soft and vertical > 0");
         }
         this.ids = ids.clone();
+        this.exactUpTo = exactUpTo;
         this.soft = soft;
         this.hard = hard;
         this.vertical = vertical;
@@ -109,42 +119,47 @@ public final class CollisionMonitor {
     public void check(double t, double[] x, double[] y, double[] z, boolean[] airborne,
             boolean[] landing) {
         int n = ids.length;
-        if (n <= EXACT_UP_TO) {
+        if (n <= exactUpTo) {
             for (int i = 0; i < n; i++) {
                 for (int j = i + 1; j < n; j++) {
                     pair(t, i, j, x, y, z, airborne, landing);
                 }
             }
         } else {
-            bucket(x, y, airborne);
-            for (int[] members : grid.values()) {
-                int cx = members[1];
-                int cy = members[2];
-                for (int dx = 0; dx <= 1; dx++) {
-                    for (int dy = -1; dy <= 1; dy++) {
-                        if (dx == 0 && dy < 0) {
-                            continue;  // visit each neighbouring cell pair once
-                        }
-                        int[] other = dx == 0 && dy == 0 ? members
-                                : grid.get(key(cx + dx, cy + dy));
-                        if (other != null) {
-                            pairs(t, members, other, other == members, x, y, z, airborne,
-                                    landing);
-                        }
-                    }
+            int m = sortByCell(x, y, airborne);
+            for (int a = 0; a < m; ) {
+                long cell = sorted[a] >>> INDEX_BITS;
+                int aEnd = runEnd(a, m);
+                int cx = (int) (cell >>> CELL_BITS) - CELL_OFFSET;
+                int cy = (int) (cell & CELL_MASK) - CELL_OFFSET;
+                cellPairs(t, a, aEnd, a, aEnd, true, x, y, z, airborne, landing);
+                // The neighbours after this cell in sort order: up, and the three to the right.
+                neighbour(t, a, aEnd, cellKey(cx, cy + 1), m, x, y, z, airborne, landing);
+                for (int dy = -1; dy <= 1; dy++) {
+                    neighbour(t, a, aEnd, cellKey(cx + 1, cy + dy), m, x, y, z, airborne,
+                            landing);
                 }
+                a = aEnd;
             }
         }
         closeSeparated(t, x, y, z, airborne);
     }
 
-    private void pairs(double t, int[] a, int[] b, boolean same, double[] x, double[] y,
-            double[] z, boolean[] airborne, boolean[] landing) {
-        for (int p = CELL_HEADER; p < CELL_HEADER + a[0]; p++) {
-            for (int q = same ? p + 1 : CELL_HEADER; q < CELL_HEADER + b[0]; q++) {
-                int i = Math.min(a[p], b[q]);
-                int j = Math.max(a[p], b[q]);
-                pair(t, i, j, x, y, z, airborne, landing);
+    private void neighbour(double t, int a, int aEnd, long cell, int m, double[] x,
+            double[] y, double[] z, boolean[] airborne, boolean[] landing) {
+        int b = firstOf(cell, m);
+        if (b < m && (sorted[b] >>> INDEX_BITS) == cell) {
+            cellPairs(t, a, aEnd, b, runEnd(b, m), false, x, y, z, airborne, landing);
+        }
+    }
+
+    private void cellPairs(double t, int a, int aEnd, int b, int bEnd, boolean same,
+            double[] x, double[] y, double[] z, boolean[] airborne, boolean[] landing) {
+        for (int p = a; p < aEnd; p++) {
+            int i0 = (int) (sorted[p] & INDEX_MASK);
+            for (int q = same ? p + 1 : b; q < bEnd; q++) {
+                int j0 = (int) (sorted[q] & INDEX_MASK);
+                pair(t, Math.min(i0, j0), Math.max(i0, j0), x, y, z, airborne, landing);
             }
         }
     }
@@ -259,38 +274,53 @@ public final class CollisionMonitor {
         return uavMinSeparation[index];
     }
 
-    private void bucket(double[] x, double[] y, boolean[] airborne) {
-        for (int[] cell : grid.values()) {
-            cell[0] = 0;
+    /**
+     * Sorts the airborne UAVs by grid cell into {@code sorted}, each entry the cell key above
+     * the UAV's index; returns how many there are. Sorting primitives costs less than hashing
+     * cells, and a cell's neighbours are found by binary search.
+     */
+    private int sortByCell(double[] x, double[] y, boolean[] airborne) {
+        if (sorted.length < ids.length) {
+            sorted = new long[ids.length];
         }
+        int m = 0;
         for (int i = 0; i < ids.length; i++) {
-            if (!airborne[i]) {
-                continue;
+            if (airborne[i]) {
+                long cell = cellKey((int) Math.floor(x[i] / NEAR), (int) Math.floor(y[i] / NEAR));
+                sorted[m++] = (cell << INDEX_BITS) | i;
             }
-            int cx = (int) Math.floor(x[i] / NEAR);
-            int cy = (int) Math.floor(y[i] / NEAR);
-            long k = key(cx, cy);
-            int[] cell = grid.get(k);
-            if (cell == null) {
-                cell = new int[CELL_HEADER + 5];
-                cell[1] = cx;
-                cell[2] = cy;
-                grid.put(k, cell);
-            }
-            if (CELL_HEADER + cell[0] >= cell.length) {
-                cell = Arrays.copyOf(cell, cell.length * 2);
-                grid.put(k, cell);
-            }
-            cell[CELL_HEADER + cell[0]++] = i;
         }
-        grid.values().removeIf(c -> c[0] == 0);
+        Arrays.sort(sorted, 0, m);
+        return m;
     }
 
-    /**
-     * Returns a unique key for cell (cx, cy), scrambled (a bijection) so that neighbouring
-     * cells do not pile into one hash bucket, as Long's hashCode (cx ^ cy) would make them.
-     */
-    private static long key(int cx, int cy) {
-        return RandomStreams.mix(((long) cx << 32) | (cy & 0xFFFFFFFFL));
+    private int runEnd(int from, int m) {
+        long cell = sorted[from] >>> INDEX_BITS;
+        int i = from + 1;
+        while (i < m && (sorted[i] >>> INDEX_BITS) == cell) {
+            i++;
+        }
+        return i;
+    }
+
+    /** Returns the first position whose cell key is at least {@code cell}. */
+    private int firstOf(long cell, int m) {
+        long target = cell << INDEX_BITS;
+        int lo = 0;
+        int hi = m;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (sorted[mid] < target) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
+    }
+
+    /** Packs cell (cx, cy) into 44 bits, ordered by cx then cy. */
+    private static long cellKey(int cx, int cy) {
+        return ((long) (cx + CELL_OFFSET) << CELL_BITS) | ((cy + CELL_OFFSET) & CELL_MASK);
     }
 }
