@@ -88,11 +88,12 @@ public record MbcapParams(
     /**
      * The original protocol the paper compares against (reference Decision 1): 50 predicted
      * points (25 s) as float32, so 640-byte beacons; a static 90 m reaction distance; a 20 m
-     * move-aside distance; the 2017 timeouts (passing 3 s, deadlock 60 s; reference §12).
+     * move-aside distance; the 2017 settings of reference §12: a risk time range of 3 s, a risk
+     * check every 2 s, passing 3 s, deadlock 60 s.
      */
     public static final MbcapParams MBCAP_I = new MbcapParams("MBCAP-i",
             0.2, 5, 0.5, 1.0, 10.0,
-            20.0, 50.0, 0.5, 1.0, 10,
+            20.0, 50.0, 3.0, 2.0, 10,
             2.5, 1.5, 0.1, 20.0, -0.6,
             5.0, 3.0, 4.0, 5.0, 60.0,
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,

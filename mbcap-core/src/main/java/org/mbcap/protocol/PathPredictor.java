@@ -24,17 +24,23 @@ import org.mbcap.mission.FlightPlan;
  *
  * <p>Differs from ArduSim (reference Decision 4): constant-speed points keep their spacing
  * across a vertex, and a Go-on-please prediction without a known risk point is the position
- * alone (no (0,0,0) filler). Stateless and thread-safe.
+ * alone (no (0,0,0) filler). Also, an accelerating UAV is predicted to accelerate only up to
+ * its planned speed, which the autopilot never exceeds (WPNAV_SPEED): ArduSim extrapolates the
+ * acceleration over the whole horizon, so a UAV leaving its take-off at 2.5 m/s² predicts
+ * itself 750 m further along over MBCAP-i's 25 s, and stops for UAVs it would never meet.
+ * Stateless and thread-safe.
  */
 public final class PathPredictor {
 
     private final MbcapParams params;
     private final FlightPlan plan;
+    private final double plannedSpeed;
 
-    /** Creates a predictor along {@code plan}. */
-    public PathPredictor(MbcapParams params, FlightPlan plan) {
+    /** Creates a predictor along {@code plan} for a UAV planned to fly at {@code plannedSpeed}. */
+    public PathPredictor(MbcapParams params, FlightPlan plan, double plannedSpeed) {
         this.params = params;
         this.plan = plan;
+        this.plannedSpeed = plannedSpeed;
     }
 
     /**
@@ -132,12 +138,13 @@ public final class PathPredictor {
         }
         double hop = params.hopTime();
         double horizon = n * hop;
-        double total = v * horizon + 0.5 * a * horizon * horizon;
+        double cap = Math.max(v, plannedSpeed);
+        double total = travelled(v, a, cap, horizon);
         RouteWalker route = new RouteWalker(first, next);
         double previous = 0;
         for (int k = 1; k <= n; k++) {
             double t = k * hop;
-            double s = v * t + 0.5 * a * t * t;
+            double s = travelled(v, a, cap, t);
             // Constant acceleration up to D = s(T); a decelerating UAV is not predicted to
             // turn back (the reference stops at the first time s reaches D).
             if (s > total + 1e-9 || s < previous) {
@@ -151,6 +158,20 @@ public final class PathPredictor {
             previous = s;
         }
         return out;
+    }
+
+    /**
+     * Returns the distance covered in {@code t} seconds from speed {@code v} at constant
+     * acceleration {@code a}, the speed held once it reaches {@code cap} (a > 0).
+     */
+    private static double travelled(double v, double a, double cap, double t) {
+        if (a > 0) {
+            double tCap = (cap - v) / a;
+            if (t > tCap) {
+                return v * tCap + 0.5 * a * tCap * tCap + cap * (t - tCap);
+            }
+        }
+        return v * t + 0.5 * a * t * t;
     }
 
     /** Walks the polyline first, plan[next], plan[next+1], ... by arc length, forward only. */

@@ -75,7 +75,7 @@ public final class Beaconing {
         this.status = status;
         this.radio = radio;
         this.codec = new BeaconCodec(params.pointEncoding());
-        this.predictor = new PathPredictor(params, plan);
+        this.predictor = new PathPredictor(params, plan, plannedSpeed);
     }
 
     /** Returns the prediction of the last beacon built, or empty if none could be built. */

@@ -30,7 +30,7 @@ class PathPredictorTest {
     }
 
     private static List<UtmPoint> predict(FlightPlan plan, MotionState m, ProtocolStatus s) {
-        return new PathPredictor(E, plan).predict(m, s);
+        return new PathPredictor(E, plan, 15).predict(m, s);
     }
 
     @ParameterizedTest(name = "{0} m/s")
@@ -74,6 +74,19 @@ class PathPredictorTest {
             assertThat(pts.get(k).x() - Fixtures.X0).isCloseTo(100 + v * t + a * t * t / 2,
                     within(1e-9));
         }
+    }
+
+    @Test
+    void accelerationIsPredictedOnlyUpToThePlannedSpeed() {
+        // 5 m/s, accelerating at 2 m/s², planned 8 m/s: 8 m/s reached after 1.5 s.
+        MotionState m = motion(0, at(100, 0), 5, 2.0, 1);
+        List<UtmPoint> pts = new PathPredictor(E, EAST_THEN_NORTH, 8).predict(m,
+                status(ProtocolState.NORMAL));
+        assertThat(pts).hasSize(E.predictedPointsAfterFirst(5) + 1);
+        assertThat(pts.get(2).x() - Fixtures.X0).isCloseTo(100 + 5 + 1, within(1e-9));
+        double at3s = 5 * 1.5 + 0.5 * 2 * 1.5 * 1.5 + 8 * 1.5;  // 1.5 s accelerating, then 8 m/s
+        assertThat(pts.get(6).x() - Fixtures.X0).isCloseTo(100 + at3s, within(1e-9));
+        assertThat(pts.get(7).distance2d(pts.get(6))).isCloseTo(8 * 0.5, within(1e-9));
     }
 
     @Test
@@ -192,7 +205,7 @@ class PathPredictorTest {
     @Test
     void mbcapIPredictsFiftyPoints() {
         MotionState m = motion(0, at(0, 0), 10, 0, 1);
-        List<UtmPoint> pts = new PathPredictor(MbcapParams.MBCAP_I, EAST_THEN_NORTH)
+        List<UtmPoint> pts = new PathPredictor(MbcapParams.MBCAP_I, EAST_THEN_NORTH, 10)
                 .predict(m, status(ProtocolState.NORMAL));
         assertThat(pts).hasSize(50);
         assertThat(pts.get(49).x() - Fixtures.X0).isCloseTo(245, within(1e-9));

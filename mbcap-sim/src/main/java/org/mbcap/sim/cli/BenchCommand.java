@@ -7,6 +7,7 @@ import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.mbcap.sim.copter.GpsErrorModel;
@@ -86,7 +87,7 @@ public final class BenchCommand implements Callable<Integer> {
     private Scenario scenario(int n, double limit, Protocol p) {
         return new Scenario("bench", "bench-" + n, "random fleet of " + n, seed, p,
                 JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, limit, 0.05,
-                ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, List.of(),
+                ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, Map.of(), List.of(),
                 Optional.of(RandomFleetSpec.paper(n)));
     }
 

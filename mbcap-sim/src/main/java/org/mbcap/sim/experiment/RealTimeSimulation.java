@@ -80,6 +80,7 @@ public final class RealTimeSimulation {
             CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
             VirtualCopter vc = new VirtualCopter(s.id(), config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), t0);
+            CopterParams.apply(scenario.copterParams(), vc);
             SynchronizedCopter copter = new SynchronizedCopter(vc);
             copters.add(copter);
             byId.put(s.id(), copter);

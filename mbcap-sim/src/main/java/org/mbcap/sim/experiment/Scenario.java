@@ -1,7 +1,10 @@
 package org.mbcap.sim.experiment;
 
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.util.Collections;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
 import java.util.Optional;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.protocol.MbcapParams;
@@ -26,18 +29,22 @@ import org.mbcap.sim.radio.ChannelConfig;
  * @param channel the wireless channel
  * @param wind constant wind
  * @param gpsError GPS error of every UAV
+ * @param copterParams ArduPilot parameters set on every virtual copter (e.g. ANGLE_MAX), in
+ *     their units (cdeg, cm/s, ...)
  * @param uavs the UAVs, empty when {@code randomFleet} is given
  * @param randomFleet a random fleet of paper §5.4.1 instead of listed UAVs
  */
 public record Scenario(String source, String name, String description, long seed,
         Protocol protocol, ObjectNode paramOverrides, GeoPoint origin, double timeLimit,
         double physicsStep, ChannelConfig channel, Wind wind, GpsErrorModel gpsError,
-        List<UavSpec> uavs, Optional<RandomFleetSpec> randomFleet) {
+        Map<String, Double> copterParams, List<UavSpec> uavs,
+        Optional<RandomFleetSpec> randomFleet) {
 
     /** Copies the mutable parts and checks that exactly one of uavs and randomFleet is given. */
     public Scenario {
         uavs = List.copyOf(uavs);
         paramOverrides = paramOverrides.deepCopy();
+        copterParams = Collections.unmodifiableMap(new TreeMap<>(copterParams));
         if (uavs.isEmpty() == randomFleet.isEmpty()) {
             throw new IllegalArgumentException("a scenario lists uavs or asks for a "
                     + "randomFleet, not both or neither");
@@ -59,36 +66,47 @@ public record Scenario(String source, String name, String description, long seed
     /** Returns a copy with another seed. */
     public Scenario withSeed(long newSeed) {
         return new Scenario(source, name, description, newSeed, protocol, paramOverrides,
-                origin, timeLimit, physicsStep, channel, wind, gpsError, uavs, randomFleet);
+                origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
+                uavs, randomFleet);
     }
 
     /** Returns a copy flying another protocol (the overrides apply to its preset). */
     public Scenario withProtocol(Protocol newProtocol) {
         return new Scenario(source, name, description, seed, newProtocol, paramOverrides,
-                origin, timeLimit, physicsStep, channel, wind, gpsError, uavs, randomFleet);
+                origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
+                uavs, randomFleet);
     }
 
     /** Returns a copy with another time limit [s]. */
     public Scenario withTimeLimit(double seconds) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                seconds, physicsStep, channel, wind, gpsError, uavs, randomFleet);
+                seconds, physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet);
     }
 
     /** Returns a copy with another wind. */
     public Scenario withWind(Wind newWind) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, newWind, gpsError, uavs, randomFleet);
+                timeLimit, physicsStep, channel, newWind, gpsError, copterParams,
+                uavs, randomFleet);
     }
 
     /** Returns a copy with other UAVs. */
     public Scenario withUavs(List<UavSpec> newUavs) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, newUavs, randomFleet);
+                timeLimit, physicsStep, channel, wind, gpsError, copterParams, newUavs,
+                randomFleet);
+    }
+
+    /** Returns a copy setting ArduPilot parameters on every copter. */
+    public Scenario withCopterParams(Map<String, Double> params) {
+        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
+                timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet);
     }
 
     /** Returns a copy with another channel. */
     public Scenario withChannel(ChannelConfig newChannel) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, newChannel, wind, gpsError, uavs, randomFleet);
+                timeLimit, physicsStep, newChannel, wind, gpsError, copterParams,
+                uavs, randomFleet);
     }
 }

@@ -16,8 +16,10 @@ import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
+import java.util.TreeMap;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.geo.UtmProjection;
@@ -29,6 +31,7 @@ import org.mbcap.mission.MissionFrame;
 import org.mbcap.mission.MissionItem;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.copter.Wind;
 import org.mbcap.sim.radio.ChannelConfig;
 import org.mbcap.sim.radio.RangeModel;
@@ -80,7 +83,7 @@ public final class ScenarioLoader {
     private static Scenario fromTree(Path file, JsonNode root) throws ScenarioException {
         JsonFields f = new JsonFields(file, "", root);
         f.allowOnly("name", "description", "seed", "protocol", "params", "origin", "altitude",
-                "timeLimit", "physicsStep", "channel", "wind", "gpsError", "uavs",
+                "timeLimit", "physicsStep", "channel", "wind", "gpsError", "copter", "uavs",
                 "randomFleet");
         String name = f.requiredText("name");
         if (!name.matches("[A-Za-z0-9._-]+")) {
@@ -98,6 +101,7 @@ public final class ScenarioLoader {
         ChannelConfig channel = channel(f);
         Wind wind = wind(f);
         GpsErrorModel gps = gps(f);
+        Map<String, Double> copter = copterParams(f);
         boolean listed = f.has("uavs");
         boolean random = f.has("randomFleet");
         if (listed == random) {
@@ -107,7 +111,7 @@ public final class ScenarioLoader {
         List<UavSpec> uavs = listed ? uavs(f, file, origin, altitude) : List.of();
         Optional<RandomFleetSpec> fleet = random ? Optional.of(randomFleet(f)) : Optional.empty();
         return new Scenario(file.toString(), name, description, seed, protocol, overrides,
-                origin, timeLimit, physicsStep, channel, wind, gps, uavs, fleet);
+                origin, timeLimit, physicsStep, channel, wind, gps, copter, uavs, fleet);
     }
 
     private static ObjectNode paramOverrides(JsonFields f) throws ScenarioException {
@@ -188,6 +192,30 @@ public final class ScenarioLoader {
         g.allowOnly("bias", "noise", "drift");
         return new GpsErrorModel(g.number("bias", 0, 0, 50, " m"), g.number("noise", 0, 0, 50,
                 " m"), g.number("drift", 0, 0, 10, " m/sqrt(s)"));
+    }
+
+    /** ArduPilot parameters for every copter, checked by setting them on a test copter. */
+    private static Map<String, Double> copterParams(JsonFields f) throws ScenarioException {
+        Optional<JsonFields> o = f.object("copter");
+        if (o.isEmpty()) {
+            return Map.of();
+        }
+        JsonFields g = o.get();
+        List<String> known = new ArrayList<>(VirtualCopter.paramNames());
+        known.removeIf(n -> n.startsWith("SIM_WIND"));  // the scenario's wind says that
+        g.allowOnly(known.toArray(String[]::new));
+        Map<String, Double> out = new TreeMap<>();
+        VirtualCopter probe = CopterParams.probe();
+        for (String name : known) {
+            if (g.has(name)) {
+                double v = g.number(name, 0, -1e9, 1e9, "");
+                if (!probe.setParam(name, v)) {
+                    throw g.fail(name, "the virtual copter refuses " + v);
+                }
+                out.put(name, v);
+            }
+        }
+        return out;
     }
 
     private static RandomFleetSpec randomFleet(JsonFields f) throws ScenarioException {

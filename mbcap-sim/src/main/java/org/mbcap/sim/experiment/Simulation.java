@@ -74,6 +74,7 @@ public final class Simulation {
             CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
             VirtualCopter copter = new VirtualCopter(s.id(), config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), 0);
+            CopterParams.apply(scenario.copterParams(), copter);
             UavNode node = null;
             SimUav uav;
             if (params != null) {

@@ -90,7 +90,8 @@ class SimulationTest {
         Scenario s = example("random-fleet-25");
         Scenario small = new Scenario(s.source(), "rf-small", "", 3, Protocol.MBCAP_E,
                 s.paramOverrides(), s.origin(), 1800, s.physicsStep(), s.channel(), s.wind(),
-                s.gpsError(), java.util.List.of(), Optional.of(new RandomFleetSpec(12, 2000,
+                s.gpsError(), s.copterParams(), java.util.List.of(), Optional.of(
+                        new RandomFleetSpec(12, 2000,
                         100, 250, 500, 0.75, 12, 30, 10)));
         SimulationResult r = fly(small);
         assertThat(r.uavs()).hasSize(12);
