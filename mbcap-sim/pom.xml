@@ -29,6 +29,27 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <!-- The paper's scenarios and published numbers travel inside the jar, so `paper` runs
+           anywhere; the repository's scenarios/ and docs/ folders stay the one source. -->
+      <resource>
+        <directory>${project.basedir}/../scenarios/paper</directory>
+        <targetPath>org/mbcap/sim/paper/scenarios</targetPath>
+        <includes>
+          <include>*.json</include>
+        </includes>
+      </resource>
+      <resource>
+        <directory>${project.basedir}/../docs/paper</directory>
+        <targetPath>org/mbcap/sim/paper</targetPath>
+        <includes>
+          <include>paper-results.json</include>
+        </includes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

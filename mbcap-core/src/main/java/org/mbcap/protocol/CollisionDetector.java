@@ -47,7 +47,12 @@ import org.mbcap.mission.FlightPlan;
  */
 public final class CollisionDetector {
 
-    /** Counters for metrics (paper Table 4). */
+    /**
+     * Counters for metrics (paper Table 4): risks that stopped the UAV, global timeouts that
+     * resumed the mission ("deadlocks avoided", Fig. 2 f, i, j, k) and those that ended in a
+     * landing ("deadlock failures"), and the event counter. The reference also counts a release
+     * by a landing partner as a deadlock solved; the paper's Table 4 does not.
+     */
     public record Stats(int risksDetected, int deadlocksSolved, int deadlocksFailed,
             int event) {
     }
@@ -159,7 +164,12 @@ public final class CollisionDetector {
             projectPath = true;  // a waypoint was reached since the move aside (reference 3.4)
             publish();
         }
-        if (stopping) {
+        if (stopping && plan.isFinished(ms.telemetry().lastReachedSeq())) {
+            // The last waypoint came while braking: land as the mission says, do not hover in
+            // Stand still while the beacon tells the others this UAV is landing.
+            stopping = false;
+            command(now, "resume", copter::resumeMission);
+        } else if (stopping) {
             if (ms.speed() <= params.stabilizationSpeed() || now - stopIssuedAt >= stopNanos) {
                 stopping = false;
                 idAvoiding = stopFor;
@@ -198,7 +208,8 @@ public final class CollisionDetector {
             return;
         }
         ProtocolState s = state;
-        if (globalTimeout(now, s) || otherStartedLanding(now, s)) {
+        if (globalTimeout(now, s) || otherStartedLanding(now, s) || ownMissionEnded(now, s,
+                ms)) {
             return;
         }
         Optional<OwnPrediction> own = ownPrediction.get();
@@ -252,7 +263,24 @@ public final class CollisionDetector {
             return false;
         }
         if (s == ProtocolState.OVERTAKING || command(now, "resume", copter::resumeMission)) {
-            finishSituation(now, "other UAV is landing", true);
+            finishSituation(now, "other UAV is landing", false);
+        }
+        publish();
+        return true;
+    }
+
+    /**
+     * Leaves the protocol when the own mission has reached its last waypoint: the UAV lands
+     * (paper §4.3, "land"), and its beacons already tell the others it is landing, so no one
+     * would ever negotiate with it again (the reference's quirk 11 otherwise leaves it hovering
+     * in Stand still until the global timeout lands it).
+     */
+    private boolean ownMissionEnded(long now, ProtocolState s, MotionState ms) {
+        if (s == ProtocolState.NORMAL || !plan.isFinished(ms.telemetry().lastReachedSeq())) {
+            return false;
+        }
+        if (command(now, "resume", copter::resumeMission)) {
+            finishSituation(now, "own mission finished: landing", false);
         }
         publish();
         return true;
@@ -396,7 +424,7 @@ public final class CollisionDetector {
         long otherId = other.senderId();
         if (other.landing()) {
             if (command(now, "resume", copter::resumeMission)) {
-                finishSituation(now, "other UAV is landing", true);
+                finishSituation(now, "other UAV is landing", false);
             }
             return;
         }

@@ -169,7 +169,9 @@ class CollisionDetectorScenarioTest {
         var back = f.stateChanges(1).get(1);
         assertThat(back.reason()).contains("landing");
         assertThat(f.uav(1).copter().mode()).isEqualTo(FlightMode.AUTO);
-        assertThat(f.uav(1).node().detector().stats().deadlocksSolved()).isEqualTo(1);
+        // A partner that lands did not resolve anything by the protocol: not a solved deadlock.
+        assertThat(f.uav(1).node().detector().stats().deadlocksSolved()).isZero();
+        assertThat(f.uav(1).node().detector().stats().deadlocksFailed()).isZero();
         assertThat(f.runUntil(() -> f.uav(1).copter().finished(), 300)).isTrue();
     }
 

@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -12,10 +11,7 @@ import org.mbcap.protocol.BrakeModel;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.sim.copter.BrakeTest;
 import org.mbcap.sim.copter.BrakeTestCsv;
-import org.mbcap.sim.copter.CopterConfig;
-import org.mbcap.sim.export.PlotPoint;
-import org.mbcap.sim.export.SeriesStyle;
-import org.mbcap.sim.export.SvgPlot;
+import org.mbcap.sim.paper.BrakeFigure;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -62,34 +58,17 @@ public final class BrakeTestCommand implements Callable<Integer> {
             return ExitCodes.USAGE;
         }
         BrakeModel fit = params.brakeModel();
-        List<Double> speeds = new ArrayList<>();
-        for (double v = 1; v <= 15.0001; v += 0.5) {
-            speeds.add(v);
-        }
-        List<BrakeTest.Result> results = BrakeTest.run(CopterConfig.ARDUCOPTER_DEFAULTS, fit,
-                speeds, step);
+        List<BrakeTest.Result> results = BrakeFigure.measure(fit, step);
         Files.createDirectories(out);
         Files.writeString(out.resolve("brake-test.csv"), BrakeTestCsv.toCsv(results));
-        List<PlotPoint> measured = new ArrayList<>();
-        List<PlotPoint> fitted = new ArrayList<>();
-        boolean ok = true;
         stdout.println("speed (m/s)  measured (m)  fit (m)  error");
         for (BrakeTest.Result r : results) {
-            measured.add(new PlotPoint(r.speed(), r.measuredDistance()));
             stdout.printf(Locale.ROOT, "%11.1f  %12.2f  %7.2f  %+5.1f %%%n", r.speed(),
                     r.measuredDistance(), r.fitDistance(), 100 * r.relativeError());
-            if (r.speed() >= 2 && Math.abs(r.relativeError()) > 0.20) {
-                ok = false;
-            }
         }
-        for (double v = 0; v <= 15.0001; v += 0.1) {
-            fitted.add(new PlotPoint(v, fit.stoppingDistance(v)));
-        }
-        SvgPlot plot = SvgPlot.builder("Brake distance vs flight speed (" + params.name()
-                + " fit)").xAxis("Flight speed", "m/s").yAxis("Brake distance", "m").yFromZero()
-                .series("Measured distance", SeriesStyle.MARKERS, measured)
-                .series("Fitted curve", SeriesStyle.LINE, fitted).build();
-        Files.writeString(out.resolve("brake-test.svg"), plot.toSvg());
+        boolean ok = BrakeFigure.worstError(results) <= 0.20;
+        Files.writeString(out.resolve("brake-test.svg"), BrakeFigure.svg(results, fit,
+                params.name()));
         stdout.println((ok ? "Every speed from 2 to 15 m/s stops within 20 % of the fit."
                 : "Some speeds stop more than 20 % off the fit.") + " Outputs in "
                 + out.toAbsolutePath().normalize());

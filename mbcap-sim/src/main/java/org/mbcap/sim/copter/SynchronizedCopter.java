@@ -123,6 +123,11 @@ public final class SynchronizedCopter implements Copter {
         return copter.landed();
     }
 
+    /** Returns the sequence number of the last mission item reached. */
+    public synchronized int lastReachedSeq() {
+        return copter.lastReachedSeq();
+    }
+
     /** Tells whether it finished its mission (landed and disarmed). */
     public synchronized boolean finished() {
         return copter.finished();

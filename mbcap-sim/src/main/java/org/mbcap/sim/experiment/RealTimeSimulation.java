@@ -230,7 +230,8 @@ public final class RealTimeSimulation {
                         ys[i] = p.y();
                         zs[i] = p.z();
                         air[i] = c.armed() && !c.landed();
-                        landing[i] = c.mode() == FlightMode.LAND;
+                        landing[i] = c.mode() == FlightMode.LAND || uavs.get(i).setup()
+                                .flightPlan().isFinished(c.lastReachedSeq());
                         SimUav u = uavs.get(i);
                         if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
                             u.finished(recorder.seconds(now));

@@ -29,6 +29,7 @@ public final class SimUav {
     private final List<TrackPoint> track = new ArrayList<>();
     private final List<StateSpan> states = new ArrayList<>();
     private final List<BuiltBeacon> beacons = new ArrayList<>();
+    private final List<TrackPoint> reported = new ArrayList<>();
     private ProtocolState state = ProtocolState.NORMAL;
     private double stateSince = Double.NaN;
     private Optional<OwnPrediction> lastPrediction = Optional.empty();
@@ -80,6 +81,14 @@ public final class SimUav {
     /** Returns the protocol states over time, as closed spans. */
     public List<StateSpan> states() {
         return states;
+    }
+
+    /**
+     * Returns the positions the telemetry reported (GPS error and latency included), recorded
+     * with the beacons: the reference measures its prediction error against these (§8).
+     */
+    public List<TrackPoint> reportedTrack() {
+        return reported;
     }
 
     /** Returns the beacons built (not the resends), if recorded. */
@@ -149,6 +158,13 @@ public final class SimUav {
         if (node == null) {
             return;
         }
+        copter.telemetry().ifPresent(t -> {
+            double at = toSeconds.applyAsDouble(t.timeNanos());
+            if (reported.isEmpty() || reported.get(reported.size() - 1).t() < at) {
+                reported.add(new TrackPoint(at, t.position(), t.heading(), t.groundSpeed(),
+                        t.verticalSpeed()));
+            }
+        });
         Optional<OwnPrediction> p = node.beaconing().ownPrediction();
         if (p.isPresent() && (lastPrediction.isEmpty() || p.get() != lastPrediction.get())) {
             beacons.add(new BuiltBeacon(id(), toSeconds.applyAsDouble(p.get().captureNanos()),

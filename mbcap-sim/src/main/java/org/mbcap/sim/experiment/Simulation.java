@@ -7,6 +7,7 @@ import java.util.Map;
 import java.util.random.RandomGenerator;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.protocol.ProtocolListener;
@@ -174,7 +175,10 @@ public final class Simulation {
             ys[i] = p.y();
             zs[i] = p.z();
             airborne[i] = c.armed() && !c.landed();
-            landing[i] = c.mode() == org.mbcap.copter.FlightMode.LAND;
+            // Landing as the reference's detector counts it (§7.5): in LAND, or past the last
+            // waypoint on the way down; the protocol is off then (paper §4.4).
+            landing[i] = c.mode() == FlightMode.LAND
+                    || u.setup().flightPlan().isFinished(c.lastReachedSeq());
             if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
                 u.finished(t);
                 flying--;

@@ -1,0 +1,127 @@
+package org.mbcap.sim.paper;
+
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import org.mbcap.geo.GeoPoint;
+import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.Wind;
+import org.mbcap.sim.experiment.Protocol;
+import org.mbcap.sim.experiment.RandomFleetSpec;
+import org.mbcap.sim.experiment.Scenario;
+import org.mbcap.sim.experiment.ScenarioException;
+import org.mbcap.sim.experiment.ScenarioLoader;
+import org.mbcap.sim.experiment.UavSpec;
+import org.mbcap.sim.radio.ChannelConfig;
+
+/**
+ * What every reproduction shares: the repetitions, the seed, whether it is the quick variant
+ * the test suite runs, the parallel runner, the paper's numbers, and the fleet results that
+ * Table 4, Table 5 and Figures 16-19 all use (flown once).
+ */
+final class PaperContext {
+
+    /** Fleet sizes of paper §5.4. */
+    static final List<Integer> FLEET_SIZES = List.of(25, 50, 75, 100);
+
+    private final int reps;
+    private final long seed;
+    private final boolean quick;
+    private final Runs runs;
+    private final PaperReference reference = PaperReference.load();
+    private FleetStudy fleets;
+
+    PaperContext(int reps, long seed, boolean quick, Runs runs) {
+        this.reps = reps;
+        this.seed = seed;
+        this.quick = quick;
+        this.runs = runs;
+    }
+
+    int reps() {
+        return reps;
+    }
+
+    long seed() {
+        return seed;
+    }
+
+    /** Tells whether this is the reduced variant (short missions, coarse grids). */
+    boolean quick() {
+        return quick;
+    }
+
+    Runs runs() {
+        return runs;
+    }
+
+    PaperReference reference() {
+        return reference;
+    }
+
+    /** Returns the seeds of the repetitions: seed, seed + 1, ... */
+    List<Long> seeds() {
+        List<Long> s = new ArrayList<>();
+        for (int r = 0; r < reps; r++) {
+            s.add(seed + r);
+        }
+        return s;
+    }
+
+    /** Loads paper scenario {@code name} (scenarios/paper/NAME.json, shipped in the jar). */
+    Scenario scenario(String name) {
+        String resource = "scenarios/" + name + ".json";
+        try (InputStream in = PaperContext.class.getResourceAsStream(resource)) {
+            if (in == null) {
+                throw new IllegalStateException("scenario " + name + " is missing from the jar");
+            }
+            return ScenarioLoader.parse(Path.of("scenarios/paper/" + name + ".json"),
+                    new String(in.readAllBytes(), StandardCharsets.UTF_8));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        } catch (ScenarioException e) {
+            throw new IllegalStateException("paper scenario " + name + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** Returns a scenario made of listed UAVs, with the run defaults. */
+    static Scenario ofUavs(String name, Protocol protocol, long seed, double timeLimit,
+            List<UavSpec> uavs) {
+        return new Scenario("paper", name, "", seed, protocol,
+                JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, timeLimit,
+                0.05, ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, Map.of(), uavs,
+                Optional.empty());
+    }
+
+    /** Returns a random-fleet scenario of paper §5.4.1 with {@code uavs} UAVs. */
+    Scenario fleet(int uavs, Protocol protocol, long fleetSeed) {
+        RandomFleetSpec p = RandomFleetSpec.paper(uavs);
+        RandomFleetSpec spec = quick ? new RandomFleetSpec(uavs, p.areaSide(), p.minDistance(),
+                p.segmentMin(), p.segmentMax(), p.alpha(), 12, p.altitude(), p.speed()) : p;
+        double limit = 60 + spec.waypoints() * spec.segmentMax() / spec.speed() * 1.5;
+        return new Scenario("paper", "fleet-" + uavs, "", fleetSeed, protocol,
+                JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, limit, 0.05,
+                ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, Map.of(), List.of(),
+                Optional.of(spec));
+    }
+
+    /** Returns the fleet study, flying it the first time it is asked for. */
+    synchronized FleetStudy fleets() {
+        if (fleets == null) {
+            fleets = FleetStudy.fly(this);
+        }
+        return fleets;
+    }
+
+    /** Returns the origin of generated scenarios. */
+    static GeoPoint origin() {
+        return ScenarioLoader.DEFAULT_ORIGIN;
+    }
+}
