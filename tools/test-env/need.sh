@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Makes sure the named commands exist, installing their Debian packages when run as root.
+# Usage: need.sh socat [ip ...]. Fails with what to install when it cannot.
+set -euo pipefail
+declare -A package=([socat]=socat [ip]=iproute2)
+missing=()
+for cmd in "$@"; do
+    command -v "$cmd" >/dev/null || missing+=("${package[$cmd]:-$cmd}")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get install -y -q "${missing[@]}" >&2 || { apt-get update -q >&2 \
+        && apt-get install -y -q "${missing[@]}" >&2; }
+else
+    echo "missing: ${missing[*]}; install them (Debian: apt-get install -y ${missing[*]})" >&2
+    exit 1
+fi
