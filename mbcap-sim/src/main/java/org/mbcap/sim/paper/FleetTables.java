@@ -41,9 +41,16 @@ final class FleetTables {
                 double failures = mean(runs, r -> r.deadlocksFailed());
                 csv.row(p.label(), size, expected, risks, soft, hard, avoided, failures);
                 JsonNode pr = paper.get(row++);
+                String verdict = Verdicts.row(List.of(
+                        new Verdicts.Figure("expected", expected, pr.get(2).asDouble(), 1),
+                        new Verdicts.Figure("risks/2", risks / 2, pr.get(3).asDouble(), 1),
+                        new Verdicts.Figure("soft", soft, pr.get(4).asDouble(), 0.5),
+                        new Verdicts.Figure("hard", hard, pr.get(5).asDouble(), 0.5),
+                        new Verdicts.Figure("avoided", avoided, pr.get(6).asDouble(), 0.5),
+                        new Verdicts.Figure("failures", failures, pr.get(7).asDouble(), 0.5)));
                 rows.add(List.of(p.label(), Integer.toString(size), pair(expected, pr.get(2)),
                         pair(risks, pr.get(3)), pair(soft, pr.get(4)), pair(hard, pr.get(5)),
-                        pair(avoided, pr.get(6)), pair(failures, pr.get(7))));
+                        pair(avoided, pr.get(6)), pair(failures, pr.get(7)), verdict));
             }
         }
         for (int size : PaperContext.FLEET_SIZES) {
@@ -71,8 +78,11 @@ final class FleetTables {
                 + "(hard), without the landing UAVs; \"expected\" comes from the same fleets "
                 + "flown without protocol. Each cell: ours / paper's.");
         md.table(List.of("protocol", "UAVs", "collisions expected", "risks detected",
-                "soft collisions", "hard collisions", "deadlocks avoided", "deadlock failures"),
-                rows);
+                "soft collisions", "hard collisions", "deadlocks avoided", "deadlock failures",
+                "verdict"), rows);
+        checks.add(Verdicts.RISKS_NOTE);
+        checks.add(Verdicts.SMALL_COUNTS_NOTE);
+        checks.add(Verdicts.MBCAP_I_NOTE);
         md.bullets(checks);
         return new Section("table4", "Table 4. Collision avoidance in random fleets",
                 md.toString(), Section.files("table4.csv", csv.toString()));
@@ -129,10 +139,21 @@ final class FleetTables {
             csv.row(label, s[0], s[1], s[2], ref ? Double.NaN : s[3], s[4], s[5], s[6],
                     ref ? Double.NaN : s[7], s[8]);
             JsonNode pr = paper.get(row++);
+            String[] names = {"time min", "time mean", "time max", "time overhead",
+                "length min", "length mean", "length max", "length overhead", "speed"};
+            List<Verdicts.Figure> figures = new ArrayList<>();
+            for (int k = 0; k < 9; k++) {
+                boolean overhead = k == 3 || k == 7;
+                if (!(ref && overhead)) {
+                    figures.add(new Verdicts.Figure(names[k], s[k], pr.get(k + 1).asDouble(),
+                            0));
+                }
+            }
             rows.add(List.of(label, pair(s[0], pr.get(1)), pair(s[1], pr.get(2)),
                     pair(s[2], pr.get(3)), ref ? "-" : pair(s[3], pr.get(4)),
                     pair(s[4], pr.get(5)), pair(s[5], pr.get(6)), pair(s[6], pr.get(7)),
-                    ref ? "-" : pair(s[7], pr.get(8)), pair(s[8], pr.get(9), 2)));
+                    ref ? "-" : pair(s[7], pr.get(8)), pair(s[8], pr.get(9), 2),
+                    Verdicts.row(figures)));
         }
         Markdown md = new Markdown();
         md.paragraph("Flight time (s) and length (m) per UAV: minimum, mean and maximum within "
@@ -141,7 +162,8 @@ final class FleetTables {
                 + "paper's.");
         md.table(List.of("protocol", "time min", "time mean", "time max", "max time overhead",
                 "length min", "length mean", "length max", "max length overhead",
-                "mean speed (m/s)"), rows);
+                "mean speed (m/s)", "verdict"), rows);
+        md.bullets(List.of(Verdicts.MAX_OVERHEAD_NOTE));
         return new Section("table5", "Table 5. Flight time and length in random fleets",
                 md.toString(), Section.files("table5.csv", csv.toString()));
     }

@@ -92,8 +92,8 @@ final class OverheadTables {
                         + " (the paper: none)",
                 close + " of " + rows.size() + " overheads within ±50 % of the paper's",
                 "MBCAP-e's overhead lower than MBCAP-i's: UAV 1 in " + lowerUav1 + " of "
-                        + TABLE1.size() + " scenarios, UAV 2 in " + lowerUav2 + " (the "
-                        + "paper: all)",
+                        + TABLE1.size() + " scenarios, UAV 2 in " + lowerUav2 + " of "
+                        + TABLE1.size() + " (the paper: all)",
                 Verdicts.OVERHEAD_NOTE));
         return new Section("table1", "Table 1. Flight time overhead", md.toString(),
                 Section.files("table1.csv", csv.toString()));

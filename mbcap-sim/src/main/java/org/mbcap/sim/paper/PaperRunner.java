@@ -44,6 +44,11 @@ public final class PaperRunner {
                     + "threads (%.0fx real time overall).", String.join(" ", keys), reps, seed,
                     quick ? " --quick" : "", runs.runs(), runs.simulatedSeconds(), wall,
                     threads, runs.simulatedSeconds() / wall);
+            if (quick) {
+                summary += " The quick variant flies short missions on coarse grids: its "
+                        + "figures show that every step runs, not what the paper found, so its "
+                        + "verdicts are expected to differ.";
+            }
             Path md = PaperReport.write(out, sections, summary);
             progress.print("\r");
             return new Outcome(md, keys, wall, runs.simulatedSeconds(), runs.runs());

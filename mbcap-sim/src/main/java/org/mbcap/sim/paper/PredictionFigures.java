@@ -76,17 +76,23 @@ final class PredictionFigures {
         }
         Markdown md = new Markdown().figure("fig7a.svg", "Fig. 7a").figure("fig7b.svg",
                 "Fig. 7b");
+        double truth = straightMax(err.eTruth(), err.straight());
+        double paperMax = ctx.reference().claim("prediction_max_error_constant_speed_15ms_m")
+                .asDouble();
         md.bullets(List.of("Largest error of MBCAP-e at constant speed on the straight legs "
                 + "(beacons whose whole horizon falls at 15 m/s, more than "
-                + (int) CLEAR_OF_CORNER + " m from the corner and the ends), measured as the "
-                + "reference does, against the reported path: " + Markdown.num(straightMaxE, 2)
-                + " m (the paper: about " + ctx.reference().claim(
-                        "prediction_max_error_constant_speed_15ms_m").asDouble() + " m); MBCAP-i: "
-                + Markdown.num(straightMaxI, 2) + " m",
-                "Against ground truth MBCAP-e's largest straight-leg error is "
-                + Markdown.num(straightMax(err.eTruth(), err.straight()), 2) + " m: the "
-                + "reported position is 0.1 s old (the telemetry latency), 1.5 m at 15 m/s, "
+                + (int) CLEAR_OF_CORNER + " m from the corner and the ends), against the "
+                + "true path: " + Markdown.num(truth, 2) + " m (the paper: about "
+                + paperMax + " m; " + Verdicts.ratio(truth, paperMax) + "). Most of it is "
+                + "the telemetry latency: the reported position is 0.1 s old, 1.5 m at 15 m/s, "
                 + "and every prediction inherits that lag.",
+                "Measured as the reference does, against the reported path (Fig. 7a/7b): "
+                + Markdown.num(straightMaxE, 2) + " m for MBCAP-e and "
+                + Markdown.num(straightMaxI, 2) + " m for MBCAP-i. On a straight leg at "
+                + "constant speed our virtual copter reports exactly the line and speed the "
+                + "prediction assumes, so only the reported path's own noise could show here; "
+                + "the paper's SITL measured about a metre, which our noise-free copter does "
+                + "not reproduce unless a scenario adds GPS error.",
                 "As in the paper, the error peaks while accelerating, in the curve and while "
                 + "braking to land."));
         return new Section("fig7", "Figure 7. Predicted location error vs flight time",

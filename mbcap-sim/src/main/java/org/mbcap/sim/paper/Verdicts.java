@@ -1,5 +1,7 @@
 package org.mbcap.sim.paper;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 
 /** One-line verdicts comparing a figure of ours with the paper's, and why they differ. */
@@ -18,7 +20,68 @@ final class Verdicts {
             + "headwind slows a 10 m/s mission a little, as in the paper; the overheads stay "
             + "those of calm air, as the paper found.";
 
+    /** How our risks detected are counted, and why they are about twice the paper's. */
+    static final String RISKS_NOTE = "Risks detected: we count every UAV that stops for a "
+            + "risk, so an encounter that both UAVs detect counts twice. The paper counts \"the "
+            + "number of times the collision-avoidance protocol was enforced\" (§5.4); we read "
+            + "that as once per encounter, so the verdicts compare half our count with the "
+            + "paper's.";
+
+    /** Why Table 4's small counts differ from the paper's by more than half. */
+    static final String SMALL_COUNTS_NOTE = "Collisions and deadlocks are rare events: with 3 "
+            + "fleets per size a mean of 0.33 is one event (the paper's 0.08 is one in 12 "
+            + "fleets), so differences below about one event per experiment are the noise of "
+            + "the repetitions, not of the model; run --reps 12 to compare at the paper's "
+            + "sample size.";
+
+    /** Why our MBCAP-i detects more risks, and resolves more of its deadlocks. */
+    static final String MBCAP_I_NOTE = "MBCAP-i detects more risks here than in the paper for "
+            + "the reason given under Fig. 5a: it predicts the reference's fixed 50 points (25 s)"
+            + " at every speed, so it sees encounters earlier and more often. Its deadlocks "
+            + "(avoided + failures: of the paper's order) end more often in a solution here; "
+            + "both outcomes hinge on the 60 s global timeout racing the passing of the other "
+            + "UAVs, and we have not found in the paper or the reference what made the paper's "
+            + "MBCAP-i fail more of them.";
+
+    /** Why Table 5's largest overheads are below the paper's. */
+    static final String MAX_OVERHEAD_NOTE = "The largest overhead is the worst single UAV of an "
+            + "experiment, so it follows that UAV's chain of encounters: ours are lower because "
+            + "each stop and resume costs less here (the acceleration noted under Table 1). "
+            + "Length overheads come "
+            + "only from moving aside (§4.5); ours are a fifth to a third of the paper's, and we "
+            + "have not found why (our copter flies straight to the safe spot and back; the "
+            + "paper does not describe its detours). The means and extremes of time and length, "
+            + "driven by the missions, agree.";
+
+    /** One figure of a table row: ours against the paper's, with an absolute tolerance. */
+    record Figure(String name, double ours, double paper, double absoluteTolerance) {
+    }
+
     private Verdicts() {
+    }
+
+    /**
+     * One verdict for a table row: "close" when every figure is within ±50 % of the paper's or
+     * within its absolute tolerance (for counts near zero, where a ratio means nothing), else
+     * the figures that differ.
+     */
+    static String row(List<Figure> figures) {
+        List<String> off = new ArrayList<>();
+        for (Figure f : figures) {
+            if (Double.isNaN(f.paper()) || Double.isNaN(f.ours())) {
+                continue;
+            }
+            double diff = Math.abs(f.ours() - f.paper());
+            boolean close = diff <= f.absoluteTolerance()
+                    || f.paper() != 0 && diff <= 0.5 * Math.abs(f.paper());
+            if (!close) {
+                off.add(f.paper() == 0
+                        ? String.format(Locale.ROOT, "%s %.2f vs 0", f.name(), f.ours())
+                        : String.format(Locale.ROOT, "%s %+.0f %%", f.name(),
+                                100 * (f.ours() / f.paper() - 1)));
+            }
+        }
+        return off.isEmpty() ? "close" : "**differs: " + String.join(", ", off) + "**";
     }
 
     /**
