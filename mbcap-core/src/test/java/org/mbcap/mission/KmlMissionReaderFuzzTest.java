@@ -1,0 +1,18 @@
+package org.mbcap.mission;
+
+import com.code_intelligence.jazzer.junit.FuzzTest;
+import java.io.ByteArrayInputStream;
+
+/**
+ * Coverage-guided fuzzing of {@link KmlMissionReader} (issue 7): any file gives missions or a
+ * {@link MissionFormatException} naming the line and the reason, never another exception.
+ * Seeds: {@code KmlMissionReaderFuzzTestInputs}; {@code ./mvnw -Pfuzz} runs it as long as asked.
+ */
+class KmlMissionReaderFuzzTest {
+
+    @FuzzTest
+    void anyFileGivesAMissionOrALineAndAReason(byte[] input) throws Exception {
+        MissionReadersFuzzSupport.check(input,
+                () -> new KmlMissionReader().read("fuzz.kml", new ByteArrayInputStream(input)));
+    }
+}
