@@ -3,6 +3,7 @@ package org.mbcap.sim.experiment;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.Collections;
 import java.util.List;
+import java.util.Objects;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.Optional;
@@ -33,12 +34,13 @@ import org.mbcap.sim.radio.ChannelConfig;
  *     their units (cdeg, cm/s, ...)
  * @param uavs the UAVs, empty when {@code randomFleet} is given
  * @param randomFleet a random fleet of paper §5.4.1 instead of listed UAVs
+ * @param faults the faults injected (issue 7), {@link FaultSpec#NONE} for none
  */
 public record Scenario(String source, String name, String description, long seed,
         Protocol protocol, ObjectNode paramOverrides, GeoPoint origin, double timeLimit,
         double physicsStep, ChannelConfig channel, Wind wind, GpsErrorModel gpsError,
         Map<String, Double> copterParams, List<UavSpec> uavs,
-        Optional<RandomFleetSpec> randomFleet) {
+        Optional<RandomFleetSpec> randomFleet, FaultSpec faults) {
 
     /** Copies the mutable parts and checks that exactly one of uavs and randomFleet is given. */
     public Scenario {
@@ -53,6 +55,18 @@ public record Scenario(String source, String name, String description, long seed
             throw new IllegalArgumentException("timeLimit must be > 0 s and physicsStep within "
                     + "0-0.1 s");
         }
+        Objects.requireNonNull(faults, "faults");
+    }
+
+    /** A scenario without injected faults. */
+    public Scenario(String source, String name, String description, long seed,
+            Protocol protocol, ObjectNode paramOverrides, GeoPoint origin, double timeLimit,
+            double physicsStep, ChannelConfig channel, Wind wind, GpsErrorModel gpsError,
+            Map<String, Double> copterParams, List<UavSpec> uavs,
+            Optional<RandomFleetSpec> randomFleet) {
+        this(source, name, description, seed, protocol, paramOverrides, origin, timeLimit,
+                physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet,
+                FaultSpec.NONE);
     }
 
     /**
@@ -67,46 +81,62 @@ public record Scenario(String source, String name, String description, long seed
     public Scenario withSeed(long newSeed) {
         return new Scenario(source, name, description, newSeed, protocol, paramOverrides,
                 origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
-                uavs, randomFleet);
+                uavs, randomFleet, faults);
     }
 
     /** Returns a copy flying another protocol (the overrides apply to its preset). */
     public Scenario withProtocol(Protocol newProtocol) {
         return new Scenario(source, name, description, seed, newProtocol, paramOverrides,
                 origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
-                uavs, randomFleet);
+                uavs, randomFleet, faults);
     }
 
     /** Returns a copy with another time limit [s]. */
     public Scenario withTimeLimit(double seconds) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                seconds, physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet);
+                seconds, physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet,
+                faults);
     }
 
     /** Returns a copy with another wind. */
     public Scenario withWind(Wind newWind) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, newWind, gpsError, copterParams,
-                uavs, randomFleet);
+                uavs, randomFleet, faults);
     }
 
     /** Returns a copy with other UAVs. */
     public Scenario withUavs(List<UavSpec> newUavs) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, newUavs,
-                randomFleet);
+                randomFleet, faults);
     }
 
     /** Returns a copy setting ArduPilot parameters on every copter. */
     public Scenario withCopterParams(Map<String, Double> params) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet);
+                timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet,
+                faults);
+    }
+
+    /** Returns a copy injecting {@code newFaults}. */
+    public Scenario withFaults(FaultSpec newFaults) {
+        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
+                timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
+                randomFleet, newFaults);
+    }
+
+    /** Returns a copy with another GPS error on every UAV. */
+    public Scenario withGpsError(GpsErrorModel newGpsError) {
+        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
+                timeLimit, physicsStep, channel, wind, newGpsError, copterParams, uavs,
+                randomFleet, faults);
     }
 
     /** Returns a copy with another channel. */
     public Scenario withChannel(ChannelConfig newChannel) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, newChannel, wind, gpsError, copterParams,
-                uavs, randomFleet);
+                uavs, randomFleet, faults);
     }
 }

@@ -84,7 +84,7 @@ public final class ScenarioLoader {
         JsonFields f = new JsonFields(file, "", root);
         f.allowOnly("name", "description", "seed", "protocol", "params", "origin", "altitude",
                 "timeLimit", "physicsStep", "channel", "wind", "gpsError", "copter", "uavs",
-                "randomFleet");
+                "randomFleet", "faults");
         String name = f.requiredText("name");
         if (!name.matches("[A-Za-z0-9._-]+")) {
             throw f.fail("name", "use letters, digits, '.', '_' and '-' only (it names files)");
@@ -110,8 +110,9 @@ public final class ScenarioLoader {
         }
         List<UavSpec> uavs = listed ? uavs(f, file, origin, altitude) : List.of();
         Optional<RandomFleetSpec> fleet = random ? Optional.of(randomFleet(f)) : Optional.empty();
+        FaultSpec faults = FaultFields.faults(f);
         return new Scenario(file.toString(), name, description, seed, protocol, overrides,
-                origin, timeLimit, physicsStep, channel, wind, gps, copter, uavs, fleet);
+                origin, timeLimit, physicsStep, channel, wind, gps, copter, uavs, fleet, faults);
     }
 
     private static ObjectNode paramOverrides(JsonFields f) throws ScenarioException {

@@ -7,12 +7,14 @@ import java.util.Map;
 import java.util.random.RandomGenerator;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.copter.Copter;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
+import org.mbcap.sim.copter.LinkOutageCopter;
 import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.Phase;
@@ -52,6 +54,8 @@ public final class Simulation {
     private final boolean[] landing;
     private final RepeatFilter repeats;
     private final Map<Long, Inbox> inboxes = new HashMap<>();
+    private final FaultInjector faults;
+    private final boolean faulty;
     private int flying;
     private boolean interrupted;
     private long wallStart;
@@ -70,24 +74,38 @@ public final class Simulation {
         List<UavSetup> setups = FleetBuilder.build(scenario);
         long[] ids = new long[setups.size()];
         for (int i = 0; i < setups.size(); i++) {
+            ids[i] = setups.get(i).id();
+        }
+        this.faults = new FaultInjector(scenario.faults(), ids, streams);
+        this.faulty = !scenario.faults().isNone();
+        for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
-            ids[i] = s.id();
             CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
             VirtualCopter copter = new VirtualCopter(s.id(), config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), 0);
             CopterParams.apply(scenario.copterParams(), copter);
             UavNode node = null;
             SimUav uav;
-            if (params != null) {
+            if (params != null && !faults.nonCooperative(s.id())) {
                 SimUav[] self = new SimUav[1];
-                ProtocolListener events = e -> recorder.onProtocolEvent(self[0], e);
-                node = new UavNode(s.id(), params, copter, (d, o, l) -> self[0].radio()
-                        .orElseThrow().broadcast(d, o, l), s.flightPlan(), s.speed(), events);
+                int index = i;
+                ProtocolListener events = e -> {
+                    recorder.onProtocolEvent(self[0], e);
+                    faults.onProtocolEvent(e);
+                };
+                long id = s.id();
+                Copter seen = scenario.faults().linkDrop().filter(o -> o.uav() == id).isPresent()
+                        ? new LinkOutageCopter(copter, () -> faults.linkUp(id, scheduler.now()))
+                        : copter;
+                node = new UavNode(s.id(), params, seen, (d, o, l) -> {
+                    if (!faulty || faults.maySend(index, scheduler.now())) {
+                        self[0].radio().orElseThrow().broadcast(d, o, l);
+                    }
+                }, s.flightPlan(), s.speed(), events);
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
                 Inbox inbox = new Inbox();
                 inboxes.put(s.id(), inbox);
-                int index = i;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
                         (from, data, len, now) -> deliver(inbox, index, from, data, len, now)));
             } else {
@@ -115,7 +133,9 @@ public final class Simulation {
                 u.copter().advance(now, dt);
             }
         });
-        for (SimUav u : uavs) {
+        for (int index = 0; index < uavs.size(); index++) {
+            SimUav u = uavs.get(index);
+            int k = index;
             RandomGenerator phase = streams.stream("phase", u.id());
             long start = Math.round(u.setup().startDelay() * 1e9);
             scheduler.at(start, Phase.PHYSICS, now -> takeOff(u, now));
@@ -125,7 +145,7 @@ public final class Simulation {
                         u.copter().sample(now);
                         u.sample(seconds(now), options.trackEvery());
                     });
-            if (params != null) {
+            if (u.node().isPresent()) {
                 UavNode node = u.node().orElseThrow();
                 long beaconPeriod = params.beaconPeriodNanos();
                 scheduler.every(start + phase.nextLong(beaconPeriod), beaconPeriod,
@@ -140,7 +160,8 @@ public final class Simulation {
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
                         Phase.DETECTOR, now -> {
                             inbox.drainTo(node.listener());
-                            node.detector().step(now);
+                            node.detector().step(faulty ? now + faults.clockOffset(k, now)
+                                    : now);
                         });
             }
         }
@@ -159,10 +180,30 @@ public final class Simulation {
 
     /** Decodes each transmission once and skips copies a receiver already holds. */
     private void deliver(Inbox inbox, int index, long from, byte[] data, int length, long now) {
-        DecodeResult copy = repeats.accept(from, data, length, index, now);
-        if (copy != null) {
-            inbox.add(copy, now);
+        if (faulty && faults.lost(index, from, now)) {
+            return;
         }
+        DecodeResult copy = repeats.accept(from, data, length, index, now);
+        if (copy == null) {
+            return;
+        }
+        if (!faulty) {
+            inbox.add(copy, now);
+            return;
+        }
+        // The receiver stamps arrivals with its own clock, which a clock jump moves.
+        long delay = faults.deliveryDelay();
+        if (delay == 0) {
+            inbox.add(copy, now + faults.clockOffset(index, now));
+        } else {
+            scheduler.at(now + delay, Phase.RADIO, t -> inbox.add(copy,
+                    t + faults.clockOffset(index, t)));
+        }
+    }
+
+    /** Returns the fault injector of this run: what the faults did, once it has run. */
+    public FaultInjector faults() {
+        return faults;
     }
 
     private void monitor(long now) {
@@ -186,6 +227,9 @@ public final class Simulation {
             }
         }
         monitor.check(t, xs, ys, zs, airborne, landing);
+        if (faulty) {
+            faults.observe(now, uavs);
+        }
         if (now % SECOND == 0) {
             everySecond(now);
         }

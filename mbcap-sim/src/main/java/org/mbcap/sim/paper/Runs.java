@@ -9,6 +9,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.BiFunction;
 import java.util.function.Function;
 import org.mbcap.sim.experiment.RunOptions;
 import org.mbcap.sim.experiment.Scenario;
@@ -40,13 +41,20 @@ final class Runs implements AutoCloseable {
     /** Flies every scenario with {@code options}, returning {@code keep} of each result. */
     <T> List<T> map(String what, List<Scenario> scenarios, RunOptions options,
             Function<SimulationResult, T> keep) {
+        return mapRuns(what, scenarios, options, (sim, r) -> keep.apply(r));
+    }
+
+    /** As {@link #map}, but {@code keep} also sees the run itself (its fault report). */
+    <T> List<T> mapRuns(String what, List<Scenario> scenarios, RunOptions options,
+            BiFunction<Simulation, SimulationResult, T> keep) {
         List<Future<T>> futures = new ArrayList<>();
         synchronized (this) {
             total += scenarios.size();
         }
         for (Scenario s : scenarios) {
             futures.add(pool.submit(() -> {
-                SimulationResult r = new Simulation(s, options).run();
+                Simulation sim = new Simulation(s, options);
+                SimulationResult r = sim.run();
                 synchronized (this) {
                     simulatedNanos += Math.round(r.simulatedSeconds() * 1e9);
                     wallNanos += Math.round(r.wallSeconds() * 1e9);
@@ -56,7 +64,7 @@ final class Runs implements AutoCloseable {
                     progress.printf(Locale.ROOT, "\r  %-8s run %d of %d   ", what, n, total);
                     progress.flush();
                 }
-                return keep.apply(r);
+                return keep.apply(sim, r);
             }));
         }
         List<T> out = new ArrayList<>(futures.size());

@@ -1,0 +1,75 @@
+package org.mbcap.sim.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.mbcap.sim.paper.RobustnessMatrix;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code mbcap-sim robustness}: MBCAP-e under injected faults (issue 7). */
+@Command(name = "robustness", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        header = "Flies scenarios 1-5 under injected faults and checks what must hold.",
+        description = {"Faults: independent beacon loss 0-50 %, bursty (Gilbert-Elliott) loss, "
+                + "extra latency and jitter, GPS error up to 5 m, a radio that dies "
+                + "mid-encounter, a flight-controller link down for 10 s, a clock jump, a UAV "
+                + "without the protocol. Writes DIR/robustness.csv, an SVG per fault and "
+                + "DIR/robustness.md with the checks.", ""},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:every check holds", "1:internal error", "2:bad command line",
+            "3:a check fails (see robustness.md)"})
+public final class RobustnessCommand implements Callable<Integer> {
+
+    /** Exit code when a check of the study fails. */
+    static final int CHECK_FAILED = 3;
+
+    @Spec
+    private CommandSpec spec;
+
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = "mbcap-out/robustness",
+            description = "Output folder (default: ${DEFAULT-VALUE}).")
+    private Path out;
+
+    @Option(names = "--reps", paramLabel = "N", defaultValue = "3",
+            description = "Repetitions a cell, seeds seed, seed + 1, ... (default: "
+                    + "${DEFAULT-VALUE}).")
+    private int reps;
+
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1",
+            description = "First seed (default: ${DEFAULT-VALUE}).")
+    private long seed;
+
+    @Option(names = "--threads", paramLabel = "N",
+            description = "Parallel runs (default: the number of cores).")
+    private Integer threads;
+
+    @Option(names = "--quick", description = "A subset of levels in scenarios 1 and 3. For "
+            + "tests; not the full matrix.")
+    private boolean quick;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter stdout = spec.commandLine().getOut();
+        if (reps < 1) {
+            spec.commandLine().getErr().println("mbcap-sim: robustness: --reps must be >= 1");
+            return ExitCodes.USAGE;
+        }
+        int n = threads != null ? Math.max(1, threads) : Runtime.getRuntime()
+                .availableProcessors();
+        stdout.printf(Locale.ROOT, "mbcap-sim robustness: %d repetition(s) from seed %d, %d "
+                + "threads%s%n", reps, seed, n, quick ? ", quick" : "");
+        stdout.flush();
+        RobustnessMatrix.Outcome o = RobustnessMatrix.run(reps, seed, quick, n, out,
+                spec.commandLine().getErr());
+        stdout.printf(Locale.ROOT, "%d runs, %.0f s of flight in %.1f s. %s. Read %s%n",
+                o.runs(), o.simulatedSeconds(), o.wallSeconds(), o.holds()
+                        ? "Every check holds" : "A CHECK FAILS", o.markdown().toAbsolutePath()
+                        .normalize());
+        return o.holds() ? ExitCodes.OK : CHECK_FAILED;
+    }
+}
