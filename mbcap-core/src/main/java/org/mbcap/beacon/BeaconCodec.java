@@ -26,6 +26,9 @@ import org.mbcap.geo.UtmPoint;
  * 40     n*24 float64  x, y, z per point (MBCAP-e), or n*12 float32 (MBCAP-i)
  * </pre>
  *
+ * <p>An authentication trailer after the points ({@link BeaconTrailer}) is skipped here;
+ * {@link BeaconVerifier} checks it.
+ *
  * <p>Decoding never throws: every malformed datagram yields a {@link DecodeResult.Rejected}.
  * Instances are immutable and thread-safe.
  */
@@ -43,7 +46,7 @@ public final class BeaconCodec {
     private static final int OFF_PLANNED_SPEED = 22;
     private static final int OFF_SPEED = 26;
     private static final int OFF_AGE = 30;
-    private static final int OFF_COUNT = 38;
+    static final int OFF_COUNT = 38;
 
     private final PointEncoding encoding;
 
@@ -142,7 +145,7 @@ public final class BeaconCodec {
             return reject(RejectReason.BAD_POINT_COUNT, n + " points, at most "
                     + Beacon.MAX_POINTS);
         }
-        if (length != size(n)) {
+        if (length != size(n) && !BeaconTrailer.present(data, offset, length, size(n))) {
             return reject(RejectReason.LENGTH_MISMATCH, length + " bytes for " + n + " "
                     + encoding.name().toLowerCase(Locale.ROOT) + " points, expected "
                     + size(n));

@@ -17,5 +17,13 @@ public enum RejectReason {
     /** A speed is negative. */
     NEGATIVE_SPEED,
     /** The age of the data is negative. */
-    NEGATIVE_AGE
+    NEGATIVE_AGE,
+    /** Authentication is required and the beacon carries no trailer (issue 7). */
+    UNSIGNED,
+    /** Authentication is required and the trailer names a key this UAV does not hold. */
+    UNKNOWN_KEY,
+    /** The trailer's tag is not the HMAC of the beacon under the key it names. */
+    BAD_SIGNATURE,
+    /** The trailer's counter is not above the last one accepted from that sender. */
+    REPLAYED
 }

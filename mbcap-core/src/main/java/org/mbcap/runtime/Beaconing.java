@@ -8,6 +8,8 @@ import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Supplier;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.BeaconSecurity;
+import org.mbcap.beacon.BeaconSigner;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
@@ -46,6 +48,7 @@ public final class Beaconing {
     private final float plannedSpeed;
     private final BeaconCodec codec;
     private final PathPredictor predictor;
+    private final BeaconSigner signer;
 
     private final byte[] buffer = new byte[BeaconCodec.MAX_DATAGRAM_BYTES];
     private int length;
@@ -67,6 +70,13 @@ public final class Beaconing {
      */
     public Beaconing(long id, MbcapParams params, FlightPlan plan, double plannedSpeed,
             MotionTracker motion, Supplier<ProtocolStatus> status, Radio radio) {
+        this(id, params, plan, plannedSpeed, motion, status, radio, BeaconSecurity.NONE);
+    }
+
+    /** As above, signing every beacon sent when {@code security} holds a key (issue 7). */
+    public Beaconing(long id, MbcapParams params, FlightPlan plan, double plannedSpeed,
+            MotionTracker motion, Supplier<ProtocolStatus> status, Radio radio,
+            BeaconSecurity security) {
         this.id = id;
         this.params = params;
         this.plan = plan;
@@ -76,6 +86,7 @@ public final class Beaconing {
         this.radio = radio;
         this.codec = new BeaconCodec(params.pointEncoding());
         this.predictor = new PathPredictor(params, plan, plannedSpeed);
+        this.signer = security.signer(codec).orElse(null);
     }
 
     /** Returns the prediction of the last beacon built, or empty if none could be built. */
@@ -103,15 +114,17 @@ public final class Beaconing {
             return;
         }
         sendsSinceBuild++;
+        // Each send is signed afresh: the patched fields and the counter change every time.
+        int datagram = signer == null ? length : signer.sign(buffer);
         try {
-            radio.broadcast(buffer, 0, length);
+            radio.broadcast(buffer, 0, datagram);
             sent.incrementAndGet();
-            bytesSent.addAndGet(length);
-            if (length < minBytes) {
-                minBytes = length;
+            bytesSent.addAndGet(datagram);
+            if (datagram < minBytes) {
+                minBytes = datagram;
             }
-            if (length > maxBytes) {
-                maxBytes = length;
+            if (datagram > maxBytes) {
+                maxBytes = datagram;
             }
         } catch (IOException | UncheckedIOException e) {
             sendErrors.incrementAndGet();  // the next period tries again

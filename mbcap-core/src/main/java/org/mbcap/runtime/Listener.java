@@ -5,6 +5,7 @@ import java.util.Map;
 import java.util.concurrent.atomic.AtomicLongArray;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.BeaconTable;
+import org.mbcap.beacon.BeaconVerifier;
 import org.mbcap.beacon.DecodeResult;
 import org.mbcap.beacon.RejectReason;
 
@@ -33,6 +34,7 @@ public final class Listener {
 
     private final BeaconCodec codec;
     private final BeaconTable table;
+    private final BeaconVerifier verifier;
     // One writer (the listener thread): volatile fields, next to the table reference, rather
     // than an atomic array elsewhere in memory, keep a delivery to one cache line here.
     private volatile long datagrams;
@@ -45,13 +47,36 @@ public final class Listener {
 
     /** Creates a Listener decoding with {@code codec} into {@code table}. */
     public Listener(BeaconCodec codec, BeaconTable table) {
+        this(codec, table, null);
+    }
+
+    /**
+     * Creates a Listener that first checks each datagram's authentication trailer with
+     * {@code verifier} (null: none), counting the refused ones by reason (issue 7).
+     */
+    public Listener(BeaconCodec codec, BeaconTable table, BeaconVerifier verifier) {
         this.codec = codec;
         this.table = table;
+        this.verifier = verifier;
     }
 
     /** Handles one datagram received at {@code now}. */
     public void onDatagram(byte[] data, int offset, int length, long now) {
-        onDecoded(codec.decode(data, offset, length), now);
+        int beacon = length;
+        if (verifier != null) {
+            RejectReason refused = verifier.check(data, offset, length);
+            if (refused != null) {
+                onDecoded(new DecodeResult.Rejected(refused, "beacon authentication"), now);
+                return;
+            }
+            beacon = verifier.beaconLength();
+        }
+        onDecoded(codec.decode(data, offset, beacon), now);
+    }
+
+    /** Tells whether this Listener checks authentication trailers itself. */
+    public boolean verifies() {
+        return verifier != null;
     }
 
     /**

@@ -1,6 +1,7 @@
 package org.mbcap.runtime;
 
 import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.BeaconSecurity;
 import org.mbcap.beacon.BeaconTable;
 import org.mbcap.copter.Copter;
 import org.mbcap.mission.FlightPlan;
@@ -32,17 +33,24 @@ public final class UavNode {
      */
     public UavNode(long id, MbcapParams params, Copter copter, Radio radio, FlightPlan plan,
             double plannedSpeed, ProtocolListener events) {
+        this(id, params, copter, radio, plan, plannedSpeed, events, BeaconSecurity.NONE);
+    }
+
+    /** As above, signing and checking beacons as {@code security} says (issue 7). */
+    public UavNode(long id, MbcapParams params, Copter copter, Radio radio, FlightPlan plan,
+            double plannedSpeed, ProtocolListener events, BeaconSecurity security) {
         this.id = id;
         this.params = params;
         this.copter = copter;
         this.beacons = new BeaconTable(id, MbcapParams.nanos(params.beaconExpiry()));
-        this.listener = new Listener(new BeaconCodec(params.pointEncoding()), beacons);
+        BeaconCodec codec = new BeaconCodec(params.pointEncoding());
+        this.listener = new Listener(codec, beacons, security.verifier(codec).orElse(null));
         // The detector reads the own prediction through a lambda: Beaconing is created after it.
         Beaconing[] beaconingRef = new Beaconing[1];
         this.detector = new CollisionDetector(id, params, copter, beacons, motion,
                 () -> beaconingRef[0].ownPrediction(), plan, events);
         this.beaconing = new Beaconing(id, params, plan, plannedSpeed, motion, detector::status,
-                radio);
+                radio, security);
         beaconingRef[0] = beaconing;
         copter.addTelemetryListener(t -> {
             motion.update(t);

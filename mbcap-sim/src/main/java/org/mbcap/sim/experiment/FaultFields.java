@@ -33,7 +33,7 @@ final class FaultFields {
         }
         JsonFields f = o.get();
         f.allowOnly("beaconLoss", "burstLoss", "latency", "radioDeath", "linkDrop", "clockJump",
-                "nonCooperative");
+                "nonCooperative", "spoofer");
         double loss = f.number("beaconLoss", 0, 0, 1, "");
         Optional<FaultSpec.BurstLoss> burst = Optional.empty();
         if (f.has("burstLoss")) {
@@ -67,7 +67,43 @@ final class FaultFields {
                 nonCooperative.add(n.asLong());
             }
         }
-        return new FaultSpec(loss, burst, latency, death, drop, jump, nonCooperative);
+        Optional<FaultSpec.Spoofer> spoofer = Optional.empty();
+        if (f.has("spoofer")) {
+            JsonFields sp = f.object("spoofer").orElseThrow();
+            sp.allowOnly("target", "claimId", "ahead");
+            if (!sp.has("target")) {
+                throw sp.fail("target", "is required: the id of the UAV the spoofer lies to");
+            }
+            spoofer = Optional.of(new FaultSpec.Spoofer(sp.integer("target", 0),
+                    sp.integer("claimId", Long.MAX_VALUE), sp.number("ahead", 30, 0, 700,
+                    " m")));
+        }
+        return new FaultSpec(loss, burst, latency, death, drop, jump, nonCooperative, spoofer);
+    }
+
+    /** Reads {@code "beaconAuth": {"signed": true, "required": false, "unsigned": [ids]}}. */
+    static BeaconAuthSpec beaconAuth(JsonFields root) throws ScenarioException {
+        Optional<JsonFields> o = root.object("beaconAuth");
+        if (o.isEmpty()) {
+            return BeaconAuthSpec.OFF;
+        }
+        JsonFields a = o.get();
+        a.allowOnly("signed", "required", "unsigned");
+        boolean signed = a.bool("signed", true);
+        boolean required = a.bool("required", false);
+        if (required && !signed) {
+            throw a.fail("required", "needs \"signed\": true");
+        }
+        Set<Long> unsigned = new TreeSet<>();
+        if (a.has("unsigned")) {
+            for (JsonNode n : a.array("unsigned")) {
+                if (!n.canConvertToLong()) {
+                    throw a.fail("unsigned", "must list UAV ids, found " + n);
+                }
+                unsigned.add(n.asLong());
+            }
+        }
+        return new BeaconAuthSpec(signed, required, unsigned);
     }
 
     private static Optional<FaultSpec.Outage> outage(JsonFields f, String key,

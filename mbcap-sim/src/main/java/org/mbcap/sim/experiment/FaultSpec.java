@@ -18,14 +18,23 @@ import java.util.TreeSet;
  *     and commands fail, while the flight controller goes on with what it was doing
  * @param clockJump one UAV whose clock jumps (its protocol sees the jumped time)
  * @param nonCooperative UAVs that fly without the protocol (no beacons, no avoidance)
+ * @param spoofer a stranger that forges beacons (docs/security.md), if any
  */
 public record FaultSpec(double beaconLoss, Optional<BurstLoss> burstLoss,
         Optional<Latency> latency, Optional<Outage> radioDeath, Optional<Outage> linkDrop,
-        Optional<ClockJump> clockJump, Set<Long> nonCooperative) {
+        Optional<ClockJump> clockJump, Set<Long> nonCooperative, Optional<Spoofer> spoofer) {
 
     /** No fault at all. */
     public static final FaultSpec NONE = new FaultSpec(0, Optional.empty(), Optional.empty(),
-            Optional.empty(), Optional.empty(), Optional.empty(), Set.of());
+            Optional.empty(), Optional.empty(), Optional.empty(), Set.of(), Optional.empty());
+
+    /** The faults without a spoofer. */
+    public FaultSpec(double beaconLoss, Optional<BurstLoss> burstLoss,
+            Optional<Latency> latency, Optional<Outage> radioDeath, Optional<Outage> linkDrop,
+            Optional<ClockJump> clockJump, Set<Long> nonCooperative) {
+        this(beaconLoss, burstLoss, latency, radioDeath, linkDrop, clockJump, nonCooperative,
+                Optional.empty());
+    }
 
     /** Checks the ranges and copies the set. */
     public FaultSpec {
@@ -39,7 +48,7 @@ public record FaultSpec(double beaconLoss, Optional<BurstLoss> burstLoss,
     public boolean isNone() {
         return beaconLoss == 0 && burstLoss.isEmpty() && latency.isEmpty()
                 && radioDeath.isEmpty() && linkDrop.isEmpty() && clockJump.isEmpty()
-                && nonCooperative.isEmpty();
+                && nonCooperative.isEmpty() && spoofer.isEmpty();
     }
 
     /**
@@ -108,6 +117,15 @@ public record FaultSpec(double beaconLoss, Optional<BurstLoss> burstLoss,
                 throw new IllegalArgumentException("an outage lasts > 0 s: " + duration);
             }
         }
+    }
+
+    /**
+     * A stranger without the fleet key, flying {@code ahead} metres in front of UAV
+     * {@code target}: each beacon of the target it hears it sends straight back, unsigned,
+     * claiming to be UAV {@code claimId} (by default the highest id there is), so the target
+     * sees a higher-priority UAV on its own predicted path.
+     */
+    public record Spoofer(long target, long claimId, double ahead) {
     }
 
     /** UAV {@code uav}'s clock jumps by {@code jump} seconds (either sign) at {@code trigger}. */

@@ -35,12 +35,13 @@ import org.mbcap.sim.radio.ChannelConfig;
  * @param uavs the UAVs, empty when {@code randomFleet} is given
  * @param randomFleet a random fleet of paper §5.4.1 instead of listed UAVs
  * @param faults the faults injected (issue 7), {@link FaultSpec#NONE} for none
+ * @param beaconAuth whether beacons are signed and must be (issue 7)
  */
 public record Scenario(String source, String name, String description, long seed,
         Protocol protocol, ObjectNode paramOverrides, GeoPoint origin, double timeLimit,
         double physicsStep, ChannelConfig channel, Wind wind, GpsErrorModel gpsError,
         Map<String, Double> copterParams, List<UavSpec> uavs,
-        Optional<RandomFleetSpec> randomFleet, FaultSpec faults) {
+        Optional<RandomFleetSpec> randomFleet, FaultSpec faults, BeaconAuthSpec beaconAuth) {
 
     /** Copies the mutable parts and checks that exactly one of uavs and randomFleet is given. */
     public Scenario {
@@ -56,6 +57,7 @@ public record Scenario(String source, String name, String description, long seed
                     + "0-0.1 s");
         }
         Objects.requireNonNull(faults, "faults");
+        Objects.requireNonNull(beaconAuth, "beaconAuth");
     }
 
     /** A scenario without injected faults. */
@@ -66,7 +68,7 @@ public record Scenario(String source, String name, String description, long seed
             Optional<RandomFleetSpec> randomFleet) {
         this(source, name, description, seed, protocol, paramOverrides, origin, timeLimit,
                 physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet,
-                FaultSpec.NONE);
+                FaultSpec.NONE, BeaconAuthSpec.OFF);
     }
 
     /**
@@ -81,62 +83,69 @@ public record Scenario(String source, String name, String description, long seed
     public Scenario withSeed(long newSeed) {
         return new Scenario(source, name, description, newSeed, protocol, paramOverrides,
                 origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults);
+                uavs, randomFleet, faults, beaconAuth);
     }
 
     /** Returns a copy flying another protocol (the overrides apply to its preset). */
     public Scenario withProtocol(Protocol newProtocol) {
         return new Scenario(source, name, description, seed, newProtocol, paramOverrides,
                 origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults);
+                uavs, randomFleet, faults, beaconAuth);
     }
 
     /** Returns a copy with another time limit [s]. */
     public Scenario withTimeLimit(double seconds) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 seconds, physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet,
-                faults);
+                faults, beaconAuth);
     }
 
     /** Returns a copy with another wind. */
     public Scenario withWind(Wind newWind) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, newWind, gpsError, copterParams,
-                uavs, randomFleet, faults);
+                uavs, randomFleet, faults, beaconAuth);
     }
 
     /** Returns a copy with other UAVs. */
     public Scenario withUavs(List<UavSpec> newUavs) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, newUavs,
-                randomFleet, faults);
+                randomFleet, faults, beaconAuth);
     }
 
     /** Returns a copy setting ArduPilot parameters on every copter. */
     public Scenario withCopterParams(Map<String, Double> params) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet,
-                faults);
+                faults, beaconAuth);
     }
 
     /** Returns a copy injecting {@code newFaults}. */
     public Scenario withFaults(FaultSpec newFaults) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
-                randomFleet, newFaults);
+                randomFleet, newFaults, beaconAuth);
+    }
+
+    /** Returns a copy with beacons signed as {@code auth} says. */
+    public Scenario withBeaconAuth(BeaconAuthSpec auth) {
+        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
+                timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
+                randomFleet, faults, auth);
     }
 
     /** Returns a copy with another GPS error on every UAV. */
     public Scenario withGpsError(GpsErrorModel newGpsError) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, newGpsError, copterParams, uavs,
-                randomFleet, faults);
+                randomFleet, faults, beaconAuth);
     }
 
     /** Returns a copy with another channel. */
     public Scenario withChannel(ChannelConfig newChannel) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, newChannel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults);
+                uavs, randomFleet, faults, beaconAuth);
     }
 }

@@ -84,7 +84,7 @@ public final class ScenarioLoader {
         JsonFields f = new JsonFields(file, "", root);
         f.allowOnly("name", "description", "seed", "protocol", "params", "origin", "altitude",
                 "timeLimit", "physicsStep", "channel", "wind", "gpsError", "copter", "uavs",
-                "randomFleet", "faults");
+                "randomFleet", "faults", "beaconAuth");
         String name = f.requiredText("name");
         if (!name.matches("[A-Za-z0-9._-]+")) {
             throw f.fail("name", "use letters, digits, '.', '_' and '-' only (it names files)");
@@ -111,8 +111,10 @@ public final class ScenarioLoader {
         List<UavSpec> uavs = listed ? uavs(f, file, origin, altitude) : List.of();
         Optional<RandomFleetSpec> fleet = random ? Optional.of(randomFleet(f)) : Optional.empty();
         FaultSpec faults = FaultFields.faults(f);
+        BeaconAuthSpec auth = FaultFields.beaconAuth(f);
         return new Scenario(file.toString(), name, description, seed, protocol, overrides,
-                origin, timeLimit, physicsStep, channel, wind, gps, copter, uavs, fleet, faults);
+                origin, timeLimit, physicsStep, channel, wind, gps, copter, uavs, fleet, faults,
+                auth);
     }
 
     private static ObjectNode paramOverrides(JsonFields f) throws ScenarioException {

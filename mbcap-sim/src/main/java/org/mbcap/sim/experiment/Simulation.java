@@ -1,17 +1,23 @@
 package org.mbcap.sim.experiment;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.random.RandomGenerator;
+import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.BeaconKey;
+import org.mbcap.beacon.BeaconSecurity;
+import org.mbcap.beacon.ProtocolState;
 import org.mbcap.beacon.DecodeResult;
 import org.mbcap.copter.Copter;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.protocol.ProtocolListener;
+import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.LinkOutageCopter;
@@ -20,6 +26,7 @@ import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.Phase;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
+import org.mbcap.sim.radio.Endpoint;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 
@@ -101,19 +108,22 @@ public final class Simulation {
                     if (!faulty || faults.maySend(index, scheduler.now())) {
                         self[0].radio().orElseThrow().broadcast(d, o, l);
                     }
-                }, s.flightPlan(), s.speed(), events);
+                }, s.flightPlan(), s.speed(), events, security(s.id()));
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
                 Inbox inbox = new Inbox();
                 inboxes.put(s.id(), inbox);
+                Listener verifying = node.listener().verifies() ? node.listener() : null;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
-                        (from, data, len, now) -> deliver(inbox, index, from, data, len, now)));
+                        (from, data, len, now) -> deliver(inbox, verifying, index, from, data,
+                                len, now)));
             } else {
                 uav = new SimUav(s, copter, null);
             }
             uavs.add(uav);
             byId.put(s.id(), uav);
         }
+        scenario.faults().spoofer().ifPresent(this::attachSpoofer);
         this.monitor = CollisionMonitor.paper(ids);
         monitor.onClose(recorder::onCollision);
         int n = uavs.size();
@@ -178,9 +188,66 @@ public final class Simulation {
         recorder.record(now, u.id(), "takeoff");
     }
 
+    /** The beacon key of the run's fleet, drawn from the run seed (a simulated key file). */
+    private BeaconSecurity security(long id) {
+        BeaconAuthSpec auth = scenario.beaconAuth();
+        if (!auth.holdsKey(id)) {
+            return BeaconSecurity.NONE;
+        }
+        byte[] secret = new byte[32];
+        streams.stream("fleet-key").nextBytes(secret);
+        return BeaconSecurity.signed(BeaconKey.derive(1, secret), auth.required(), 1);
+    }
+
+    /**
+     * A stranger on the channel (docs/security.md): it hears the target's beacons and sends
+     * each straight back, unsigned, as a NORMAL beacon of UAV {@code claimId}, from a point
+     * {@code ahead} metres in front of the target.
+     */
+    private void attachSpoofer(FaultSpec.Spoofer spoofer) {
+        SimUav target = byId.get(spoofer.target());
+        if (target == null || codec == null) {
+            throw new IllegalArgumentException("the spoofer's target UAV " + spoofer.target()
+                    + " flies no protocol in this scenario");
+        }
+        Endpoint[] radio = new Endpoint[1];
+        VirtualCopter c = target.copter();
+        radio[0] = channel.attach(spoofer.claimId(), () -> {
+            UtmPoint p = c.truePosition();
+            double h = Math.toRadians(c.telemetry().map(t -> t.heading()).orElse(0.0));
+            return new UtmPoint(p.x() + spoofer.ahead() * Math.sin(h),
+                    p.y() + spoofer.ahead() * Math.cos(h), p.z());
+        }, (from, data, len, now) -> {
+            if (from != spoofer.target()) {
+                return;
+            }
+            DecodeResult heard = codec.decode(data, 0, len);
+            if (heard instanceof DecodeResult.Decoded d) {
+                Beacon b = d.beacon();
+                byte[] forged = codec.encode(new Beacon(spoofer.claimId(), b.event(),
+                        ProtocolState.NORMAL, false, -1, b.plannedSpeed(), b.speed(),
+                        b.ageNanos(), b.points()));
+                radio[0].broadcast(forged, 0, forged.length);
+            }
+        });
+    }
+
     /** Decodes each transmission once and skips copies a receiver already holds. */
-    private void deliver(Inbox inbox, int index, long from, byte[] data, int length, long now) {
+    private void deliver(Inbox inbox, Listener verifying, int index, long from, byte[] data,
+            int length, long now) {
         if (faulty && faults.lost(index, from, now)) {
+            return;
+        }
+        if (verifying != null) {
+            // Signatures and counters are checked per receiver, on arrival: no shared decode.
+            long delay = faulty ? faults.deliveryDelay() : 0;
+            if (delay == 0) {
+                verifying.onDatagram(data, 0, length, now + faults.clockOffset(index, now));
+            } else {
+                byte[] copy = Arrays.copyOf(data, length);
+                scheduler.at(now + delay, Phase.RADIO, t -> verifying.onDatagram(copy, 0,
+                        length, t + faults.clockOffset(index, t)));
+            }
             return;
         }
         DecodeResult copy = repeats.accept(from, data, length, index, now);

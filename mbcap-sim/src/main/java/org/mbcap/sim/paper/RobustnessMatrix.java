@@ -202,7 +202,9 @@ public final class RobustnessMatrix {
         boolean finished = true;
         for (int i = 0; i < t.length; i++) {
             SimUav u = r.uavs().get(i);
-            finished &= !Double.isNaN(u.finishedAt());
+            // Ended: finished its mission, or on the ground disarmed (an emergency landing).
+            finished &= !Double.isNaN(u.finishedAt())
+                    || u.copter().landed() && !u.copter().armed();
             t[i] = u.finishedAt() - u.takeoffAt();
         }
         int failures = (int) r.uavs().stream().filter(SimUav::emergencyLanded).count();

@@ -14,6 +14,19 @@ final class RobustnessReport {
     /** Independent loss up to this share must leave no hard collision (issue 7). */
     static final double LOSS_WITHOUT_HARD_COLLISIONS = 0.3;
 
+    static final String GPS_NOTE = "GPS error: the protocol checks risk and plans the safe "
+            + "spot from reported positions, with no margin for their error (as in the paper "
+            + "and the reference); a relative bias of a few metres between two UAVs eats into "
+            + "the moving-aside margin, so at 3-5 m the passing UAV can come within the "
+            + "collision distances, and some encounters end in deadlock failures.";
+    static final String CLOCK_NOTE = "Clock jump: here the protocol's own clock jumps, the "
+            + "worst case; on a real node the protocol reads a monotonic clock "
+            + "(System.nanoTime), which an NTP or manual wall-clock change does not move. A "
+            + "forward jump of about the beacon expiry (10 s) makes every stored beacon expire "
+            + "at once mid-encounter.";
+    static final String LINK_NOTE = "Flight-controller link drop: while the link is down, "
+            + "telemetry freezes and every command fails; the copter flies on in its mode.";
+
     private final List<RobustnessMatrix.Cell> cells;
     private final Map<String, List<RobustnessMatrix.Cell>> byFault;
     private final Map<String, String> units;
@@ -71,6 +84,22 @@ final class RobustnessReport {
                 + "every radio-death run took it, without collision, and ended; "
                 + silentPartnerMisses() + " cell(s) did not.");
         md.bullets(checks);
+        List<String> findings = new ArrayList<>();
+        for (RobustnessMatrix.Cell c : cells) {
+            String f = c.level().fault();
+            if ((c.hard() > 0 || c.failures() > 0) && !f.equals("non-cooperative")) {
+                findings.add(f + " at " + RobustnessMatrix.fmt(c.level().level(), 2)
+                        + ", scenario " + c.scenario() + ": " + c.hard() + " hard collision(s), "
+                        + c.failures() + " deadlock failure(s) (emergency landings) in "
+                        + c.reps() + " run(s)");
+            }
+        }
+        if (!findings.isEmpty()) {
+            md.paragraph("Where the faults beyond what must hold did harm (the overhead leaves "
+                    + "out UAVs that ended in an emergency landing):");
+            md.bullets(findings);
+        }
+        md.bullets(List.of(GPS_NOTE, CLOCK_NOTE, LINK_NOTE));
         List<String> silent = new ArrayList<>();
         for (RobustnessMatrix.Cell c : byFault.getOrDefault("radio-death", List.of())) {
             silent.add("scenario " + c.scenario() + ", UAV " + (long) c.level().level()
