@@ -53,7 +53,7 @@ class ThreadedRunnerTest {
                         .map(Thread::getName).collect(Collectors.toSet());
                 assertThat(live).contains("uav-42-beaconing", "uav-42-listener",
                         "uav-42-detector");
-                long deadline = System.nanoTime() + 3_000_000_000L;
+                long deadline = System.nanoTime() + 20_000_000_000L;
                 while ((a.beacons().latest(42).isEmpty() || b.beacons().latest(41).isEmpty())
                         && System.nanoTime() < deadline) {
                     Thread.sleep(20);
@@ -62,7 +62,7 @@ class ThreadedRunnerTest {
                         h.beacon().position()).isEqualTo(new UtmPoint(300, 0, 30)));
                 assertThat(b.beacons().latest(41)).isPresent();
                 // 5 beacons a second each, and each also hears its own: allow for a loaded host.
-                deadline = System.nanoTime() + 5_000_000_000L;
+                deadline = System.nanoTime() + 20_000_000_000L;
                 while ((b.listener().stats().stored() < 4 || b.listener().stats().own() < 4)
                         && System.nanoTime() < deadline) {
                     Thread.sleep(20);
@@ -87,7 +87,11 @@ class ThreadedRunnerTest {
             throw new IOException("no radio in this test");
         })) {
             run.start();
-            Thread.sleep(700);
+            // Polls rather than sleeping a fixed time: a loaded host may run the tasks late.
+            long deadline = System.nanoTime() + 20_000_000_000L;
+            while ((run.taskFailures() < 2 || sends[0] < 3) && System.nanoTime() < deadline) {
+                Thread.sleep(20);
+            }
             assertThat(run.taskFailures()).isGreaterThanOrEqualTo(2);
             assertThat(sends[0]).isGreaterThanOrEqualTo(3);
         }
