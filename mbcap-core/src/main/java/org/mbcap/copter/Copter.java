@@ -52,4 +52,13 @@ public interface Copter {
 
     /** Sets the planned horizontal speed [m/s] (DO_CHANGE_SPEED). */
     boolean setSpeed(double speed);
+
+    /**
+     * Tells whether commands can reach the flight controller now. A MAVLink copter says false
+     * while its link is lost (no heartbeat for 3 s); the protocol then waits instead of
+     * commanding. An in-process copter is always linked.
+     */
+    default boolean linkUp() {
+        return true;
+    }
 }

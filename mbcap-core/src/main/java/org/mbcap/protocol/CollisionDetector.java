@@ -199,6 +199,9 @@ public final class CollisionDetector {
         if (m.isEmpty() || !m.get().telemetry().armed()) {
             return;  // nothing is done while the UAV is not flying (reference §3.3)
         }
+        if (!copter.linkUp()) {
+            return;  // a lost flight-controller link: command nothing until it returns
+        }
         MotionState ms = m.get();
         if (!started) {
             started = true;
