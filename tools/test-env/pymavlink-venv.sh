@@ -6,7 +6,8 @@
 set -euo pipefail
 dir="${1:?usage: pymavlink-venv.sh DIR}"
 pin="pymavlink==2.4.50"
-if [ -x "$dir/bin/python" ] && "$dir/bin/python" -c "import pymavlink" 2>/dev/null; then
+serial_pin="pyserial==3.5"   # pymavlink opens serial devices (the socat pty tests) with it
+if [ -x "$dir/bin/python" ] && "$dir/bin/python" -c "import pymavlink, serial" 2>/dev/null; then
     echo "$dir/bin/python"
     exit 0
 fi
@@ -25,6 +26,6 @@ if ! "$python" -m venv "$dir" >&2; then
         exit 1
     fi
 fi
-"$dir/bin/pip" install -q --disable-pip-version-check "$pin" >&2
-"$dir/bin/python" -c "import pymavlink" >&2
+"$dir/bin/pip" install -q --disable-pip-version-check "$pin" "$serial_pin" >&2
+"$dir/bin/python" -c "import pymavlink, serial" >&2
 echo "$dir/bin/python"
