@@ -1,0 +1,479 @@
+package org.mbcap.uav;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.net.InetSocketAddress;
+import java.nio.file.Files;
+import java.time.Instant;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.function.BooleanSupplier;
+import java.util.function.Supplier;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.GeoPoint;
+import org.mbcap.geo.UtmProjection;
+import org.mbcap.mission.FlightPlan;
+import org.mbcap.mission.FlightPlans;
+import org.mbcap.mission.Mission;
+import org.mbcap.mission.MissionCommand;
+import org.mbcap.mission.MissionItem;
+import org.mbcap.net.UdpBroadcastRadio;
+import org.mbcap.protocol.MbcapParamsJson;
+import org.mbcap.protocol.ProtocolEvent;
+import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.ThreadedRunner;
+import org.mbcap.runtime.UavNode;
+import org.mbcap.uav.mavlink.CommandResult;
+import org.mbcap.uav.mavlink.CopterEvent;
+import org.mbcap.uav.mavlink.CopterStats;
+import org.mbcap.uav.mavlink.MavMissionItem;
+import org.mbcap.uav.mavlink.MavlinkCopter;
+import org.mbcap.uav.mavlink.MissionItems;
+import org.mbcap.uav.mavlink.UploadReport;
+
+/**
+ * One flight of a deployed UAV, start to finish: open the logs and the beacon socket, connect
+ * to the flight controller and wait for its heartbeat, home and GPS fix, fix the UTM plane
+ * from the home, upload the mission (and check it by downloading it back), start the protocol
+ * on its three threads, wait for the start, then GUIDED, arm, take off, AUTO, and fly until
+ * the copter has landed and disarmed. A stop (SIGINT, SIGTERM) ends the wait at any point;
+ * the logs are synced and closed either way. A stop in flight leaves the flight controller
+ * flying its mission on its own.
+ */
+public final class Deployment {
+
+    private static final long POLL_MILLIS = 100;
+    private static final long PROGRESS_NANOS = 5_000_000_000L;
+    private static final long STEP_TIMEOUT_SECONDS = 10;
+
+    private final DeploymentSettings settings;
+    private final PrintWriter out;
+    private final Clock clock = Clock.system();
+    private final Object stopLock = new Object();
+    private volatile boolean stopRequested;
+    private volatile String stopReason = "";
+    private volatile DeploymentController controller;
+    private volatile boolean finished;
+
+    /** Prepares the flight; {@code out} gets one status line per step. */
+    public Deployment(DeploymentSettings settings, PrintWriter out) {
+        this.settings = settings;
+        this.out = out;
+    }
+
+    /** Asks the flight to stop (from a signal handler); {@link #run()} then returns. */
+    public void requestStop(String reason) {
+        synchronized (stopLock) {
+            stopReason = reason;
+            stopRequested = true;
+        }
+    }
+
+    /** Tells whether {@link #run()} has finished, logs closed. */
+    public boolean finished() {
+        return finished;
+    }
+
+    /** Returns the controller once the copter is connected, for a remote start. */
+    public Optional<DeploymentController> controller() {
+        return Optional.ofNullable(controller);
+    }
+
+    /** Flies; returns the exit code ({@link ExitCodes}). */
+    public int run() {
+        long t0 = clock.nanoTime();
+        FlightRecorder recorder;
+        try {
+            recorder = FlightRecorder.open(settings.logDir(), settings.uavId(), t0);
+            writeManifest();
+        } catch (IOException e) {
+            status("cannot write the logs to " + settings.logDir() + ": " + e.getMessage());
+            finished = true;
+            return ExitCodes.UNAVAILABLE;
+        }
+        UdpBroadcastRadio radio = null;
+        MavlinkCopter copter = null;
+        ThreadedRunner runner = null;
+        RemoteControl remote = RemoteControl.NONE;
+        int code = ExitCodes.INTERNAL;
+        String outcome = "internal error";
+        try {
+            BeaconTarget b = settings.beacons();
+            try {
+                radio = UdpBroadcastRadio.open(new InetSocketAddress(b.port()),
+                        new InetSocketAddress(b.broadcast(), b.port()));
+            } catch (IOException e) {
+                status("cannot open the beacon socket: " + e.getMessage());
+                outcome = "no beacon socket";
+                code = ExitCodes.UNAVAILABLE;
+                return code;
+            }
+            recorder.record(t0, "start", "fc", settings.fc().text(), "mission",
+                    settings.missionFile().toString(), "beacons", b.toString(), "id_source",
+                    settings.idSource());
+            copter = new MavlinkCopter(settings.fc(), settings.config().copter(), clock);
+            FlightRecorder rec = recorder;
+            copter.addEventListener(rec::onCopterEvent);
+            copter.addEventListener(this::report);
+            copter.addTelemetryListener(rec::onTelemetry);
+            copter.start();
+            controller = new DeploymentController(copter);
+            remote = openRemoteControl(controller, radio);
+            recorder.record(clock.nanoTime(), "remote_control", "via", remote.describe());
+            Flight flight = new Flight(copter, recorder);
+            code = flight.fly(radio);
+            runner = flight.runner;
+            outcome = flight.outcome;
+            return code;
+        } catch (RuntimeException e) {
+            status("internal error: " + e);
+            e.printStackTrace(new PrintWriter(out, true));
+            code = ExitCodes.INTERNAL;
+            return code;
+        } finally {
+            remote.close();
+            if (runner != null) {
+                runner.close();
+            }
+            if (radio != null) {
+                radio.close();
+            }
+            CopterStats stats = copter == null ? null : copter.stats();
+            if (copter != null) {
+                copter.close();
+            }
+            record(recorder, stats, code, outcome);
+            try {
+                recorder.close();
+            } catch (IOException e) {
+                status("cannot close the logs: " + e.getMessage());
+            }
+            finished = true;
+        }
+    }
+
+    /**
+     * The one place a remote control channel is plugged in: the companion's ControlAgent
+     * (core {@code control/}) will be created here from {@code controller} and the beacon
+     * radio's network, and is closed with the flight. Today there is none.
+     */
+    private RemoteControl openRemoteControl(DeploymentController c, UdpBroadcastRadio radio) {
+        return RemoteControl.NONE;
+    }
+
+    private void record(FlightRecorder recorder, CopterStats stats, int code, String outcome) {
+        long now = clock.nanoTime();
+        if (stats != null) {
+            recorder.record(now, "link_stats", "messages", stats.link().messagesReceived(),
+                    "bytes", stats.link().bytesReceived(), "skipped_bytes",
+                    stats.link().bytesSkipped(), "crc_errors", stats.link().crcErrors(),
+                    "unknown_messages", stats.link().unknownMessages(), "heartbeats",
+                    stats.heartbeats(), "link_losses", stats.linkLosses(), "mode_retries",
+                    stats.modeRetries(), "command_resends", stats.commandResends());
+        }
+        recorder.record(now, "shutdown", "exit_code", code, "outcome", outcome, "stop_reason",
+                stopReason);
+        status("stopped: " + outcome + " (exit " + code + ")");
+    }
+
+    /** The steps of one flight, with what they open. */
+    private final class Flight {
+        private final MavlinkCopter copter;
+        private final FlightRecorder recorder;
+        private ThreadedRunner runner;
+        private String outcome = "stopped";
+
+        Flight(MavlinkCopter copter, FlightRecorder recorder) {
+            this.copter = copter;
+            this.recorder = recorder;
+        }
+
+        int fly(UdpBroadcastRadio radio) {
+            status("UAV " + settings.uavId() + " (" + settings.idSource() + "): connecting to "
+                    + "the flight controller on " + settings.fc().text() + "; beacons to "
+                    + settings.beacons());
+            if (!awaitReady()) {
+                return stoppedOr(ExitCodes.UNAVAILABLE, "flight controller not ready");
+            }
+            GeoPoint home = copter.home().orElseThrow();
+            UtmProjection projection = copter.projection().orElseThrow();
+            Mission mission = settings.mission();
+            FlightPlan plan = FlightPlans.from(new Mission(Optional.of(home), mission.items(),
+                    mission.plannedSpeed()), projection, home.altitude(),
+                    settings.config().rtlAltitude());
+            double speed = mission.plannedSpeed().orElse(settings.config().plannedSpeed());
+            recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
+                    "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
+                    projection.toString());
+            if (!upload(MissionItems.forUpload(mission, home))) {
+                return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
+            }
+            UavNode node = new UavNode(settings.uavId(), settings.params(), copter, radio, plan,
+                    speed, this::onProtocolEvent);
+            runner = new ThreadedRunner(node, clock, radio);
+            runner.start();
+            status("protocol " + settings.params().name() + " running on "
+                    + String.join(", ", runner.threadNames()));
+            if (settings.autostart()) {
+                controller.start();
+            } else {
+                status("ready: waiting for the start command (--autostart takes off at once)");
+            }
+            if (!await(controller::started, 0, () -> { })) {
+                return stoppedOr(ExitCodes.OK, "stopped before take-off");
+            }
+            recorder.record(clock.nanoTime(), "phase", "name", "takeoff");
+            if (!takeOff(mission, plan, speed)) {
+                return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
+            }
+            recorder.record(clock.nanoTime(), "phase", "name", "mission");
+            status("flying the mission in AUTO");
+            return flyUntilLanded(mission, plan);
+        }
+
+        private boolean awaitReady() {
+            double timeout = settings.config().startupTimeout();
+            return await(() -> copter.linkUp() && copter.home().isPresent() && copter.gpsFix()
+                    && copter.telemetry().isPresent(), timeout, () -> status(
+                    "waiting for the flight controller: " + missing()));
+        }
+
+        private String missing() {
+            if (!copter.linkUp()) {
+                String err = copter.lastLinkError();
+                return "no heartbeat yet" + (err.isEmpty() ? "" : " (" + err + ")");
+            }
+            if (copter.home().isEmpty()) {
+                return "no home position yet";
+            }
+            if (!copter.gpsFix()) {
+                return "no 3-D GPS fix yet";
+            }
+            return "no position yet";
+        }
+
+        private boolean upload(List<MavMissionItem> items) {
+            UploadReport report;
+            try {
+                report = get(copter.uploadMission(items), 60);
+            } catch (ExecutionException | TimeoutException e) {
+                outcome = reason(e);
+                status(outcome);
+                return false;
+            }
+            recorder.record(clock.nanoTime(), "mission_uploaded", "items", report.items(),
+                    "mission_requests", report.plainRequests(), "mission_request_ints",
+                    report.intRequests(), "count_sends", report.countSends(), "seconds",
+                    report.seconds());
+            status(String.format(Locale.ROOT, "mission uploaded: %d items (home included) in "
+                    + "%.1f s", report.items(), report.seconds()));
+            try {
+                List<MavMissionItem> back = get(copter.downloadMission(), 60);
+                Optional<String> diff = MissionItems.difference(items, back);
+                recorder.record(clock.nanoTime(), "mission_verified", "same", diff.isEmpty(),
+                        "difference", diff.orElse(""));
+                diff.ifPresent(d -> status("warning: the downloaded mission differs: " + d));
+            } catch (ExecutionException | TimeoutException e) {
+                status("warning: cannot download the mission back: " + reason(e));
+            }
+            return !stopRequested;
+        }
+
+        private boolean takeOff(Mission mission, FlightPlan plan, double speed) {
+            double altitude = takeoffAltitude(mission, plan);
+            copter.setSpeed(speed);
+            if (!step("switch to GUIDED", () -> copter.changeMode(FlightMode.GUIDED))) {
+                return false;
+            }
+            if (!command("arm", copter.armDisarm(true))) {
+                return false;
+            }
+            if (!await(copter::armed, STEP_TIMEOUT_SECONDS, () -> { })) {
+                outcome = "the heartbeat never said armed";
+                return false;
+            }
+            if (!command("take off", copter.takeoff(altitude))) {
+                copter.armDisarm(false);
+                return false;
+            }
+            status(String.format(Locale.ROOT, "taking off to %.1f m", altitude));
+            double climbTimeout = 30 + 2 * altitude;
+            if (!await(() -> copter.telemetry().map(t -> t.position().z() >= 0.9 * altitude)
+                    .orElse(false), climbTimeout, () -> { })) {
+                outcome = "did not reach the take-off altitude";
+                copter.land();
+                return false;
+            }
+            return step("switch to AUTO", () -> copter.changeMode(FlightMode.AUTO));
+        }
+
+        private int flyUntilLanded(Mission mission, FlightPlan plan) {
+            List<MissionItem> items = mission.items();
+            MissionCommand last = items.get(items.size() - 1).command();
+            boolean endsOnGround = last == MissionCommand.LAND
+                    || last == MissionCommand.RETURN_TO_LAUNCH;
+            boolean[] landCommanded = {false};
+            boolean landed = await(() -> {
+                if (!endsOnGround && !landCommanded[0]
+                        && plan.isFinished(copter.lastReachedSeq())) {
+                    landCommanded[0] = copter.land();  // the mission ends in the air
+                    if (landCommanded[0]) {
+                        status("mission finished: landing");
+                    }
+                }
+                return !copter.armed() && copter.linkUp();
+            }, 0, () -> { });
+            if (!landed) {
+                status("stopped in flight: the flight controller goes on with its mission");
+                return stoppedOr(ExitCodes.OK, "stopped in flight");
+            }
+            outcome = "landed and disarmed";
+            status(outcome);
+            return ExitCodes.OK;
+        }
+
+        private double takeoffAltitude(Mission mission, FlightPlan plan) {
+            MissionItem first = mission.items().get(0);
+            if (first.command() == MissionCommand.TAKEOFF) {
+                return plan.point(0).z();
+            }
+            return settings.config().takeoffAltitude().orElse(plan.point(0).z());
+        }
+
+        private boolean step(String what, Supplier<Future<FlightMode>> action) {
+            try {
+                get(action.get(), STEP_TIMEOUT_SECONDS);
+                return !stopRequested;
+            } catch (ExecutionException | TimeoutException e) {
+                outcome = "cannot " + what + ": " + reason(e);
+                status(outcome);
+                return false;
+            }
+        }
+
+        private boolean command(String what, Future<CommandResult> result) {
+            CommandResult r;
+            try {
+                r = get(result, STEP_TIMEOUT_SECONDS);
+            } catch (ExecutionException | TimeoutException e) {
+                r = CommandResult.NO_ACK;
+            }
+            if (r != CommandResult.ACCEPTED) {
+                outcome = "cannot " + what + ": the flight controller answered " + r
+                        + " (see its status texts in events.jsonl)";
+                status(outcome);
+                return false;
+            }
+            return !stopRequested;
+        }
+
+        private void onProtocolEvent(ProtocolEvent e) {
+            recorder.onEvent(e);
+            if (e instanceof ProtocolEvent.StateChanged s) {
+                status("protocol: " + s.from() + " -> " + s.to() + " (" + s.reason() + ")");
+            }
+        }
+
+        private int stoppedOr(int code, String why) {
+            if (stopRequested) {
+                outcome = "stopped by " + stopReason;
+                return ExitCodes.INTERRUPTED;
+            }
+            outcome = why;
+            return code;
+        }
+    }
+
+    /** Waits for {@code condition}; false on a timeout (0 = none) or a stop. */
+    private boolean await(BooleanSupplier condition, double timeoutSeconds, Runnable progress) {
+        long start = clock.nanoTime();
+        long nextProgress = start + PROGRESS_NANOS;
+        while (!stopRequested) {
+            if (condition.getAsBoolean()) {
+                return true;
+            }
+            long now = clock.nanoTime();
+            if (timeoutSeconds > 0 && now - start > timeoutSeconds * 1e9) {
+                return false;
+            }
+            if (now >= nextProgress) {
+                nextProgress += PROGRESS_NANOS;
+                progress.run();
+            }
+            try {
+                Thread.sleep(POLL_MILLIS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                requestStop("interrupt");
+            }
+        }
+        return false;
+    }
+
+    /** Waits for {@code f}, but no longer than a stop. */
+    private <T> T get(Future<T> f, long timeoutSeconds) throws ExecutionException,
+            TimeoutException {
+        long deadline = clock.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutSeconds);
+        while (!stopRequested && clock.nanoTime() < deadline) {
+            try {
+                return f.get(POLL_MILLIS, TimeUnit.MILLISECONDS);
+            } catch (TimeoutException e) {
+                // poll again
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                requestStop("interrupt");
+            }
+        }
+        throw new TimeoutException(stopRequested ? "stopped by " + stopReason
+                : "no answer in " + timeoutSeconds + " s");
+    }
+
+    private static String reason(Exception e) {
+        Throwable c = e instanceof ExecutionException && e.getCause() != null ? e.getCause() : e;
+        return c.getMessage() == null ? c.toString() : c.getMessage();
+    }
+
+    private void report(CopterEvent e) {
+        if (e instanceof CopterEvent.LinkChanged l) {
+            status((l.up() ? "flight controller link up: " : "flight controller link LOST: ")
+                    + l.reason());
+        } else if (e instanceof CopterEvent.StatusText s) {
+            status("flight controller: " + s.text());
+        } else if (e instanceof CopterEvent.ModeChanged m) {
+            status("mode " + m.from() + " -> " + m.to());
+        }
+    }
+
+    private void status(String line) {
+        synchronized (out) {
+            out.println("mbcap-uav: " + line);
+            out.flush();
+        }
+    }
+
+    private void writeManifest() throws IOException {
+        ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+        ObjectNode root = json.createObjectNode();
+        root.put("tool", "mbcap-uav");
+        root.put("version", UavMain.version());
+        root.put("startedAt", Instant.now().toString());
+        root.put("uav", settings.uavId());
+        root.put("idSource", settings.idSource());
+        root.put("fc", settings.fc().text());
+        root.put("mission", settings.missionFile().toString());
+        root.put("beacons", settings.beacons().toString());
+        root.put("autostart", settings.autostart());
+        root.set("protocol", MbcapParamsJson.toTree(settings.params()));
+        root.putPOJO("commandLine", settings.commandLine());
+        Files.writeString(settings.logDir().resolve("run.json"),
+                json.writeValueAsString(root) + System.lineSeparator());
+    }
+}

@@ -1,0 +1,21 @@
+package org.mbcap.uav;
+
+/** The exit codes of {@code mbcap-uav.jar} (style.md §6.9), listed in its help. */
+public final class ExitCodes {
+
+    /** The flight finished: landed and disarmed (or nothing to fly). */
+    public static final int OK = 0;
+    /** An internal error: a bug; the message says what happened. */
+    public static final int INTERNAL = 1;
+    /** The command line is wrong; the message names the option. */
+    public static final int USAGE = 2;
+    /** An input file (mission, configuration) is wrong; the message names it and the line. */
+    public static final int BAD_INPUT = 3;
+    /** The flight controller or the network is unavailable or refused the set-up. */
+    public static final int UNAVAILABLE = 4;
+    /** Stopped by a signal (SIGINT 130, SIGTERM 143, set by the JVM); logs are flushed. */
+    public static final int INTERRUPTED = 130;
+
+    private ExitCodes() {
+    }
+}

@@ -1,0 +1,212 @@
+package org.mbcap.uav;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.mbcap.mission.Mission;
+import org.mbcap.mission.MissionFiles;
+import org.mbcap.mission.MissionFormatException;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.uav.mavlink.LinkSpec;
+import org.mbcap.uav.mavlink.LinkSpecParser;
+import picocli.CommandLine;
+import picocli.CommandLine.ArgGroup;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code java -jar mbcap-uav.jar}: flies one mission on a real UAV under MBCAP, the Raspberry
+ * Pi wired to the flight controller (docs/deploy-raspberry-pi.md). Every argument is checked
+ * before anything is opened, and a bad one fails with one line naming it.
+ */
+@Command(name = "mbcap-uav", mixinStandardHelpOptions = true,
+        versionProvider = UavMain.Version.class,
+        header = "Flies a mission on a real UAV under MBCAP, driving its flight controller "
+                + "over MAVLink and beaconing over UDP broadcast.",
+        description = {"Connects to the flight controller (--fc), waits for its heartbeat, home "
+                + "and GPS fix, uploads the mission, starts the protocol and, once started "
+                + "(--autostart), switches to GUIDED, arms, takes off and flies the mission in "
+                + "AUTO until it has landed and disarmed. Logs (run.json, events.jsonl, "
+                + "path.csv) are synced every second. SIGINT/SIGTERM stop it cleanly; in the "
+                + "air the flight controller goes on with its mission.", ""},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:landed and disarmed (or stopped before take-off)",
+            "1:internal error", "2:bad command line", "3:bad mission or configuration file",
+            "4:flight controller or network unavailable, or set-up refused",
+            "130/143:stopped by SIGINT/SIGTERM (logs flushed)"})
+public final class UavMain implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Option(names = "--fc", required = true, paramLabel = "LINK",
+            description = "The flight controller: " + LinkSpecParser.FORMS + ".")
+    private String fc;
+
+    @Option(names = "--mission", required = true, paramLabel = "FILE",
+            description = "The mission: .waypoints/.txt (QGC WPL 110), .plan or .kml.")
+    private Path mission;
+
+    @ArgGroup(exclusive = true)
+    private BeaconChoice beacon;
+
+    /** --iface and --broadcast exclude each other. */
+    static final class BeaconChoice {
+        @Option(names = "--iface", paramLabel = "NAME", description = "Broadcast beacons on "
+                + "this interface's broadcast address, port 14650 (e.g. wlan0).")
+        String iface;
+
+        @Option(names = "--broadcast", paramLabel = "ADDRESS[:PORT]",
+                description = "Broadcast beacons to this address (default 192.168.1.255:14650).")
+        String broadcast;
+    }
+
+    @Option(names = "--id", defaultValue = "auto", paramLabel = "auto|N",
+            description = "The UAV id; auto (default) takes the largest MAC address of the up "
+                    + "interfaces. Higher ids have priority.")
+    private String id;
+
+    @Option(names = "--protocol", defaultValue = "mbcap-e", paramLabel = "mbcap-e|mbcap-i",
+            description = "The protocol preset (default mbcap-e).")
+    private String protocol;
+
+    @Option(names = "--log", paramLabel = "DIR",
+            description = "The log folder (default mbcap-logs/<date-time>).")
+    private Path log;
+
+    @Option(names = "--config", paramLabel = "uav.json",
+            description = "Further settings (see docs/deploy-raspberry-pi.md).")
+    private Path config;
+
+    @Option(names = "--autostart", description = "Take off as soon as the set-up is done. "
+            + "Without it the UAV waits, beaconing on the ground, for a start command.")
+    private boolean autostart;
+
+    /** Runs the command line and exits with its code. */
+    public static void main(String[] args) {
+        System.exit(commandLine().execute(args));
+    }
+
+    /** Returns the command line, for in-process tests (picocli's setOut / execute). */
+    public static CommandLine commandLine() {
+        CommandLine cmd = new CommandLine(new UavMain());
+        cmd.setParameterExceptionHandler((e, args) -> {
+            e.getCommandLine().getErr().println("mbcap-uav: " + e.getMessage()
+                    + " (see --help)");
+            return ExitCodes.USAGE;
+        });
+        cmd.setExecutionExceptionHandler((e, c, parsed) -> {
+            c.getErr().println("mbcap-uav: internal error: " + e);
+            e.printStackTrace(c.getErr());
+            return ExitCodes.INTERNAL;
+        });
+        return cmd;
+    }
+
+    /** Returns the version from the jar's manifest, or "dev". */
+    public static String version() {
+        String v = UavMain.class.getPackage().getImplementationVersion();
+        return v == null ? "dev" : v;
+    }
+
+    @Override
+    public Integer call() {
+        PrintWriter err = spec.commandLine().getErr();
+        LinkSpec link;
+        BeaconTarget target;
+        long uavId;
+        String idSource;
+        MbcapParams params;
+        try {
+            link = LinkSpecParser.parse(fc);
+            target = beaconTarget();
+            params = MbcapParams.preset(protocol.trim());
+            idSource = "auto".equalsIgnoreCase(id.trim()) ? "mac" : "option";
+            uavId = idSource.equals("mac") ? UavIds.fromNetworkInterfaces() : parseId(id);
+        } catch (IllegalArgumentException | IllegalStateException e) {
+            err.println("mbcap-uav: " + (e.getMessage().startsWith("unknown preset")
+                    ? "--protocol: " + e.getMessage() : e.getMessage()));
+            return ExitCodes.USAGE;
+        }
+        Mission read;
+        UavConfig settings;
+        try {
+            read = MissionFiles.read(mission);
+            settings = config == null ? UavConfig.DEFAULTS : UavConfig.load(config);
+            params = settings.params(params);
+        } catch (MissionFormatException e) {
+            err.println("mbcap-uav: --mission " + e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-uav: --config " + e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        }
+        Path dir = log != null ? log : Path.of("mbcap-logs", LocalDateTime.now().format(
+                DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss", Locale.ROOT)));
+        List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
+        Deployment deployment = new Deployment(new DeploymentSettings(link, mission, read,
+                target, uavId, idSource, params, dir, settings, autostart, args),
+                spec.commandLine().getOut());
+        Thread hook = new Thread(() -> stopAndWait(deployment), "mbcap-uav-stop");
+        Runtime.getRuntime().addShutdownHook(hook);
+        int code = deployment.run();
+        try {
+            Runtime.getRuntime().removeShutdownHook(hook);
+        } catch (IllegalStateException shuttingDown) {
+            // The JVM is exiting on a signal; the hook is running or ran.
+        }
+        return code;
+    }
+
+    /** On SIGINT/SIGTERM: ends the flight's waits and lets it sync and close the logs. */
+    private static void stopAndWait(Deployment deployment) {
+        deployment.requestStop("a signal (SIGINT/SIGTERM)");
+        long deadline = System.nanoTime() + 10_000_000_000L;
+        while (!deployment.finished() && System.nanoTime() < deadline) {
+            try {
+                Thread.sleep(20);
+            } catch (InterruptedException e) {
+                return;
+            }
+        }
+    }
+
+    private BeaconTarget beaconTarget() {
+        if (beacon != null && beacon.iface != null) {
+            return BeaconTarget.ofInterface(beacon.iface);
+        }
+        if (beacon != null && beacon.broadcast != null) {
+            return BeaconTarget.parse(beacon.broadcast);
+        }
+        return BeaconTarget.defaults();
+    }
+
+    private static long parseId(String text) {
+        try {
+            long v = Long.parseLong(text.trim());
+            if (v > 0) {
+                return v;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new IllegalArgumentException("--id '" + text + "': expected auto or a positive "
+                + "whole number");
+    }
+
+    /** Reads the version from the jar's manifest (Implementation-Version). */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            return new String[] {"mbcap-uav " + version(),
+                "Java " + System.getProperty("java.version")};
+        }
+    }
+}
