@@ -1,0 +1,211 @@
+package org.mbcap.uav;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.net.DatagramPacket;
+import java.net.DatagramSocket;
+import java.net.InetSocketAddress;
+import java.net.SocketTimeoutException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.DecodeResult;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.uav.mavlink.TestVehicle;
+import org.mbcap.uav.peer.ScriptedVehicle;
+
+/**
+ * The deployment jar as a Raspberry Pi runs it ({@code java -Xmx64m -jar mbcap-uav.jar}), a
+ * separate process against the pymavlink vehicle acting as ArduCopter over TCP, beaconing by
+ * real UDP broadcast on loopback, stopped with SIGTERM like systemd does.
+ */
+class UavJarIT {
+
+    private static final String HOME = "39.482594,-0.346265,20.0";
+    private static final long UAV_ID = 4242;
+
+    private ScriptedVehicle vehicle;
+    private Process jar;
+    private final List<byte[]> beacons = new CopyOnWriteArrayList<>();
+
+    @AfterEach
+    void stop() throws InterruptedException {
+        if (jar != null && jar.isAlive()) {
+            jar.destroyForcibly().waitFor(5, TimeUnit.SECONDS);
+        }
+        if (vehicle != null) {
+            vehicle.close();
+        }
+    }
+
+    private static Path jarFile() {
+        Path jar = ScriptedVehicle.moduleDir().resolve("target/mbcap-uav.jar");
+        assertThat(jar).as("the shaded jar (built by package)").exists();
+        return jar;
+    }
+
+    private static ProcessBuilder java(Path dir, String... args) {
+        List<String> cmd = new ArrayList<>(List.of(
+                Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-Xmx64m", "-XX:+ExitOnOutOfMemoryError", "-jar", jarFile().toString()));
+        cmd.addAll(List.of(args));
+        return new ProcessBuilder(cmd).directory(dir.toFile())
+                .redirectErrorStream(true).redirectOutput(dir.resolve("jar.out").toFile());
+    }
+
+    @Test
+    void theJarUploadsTheMissionBeaconsWritesItsLogsAsItGoesAndClosesThemOnSigterm(
+            @TempDir Path dir) throws Exception {
+        int fcPort = ScriptedVehicle.freeTcpPort();
+        int beaconPort = ScriptedVehicle.freeUdpPort();
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, HOME);
+        Path mission = ScriptedVehicle.moduleDir()
+                .resolveSibling("scenarios/examples/missions/quad.waypoints");
+        Path logs = dir.resolve("logs");
+        try (DatagramSocket listener = beaconListener(beaconPort)) {
+            jar = java(dir, "--fc", "tcp:127.0.0.1:" + fcPort, "--mission", mission.toString(),
+                    "--broadcast", "127.255.255.255:" + beaconPort, "--id",
+                    Long.toString(UAV_ID), "--protocol", "mbcap-e", "--log", logs.toString())
+                    .start();
+            Thread beaconReader = readBeacons(listener);
+
+            // The mission goes up as ArduCopter asks for it (MISSION_REQUEST, 8 items).
+            assertThat(vehicle.awaitEvent("uploaded 8 plain_requests 8 int_requests 0", 30))
+                    .as("upload seen by pymavlink; jar says: %s", out(dir)).isPresent();
+            assertThat(TestVehicle.await(20, () -> out(dir).contains("ready: waiting for the "
+                    + "start command"))).as(out(dir)).isTrue();
+            assertThat(vehicle.events("gcs_heartbeat 255 6")).hasSize(1);
+
+            // Written while it runs, not held in a buffer: the upload and the first samples.
+            assertThat(TestVehicle.await(5, () -> lines(logs.resolve("path.csv")).size() >= 6))
+                    .isTrue();
+            List<String> live = lines(logs.resolve("events.jsonl"));
+            assertThat(live).anyMatch(l -> l.contains("\"event\":\"mission_uploaded\""));
+            assertThat(live).anyMatch(l -> l.contains("\"event\":\"mission_verified\","
+                    + "\"same\":true"));
+
+            // Real UDP broadcast beacons from our id, in the wire format.
+            assertThat(TestVehicle.await(5, () -> !beacons.isEmpty())).as("beacons").isTrue();
+            BeaconCodec codec = new BeaconCodec(MbcapParams.preset("mbcap-e").pointEncoding());
+            DecodeResult first = codec.decode(beacons.get(0));
+            assertThat(first).isInstanceOf(DecodeResult.Decoded.class);
+            assertThat(((DecodeResult.Decoded) first).beacon().senderId()).isEqualTo(UAV_ID);
+
+            jar.destroy();  // SIGTERM
+            assertThat(jar.waitFor(15, TimeUnit.SECONDS)).as("exits on SIGTERM").isTrue();
+            assertThat(jar.exitValue()).isEqualTo(143);
+            beaconReader.interrupt();
+        }
+        assertThat(out(dir)).contains("stopped: stopped by a signal");
+
+        // The logs are complete and parse: every line, up to the shutdown record.
+        ObjectMapper json = new ObjectMapper();
+        List<JsonNode> events = new ArrayList<>();
+        for (String line : lines(logs.resolve("events.jsonl"))) {
+            events.add(json.readTree(line));
+        }
+        assertThat(events.get(0).get("event").asText()).isEqualTo("start");
+        assertThat(events.get(events.size() - 1).get("event").asText()).isEqualTo("shutdown");
+        assertThat(events).allMatch(e -> e.get("uav").asLong() == UAV_ID);
+        assertThat(events).anyMatch(e -> e.get("event").asText().equals("link_up"));
+        JsonNode uploaded = events.stream().filter(e -> e.get("event").asText()
+                .equals("mission_uploaded")).findFirst().orElseThrow();
+        assertThat(uploaded.get("items").asInt()).isEqualTo(8);
+        assertThat(uploaded.get("mission_requests").asInt()).isEqualTo(8);
+        JsonNode stats = events.stream().filter(e -> e.get("event").asText()
+                .equals("link_stats")).findFirst().orElseThrow();
+        assertThat(stats.get("heartbeats").asInt()).isGreaterThanOrEqualTo(2);
+        assertThat(stats.get("link_losses").asInt()).isZero();
+
+        List<String> path = lines(logs.resolve("path.csv"));
+        assertThat(path.get(0)).isEqualTo(FlightRecorder.PATH_HEADER);
+        assertThat(path.size()).isGreaterThan(6);
+        for (String row : path.subList(1, path.size())) {
+            String[] f = row.split(",", -1);
+            assertThat(f).as(row).hasSize(10);
+            for (int i = 0; i < 7; i++) {
+                Double.parseDouble(f[i]);
+            }
+            assertThat(f[7]).isEqualTo("STABILIZE");
+        }
+        JsonNode run = json.readTree(logs.resolve("run.json").toFile());
+        assertThat(run.get("uav").asLong()).isEqualTo(UAV_ID);
+        assertThat(run.get("protocol").isObject()).isTrue();
+    }
+
+    @Test
+    void aBadFcOrAMissingMissionFailsAtStartWithOneLine(@TempDir Path dir) throws Exception {
+        Path mission = ScriptedVehicle.moduleDir()
+                .resolveSibling("scenarios/examples/missions/quad.waypoints");
+        Process p = java(dir, "--fc", "tcp:nowhere", "--mission", mission.toString(), "--id",
+                "7", "--log", dir.resolve("l").toString()).start();
+        assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
+        assertThat(p.exitValue()).isEqualTo(ExitCodes.USAGE);
+        List<String> out = lines(dir.resolve("jar.out"));
+        assertThat(out).hasSize(1);
+        assertThat(out.get(0)).startsWith("mbcap-uav: ").contains("tcp:nowhere");
+
+        p = java(dir, "--fc", "tcp:127.0.0.1:5760", "--mission", dir.resolve("none.waypoints")
+                .toString(), "--id", "7").start();
+        assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
+        assertThat(p.exitValue()).isEqualTo(ExitCodes.BAD_INPUT);
+        out = lines(dir.resolve("jar.out"));
+        assertThat(out).hasSize(1);
+        assertThat(out.get(0)).startsWith("mbcap-uav: --mission").contains("none.waypoints");
+    }
+
+    private static DatagramSocket beaconListener(int port) throws IOException {
+        DatagramSocket s = new DatagramSocket(null);
+        s.setReuseAddress(true);
+        s.bind(new InetSocketAddress(port));
+        s.setSoTimeout(200);
+        return s;
+    }
+
+    private Thread readBeacons(DatagramSocket s) {
+        Thread t = new Thread(() -> {
+            byte[] buf = new byte[2048];
+            while (!Thread.currentThread().isInterrupted() && !s.isClosed()) {
+                DatagramPacket p = new DatagramPacket(buf, buf.length);
+                try {
+                    s.receive(p);
+                    beacons.add(java.util.Arrays.copyOf(p.getData(), p.getLength()));
+                } catch (SocketTimeoutException e) {
+                    // poll again
+                } catch (IOException e) {
+                    return;
+                }
+            }
+        }, "beacon-listener");
+        t.setDaemon(true);
+        t.start();
+        return t;
+    }
+
+    private static String out(Path dir) {
+        try {
+            return Files.readString(dir.resolve("jar.out"), StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            return "";
+        }
+    }
+
+    private static List<String> lines(Path file) {
+        try {
+            return Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            return List.of();
+        }
+    }
+}
