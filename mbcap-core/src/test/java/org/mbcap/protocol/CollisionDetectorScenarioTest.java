@@ -61,6 +61,21 @@ class CollisionDetectorScenarioTest {
     }
 
     @Test
+    void aUavWhoseFlightControllerLinkIsLostCommandsNothingUntilItReturns() {
+        TestFleet f = faceToFace();
+        f.uav(1).copter().linkUp(false);
+        assertThat(f.runUntil(() -> f.state(2) != ProtocolState.NORMAL, 120))
+                .as("UAV 2 sees the risk").isTrue();
+        f.run(3);
+        assertThat(f.uav(1).copter().commands()).isEmpty();
+        assertThat(f.transitions(1)).isEmpty();
+        f.uav(1).copter().linkUp(true);
+        f.run(6);  // the next detector cycle (1 s) brakes; Stand still once stopped
+        assertThat(f.uav(1).copter().commands()).containsExactly("brake");
+        assertThat(f.transitions(1)).containsExactly("NORMAL>STAND_STILL");
+    }
+
+    @Test
     void takeoverTheSlowLowPriorityUavMovesAsideForTheFastOne() {
         TestFleet f = new TestFleet(MbcapParams.MBCAP_E);
         f.add(1, plan(at(-300, 0), at(1500, 0)), 5);

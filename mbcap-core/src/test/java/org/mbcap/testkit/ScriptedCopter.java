@@ -43,6 +43,7 @@ public final class ScriptedCopter implements Copter {
     private UtmPoint guidedTarget;
     private Telemetry last;
     private boolean refuseGoTo;
+    private boolean linkUp = true;
     private final List<String> commands = new ArrayList<>();
 
     /** Creates a copter hovering at the plan's take-off point, about to fly it at a speed. */
@@ -59,6 +60,16 @@ public final class ScriptedCopter implements Copter {
     /** Makes every later goTo fail, as a flight controller that refuses GUIDED would. */
     public void refuseGoTo() {
         this.refuseGoTo = true;
+    }
+
+    /** Sets what {@link #linkUp()} says, as a MAVLink copter whose heartbeat stopped would. */
+    public void linkUp(boolean up) {
+        this.linkUp = up;
+    }
+
+    @Override
+    public boolean linkUp() {
+        return linkUp;
     }
 
     /** Returns every command received, in order. */
