@@ -181,7 +181,9 @@ public final class Deployment {
         }
         recorder.record(now, "shutdown", "exit_code", code, "outcome", outcome, "stop_reason",
                 stopReason);
-        status("stopped: " + outcome + " (exit " + code + ")");
+        // On a signal the JVM exits with 128 + the signal number, whatever run() returns.
+        status("stopped: " + outcome + (code == ExitCodes.INTERRUPTED
+                ? " (exit 130 on SIGINT, 143 on SIGTERM)" : " (exit " + code + ")"));
     }
 
     /** The steps of one flight, with what they open. */

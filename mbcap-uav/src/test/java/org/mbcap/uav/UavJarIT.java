@@ -102,6 +102,14 @@ class UavJarIT {
             assertThat(first).isInstanceOf(DecodeResult.Decoded.class);
             assertThat(((DecodeResult.Decoded) first).beacon().senderId()).isEqualTo(UAV_ID);
 
+            // The flight controller falls silent for 5 s: the jar reports the lost link (no
+            // heartbeat for 3 s) and carries on once it is back.
+            vehicle.send("silent 5");
+            assertThat(TestVehicle.await(8, () -> out(dir).contains("flight controller link "
+                    + "LOST: no heartbeat for 3."))).as(out(dir)).isTrue();
+            assertThat(TestVehicle.await(8, () -> linkEvents(logs).equals(List.of("link_up",
+                    "link_lost", "link_up")))).as("%s", linkEvents(logs)).isTrue();
+
             jar.destroy();  // SIGTERM
             assertThat(jar.waitFor(15, TimeUnit.SECONDS)).as("exits on SIGTERM").isTrue();
             assertThat(jar.exitValue()).isEqualTo(143);
@@ -126,7 +134,10 @@ class UavJarIT {
         JsonNode stats = events.stream().filter(e -> e.get("event").asText()
                 .equals("link_stats")).findFirst().orElseThrow();
         assertThat(stats.get("heartbeats").asInt()).isGreaterThanOrEqualTo(2);
-        assertThat(stats.get("link_losses").asInt()).isZero();
+        assertThat(stats.get("link_losses").asInt()).isEqualTo(1);
+        assertThat(events.stream().map(e -> e.get("event").asText())
+                .filter(e -> e.startsWith("link_")).toList())
+                .containsExactly("link_up", "link_lost", "link_up");
 
         List<String> path = lines(logs.resolve("path.csv"));
         assertThat(path.get(0)).isEqualTo(FlightRecorder.PATH_HEADER);
@@ -191,6 +202,19 @@ class UavJarIT {
         t.setDaemon(true);
         t.start();
         return t;
+    }
+
+    /** The link events of events.jsonl, in order (read while the jar writes it). */
+    private static List<String> linkEvents(Path logs) {
+        List<String> found = new ArrayList<>();
+        for (String l : lines(logs.resolve("events.jsonl"))) {
+            for (String e : List.of("link_up", "link_lost")) {
+                if (l.contains("\"event\":\"" + e + "\"")) {
+                    found.add(e);
+                }
+            }
+        }
+        return found;
     }
 
     private static String out(Path dir) {

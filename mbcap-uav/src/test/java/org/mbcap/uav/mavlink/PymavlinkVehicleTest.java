@@ -164,6 +164,29 @@ class PymavlinkVehicleTest {
     }
 
     @Test
+    void aSerialLineThatGoesAwayIsReopenedWhenItComesBack(@TempDir Path dir) throws Exception {
+        pty = ScriptedVehicle.PtyPair.open(dir);
+        vehicle = ScriptedVehicle.start(pty.vehicleEnd().toString(), HOME_ARG);
+        connect("serial:" + pty.javaEnd() + ":57600");
+
+        // The cable is pulled: socat (both ptys) and the vehicle's side go away.
+        pty.close();
+        vehicle.close();
+        assertThat(TestVehicle.await(6, () -> !copter.linkUp())).isTrue();
+        assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && !l.up());
+        assertThat(TestVehicle.await(6, () -> copter.lastLinkError().contains(
+                "no such serial device"))).as(copter.lastLinkError()).isTrue();
+
+        // Plugged in again: a new pty pair under the same names, the vehicle on it.
+        pty = ScriptedVehicle.PtyPair.open(dir);
+        vehicle = ScriptedVehicle.start(pty.vehicleEnd().toString(), HOME_ARG);
+        assertThat(TestVehicle.await(10, copter::linkUp)).as(copter.lastLinkError()).isTrue();
+        assertThat(copter.stats().link().connects()).isGreaterThanOrEqualTo(2);
+        assertThat(vehicle.awaitEvent("interval 33 250000", 5)).as("streams asked again")
+                .isPresent();
+    }
+
+    @Test
     void aVehicleSilentForMoreThanThreeSecondsIsReportedLostThenRecovers() throws Exception {
         int port = ScriptedVehicle.freeTcpPort();
         vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + port, HOME_ARG);
