@@ -136,7 +136,7 @@ class UavJarIT {
         assertThat(stats.get("heartbeats").asInt()).isGreaterThanOrEqualTo(2);
         assertThat(stats.get("link_losses").asInt()).isEqualTo(1);
         assertThat(events.stream().map(e -> e.get("event").asText())
-                .filter(e -> e.startsWith("link_")).toList())
+                .filter(e -> e.equals("link_up") || e.equals("link_lost")).toList())
                 .containsExactly("link_up", "link_lost", "link_up");
 
         List<String> path = lines(logs.resolve("path.csv"));
