@@ -43,6 +43,12 @@
     <jqwik.version>1.9.3</jqwik.version>
     <archunit.version>1.5.0</archunit.version>
     <jazzer.version>0.30.0</jazzer.version>
+    <!-- Fuzzing (issue 7, docs/fuzzing.md): which harnesses, for how long each, how many inputs
+         (0 = no limit). The normal suite fuzzes every harness for a few seconds; -Pfuzz runs
+         them for as long as asked. -->
+    <fuzz.target>*FuzzTest</fuzz.target>
+    <fuzz.duration>5s</fuzz.duration>
+    <fuzz.runs>0</fuzz.runs>
 
     <!-- Build plugins. -->
     <compiler-plugin.version>3.14.1</compiler-plugin.version>
@@ -180,9 +186,34 @@
             <!-- Benchmarks are commands, not timed tests (style.md §1.9). -->
             <excludes>
               <exclude>**/*Bench.java</exclude>
+              <!-- Fuzz harnesses run in the "fuzz" execution, each in its own JVM. -->
+              <exclude>**/*FuzzTest.java</exclude>
             </excludes>
             <trimStackTrace>false</trimStackTrace>
           </configuration>
+          <executions>
+            <execution>
+              <!-- Jazzer fuzzes one @FuzzTest per JVM, so no fork is reused (docs/fuzzing.md). -->
+              <id>fuzz</id>
+              <goals>
+                <goal>test</goal>
+              </goals>
+              <configuration>
+                <includes combine.self="override">
+                  <include>**/${fuzz.target}.java</include>
+                </includes>
+                <excludes combine.self="override" />
+                <reuseForks>false</reuseForks>
+                <environmentVariables>
+                  <JAZZER_FUZZ>1</JAZZER_FUZZ>
+                </environmentVariables>
+                <systemPropertyVariables>
+                  <jazzer.max_duration>${fuzz.duration}</jazzer.max_duration>
+                  <jazzer.max_executions>${fuzz.runs}</jazzer.max_executions>
+                </systemPropertyVariables>
+              </configuration>
+            </execution>
+          </executions>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>
@@ -280,4 +311,33 @@
       </plugin>
     </plugins>
   </build>
+  <profiles>
+    <profile>
+      <!-- ./mvnw -Pfuzz -pl mbcap-core,mbcap-uav verify [-Dfuzz.target=BeaconCodecFuzzTest]
+           [-Dfuzz.runs=10000000] [-Dfuzz.duration=1h]: only the harnesses, ten minutes each
+           unless told. -->
+      <id>fuzz</id>
+      <properties>
+        <fuzz.duration>10m</fuzz.duration>
+      </properties>
+      <build>
+        <pluginManagement>
+          <plugins>
+            <plugin>
+              <groupId>org.apache.maven.plugins</groupId>
+              <artifactId>maven-surefire-plugin</artifactId>
+              <executions>
+                <execution>
+                  <id>default-test</id>
+                  <configuration>
+                    <skip>true</skip>
+                  </configuration>
+                </execution>
+              </executions>
+            </plugin>
+          </plugins>
+        </pluginManagement>
+      </build>
+    </profile>
+  </profiles>
 </project>

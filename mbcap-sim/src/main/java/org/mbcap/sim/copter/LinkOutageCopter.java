@@ -38,6 +38,7 @@ public final class LinkOutageCopter implements Copter {
     }
 
     /** Tells whether commands reach the flight controller now. */
+    @Override
     public boolean linkUp() {
         return linkUp.getAsBoolean();
     }

@@ -504,6 +504,11 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         }
     }
 
+    /** Handles {@code m} as if the link had delivered it (the MAVLink fuzz harnesses). */
+    void receive(InboundMessage m) {
+        onMessage(m);
+    }
+
     private void onMessage(InboundMessage m) {
         List<Runnable> after = new ArrayList<>();
         List<PendingCommands.Done> commandsDone = new ArrayList<>();
