@@ -44,6 +44,15 @@ public interface Copter {
     /** Holds position in LOITER, the mode a pilot takes over from. */
     boolean loiter();
 
+    /**
+     * Gives the sticks back to the pilot: cancels any RC override this side has sent (the
+     * fleet companion's {@code recover}; reference §10, "recover control"). A copter that
+     * never overrides the radio has nothing to release.
+     */
+    default boolean releaseRcOverrides() {
+        return true;
+    }
+
     /** Arms the motors. */
     boolean arm();
 

@@ -42,6 +42,9 @@ import org.mbcap.mission.FlightPlan;
  * completes when the UAV has slowed to {@code stabilizationSpeed}, the move aside when it is
  * within {@code safeSpotTolerance} of the safe spot and stopped. Timings are the paper's.
  *
+ * <p>The fleet companion can {@link #override} it (hold, land, RTL, recover) and {@link
+ * #resumeFromHold} it; see {@link ProtocolActivity}.
+ *
  * <p>Thread-safe: {@link #step} (every risk-check period) and {@link #onTelemetry} (every
  * sample) may run on different threads; {@link #status()} may be read from any.
  */
@@ -98,6 +101,9 @@ public final class CollisionDetector {
     /** When the UAV first came within tolerance of the safe spot, or -1. */
     private long arrivedAt = -1;
 
+    /** Paused or stopped by the fleet companion: then neither step nor telemetry acts. */
+    private ProtocolActivity activity = ProtocolActivity.ACTIVE;
+
     private int risksDetected;
     private int deadlocksSolved;
     private int deadlocksFailed;
@@ -144,6 +150,74 @@ public final class CollisionDetector {
         return state;
     }
 
+    /** Returns whether the state machine drives the copter, is on hold, or is stopped. */
+    public synchronized ProtocolActivity activity() {
+        return activity;
+    }
+
+    /**
+     * Takes the copter away from the state machine for the fleet companion: runs {@code
+     * command} (brake for a hold; land, RTL or loiter) under this detector's lock, so no cycle
+     * can command the copter in between, and if the copter accepted it, pauses ({@link
+     * ProtocolActivity#PAUSED}) or stops ({@link ProtocolActivity#STOPPED}) the machine. The
+     * state and the beacon's fields stay as they were. Stopped is final: a later hold keeps it
+     * stopped.
+     *
+     * @param name the command's name for the event log
+     * @return whether the copter accepted the command (if not, nothing changed)
+     */
+    public synchronized boolean override(long now, ProtocolActivity next, String name,
+            BooleanSupplier command) {
+        if (next == ProtocolActivity.ACTIVE) {
+            throw new IllegalArgumentException("override pauses or stops; use resumeFromHold");
+        }
+        if (!command(now, "companion " + name, command)) {
+            return false;
+        }
+        if (activity != ProtocolActivity.STOPPED) {
+            activity = next;
+        }
+        return true;
+    }
+
+    /**
+     * Ends a hold: gives the copter back what the frozen state expects (the mission in Normal
+     * and Overtaking, the safe spot in Moving aside, the landing in Emergency land; Stand still
+     * and Go on please keep holding) and restarts the state's timers, so the hold's duration
+     * counts toward no timeout.
+     *
+     * @return whether the machine runs again (false if it was not on hold, or the copter
+     *     refused the command)
+     */
+    public synchronized boolean resumeFromHold(long now) {
+        if (activity != ProtocolActivity.PAUSED) {
+            return false;
+        }
+        boolean ok;
+        if (stopping) {
+            ok = command(now, "companion resume", copter::brake);
+            stopIssuedAt = now;
+        } else {
+            ok = switch (state) {
+                case NORMAL, OVERTAKING -> command(now, "companion resume",
+                        copter::resumeMission);
+                case MOVING_ASIDE -> safeSpot == null
+                        ? command(now, "companion resume", copter::brake)
+                        : command(now, "companion resume", () -> copter.goTo(safeSpot));
+                case EMERGENCY_LAND -> command(now, "companion resume", copter::land);
+                case STAND_STILL, GO_ON_PLEASE -> command(now, "companion resume",
+                        copter::brake);
+            };
+        }
+        if (!ok) {
+            return false;
+        }
+        activity = ProtocolActivity.ACTIVE;
+        stateTime = now;
+        arrivedAt = -1;
+        return true;
+    }
+
     /** Returns the counters. */
     public synchronized Stats stats() {
         return new Stats(risksDetected, deadlocksSolved, deadlocksFailed, event);
@@ -156,7 +230,7 @@ public final class CollisionDetector {
      */
     public synchronized void onTelemetry(long now) {
         Optional<MotionState> m = motion.current();
-        if (m.isEmpty()) {
+        if (m.isEmpty() || activity != ProtocolActivity.ACTIVE) {
             return;
         }
         MotionState ms = m.get();
@@ -198,6 +272,9 @@ public final class CollisionDetector {
         Optional<MotionState> m = motion.current();
         if (m.isEmpty() || !m.get().telemetry().armed()) {
             return;  // nothing is done while the UAV is not flying (reference §3.3)
+        }
+        if (activity != ProtocolActivity.ACTIVE) {
+            return;  // held or stopped by the fleet companion
         }
         MotionState ms = m.get();
         if (!started) {
