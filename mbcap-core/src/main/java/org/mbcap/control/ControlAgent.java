@@ -1,0 +1,261 @@
+package org.mbcap.control;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.time.InstantSource;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.OptionalDouble;
+import java.util.Set;
+import java.util.concurrent.atomic.AtomicLong;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.copter.Telemetry;
+import org.mbcap.net.Radio;
+import org.mbcap.protocol.CollisionDetector;
+import org.mbcap.protocol.ProtocolStatus;
+import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.UavNode;
+
+/**
+ * The UAV side of the control protocol (docs/protocol.md): answers the companion's commands
+ * for this UAV, each with an ack, and sends its status when asked (every second, by {@link
+ * ControlEndpoint}, and at once after a command). A request is executed once: its retries get
+ * the same ack again. Commands go through the protocol's {@link CollisionDetector#override}
+ * so the state machine never fights the pilot.
+ *
+ * <p>It must be given a fleet key, or be explicitly insecure (logged as such): a UAV without a
+ * key refuses to start. Thread-safe: datagrams and status requests may come from different
+ * threads.
+ */
+public final class ControlAgent {
+
+    private static final System.Logger LOG = System.getLogger(ControlAgent.class.getName());
+    private static final int ACKS_REMEMBERED = 64;
+
+    /** Counters of what the agent did, besides its inbox's. */
+    public record Stats(long statusSent, long commandsExecuted, long acksSent, long repeats,
+            long notForMe, long sendErrors) {
+    }
+
+    private enum Phase { CONFIGURING, READY, STARTED }
+
+    private record RequestKey(long commander, long requestId) {
+    }
+
+    private final AgentSetup setup;
+    private final Radio out;
+    private final Clock clock;
+    private final InstantSource wall;
+    private final ControlCodec codec;
+    private final ControlInbox inbox;
+    private final MessageCounter counter;
+    private final Overrides overrides;
+    private final String protocolName;
+    private final Map<RequestKey, Ack> answered = new LinkedHashMap<>(16, 0.75f, false) {
+        @Override
+        protected boolean removeEldestEntry(Map.Entry<RequestKey, Ack> eldest) {
+            return size() > ACKS_REMEMBERED;
+        }
+    };
+
+    private Phase phase;
+    private volatile boolean everArmed;
+    private final AtomicLong statusSent = new AtomicLong();
+    private final AtomicLong executed = new AtomicLong();
+    private final AtomicLong acksSent = new AtomicLong();
+    private final AtomicLong repeats = new AtomicLong();
+    private final AtomicLong notForMe = new AtomicLong();
+    private final AtomicLong sendErrors = new AtomicLong();
+
+    /**
+     * Creates the agent of {@code setup}'s UAV, authenticating as {@code security} says,
+     * sending through {@code out}, reading telemetry ages on {@code clock} (the node's clock)
+     * and message times on the wall clock {@code wall}.
+     */
+    public ControlAgent(AgentSetup setup, ControlSecurity security, Radio out, Clock clock,
+            InstantSource wall) {
+        this.setup = setup;
+        this.out = out;
+        this.clock = clock;
+        this.wall = wall;
+        this.codec = new ControlCodec(security);
+        this.inbox = new ControlInbox("UAV " + setup.id(), codec, Set.of(MessageType.COMMAND),
+                wall);
+        this.counter = new MessageCounter(wall);
+        this.overrides = new Overrides(setup.copter(), setup.node().map(UavNode::detector));
+        this.protocolName = WireText.fit(setup.node().map(n -> n.params().name())
+                .orElse("none"), StatusReport.MAX_TEXT_BYTES);
+        this.phase = setup.started() ? Phase.STARTED : Phase.CONFIGURING;
+        setup.copter().addTelemetryListener(t -> {
+            if (t.armed()) {
+                everArmed = true;
+            }
+        });
+        if (security.isInsecure()) {
+            LOG.log(System.Logger.Level.WARNING, "UAV " + setup.id() + ": control protocol "
+                    + "INSECURE: any command on the network is obeyed (bench tests only)");
+        } else {
+            LOG.log(System.Logger.Level.INFO, "UAV " + setup.id() + ": control protocol with "
+                    + security.describe());
+        }
+    }
+
+    /** Returns the UAV id. */
+    public long id() {
+        return setup.id();
+    }
+
+    /** Handles one datagram from the control port: commands for this UAV are executed. */
+    public void onDatagram(byte[] data, int offset, int length) {
+        Optional<Envelope> e = inbox.accept(data, offset, length);
+        if (e.isEmpty() || !(e.get().message() instanceof Command c)) {
+            return;
+        }
+        if (!c.target().includes(setup.id())) {
+            notForMe.incrementAndGet();
+            return;
+        }
+        Ack ack;
+        boolean changed = false;
+        synchronized (this) {
+            RequestKey key = new RequestKey(e.get().senderId(), c.requestId());
+            ack = answered.get(key);
+            if (ack == null) {
+                ActionResult r = execute(c.action());
+                ack = new Ack(key.commander(), c.requestId(), c.action(), r.outcome(),
+                        nodeState(), WireText.fit(r.detail(), Ack.MAX_DETAIL_BYTES));
+                answered.put(key, ack);
+                executed.incrementAndGet();
+                changed = true;
+                LOG.log(System.Logger.Level.INFO, "UAV " + setup.id() + ": " + c.action().label()
+                        + " from companion " + key.commander() + ": " + r.outcome().name()
+                        .toLowerCase(Locale.ROOT) + " (" + r.detail() + ")");
+            } else {
+                repeats.incrementAndGet();
+            }
+        }
+        if (send(ack)) {
+            acksSent.incrementAndGet();
+        }
+        if (changed) {
+            sendStatus();  // let the companion see the effect without waiting a second
+        }
+    }
+
+    /** Broadcasts the current status. */
+    public void sendStatus() {
+        if (send(status())) {
+            statusSent.incrementAndGet();
+        }
+    }
+
+    /** Returns the status as it would be sent now. */
+    public synchronized StatusReport status() {
+        long now = clock.nanoTime();
+        Optional<Telemetry> t = setup.copter().telemetry();
+        Optional<ProtocolView> protocol = setup.node().map(n -> {
+            CollisionDetector d = n.detector();
+            ProtocolStatus s = d.status();
+            return new ProtocolView(d.activity(), s.state(), s.idAvoiding(), s.event() & 0xFFFF);
+        });
+        int peers = setup.node().map(n -> Math.min(0xFFFF, n.beacons().fresh(now).size()))
+                .orElse(0);
+        return new StatusReport(nodeState(), protocol,
+                t.map(Telemetry::mode).orElse(FlightMode.UNKNOWN),
+                t.map(Telemetry::armed).orElse(false),
+                t.map(Telemetry::position),
+                t.map(Telemetry::groundSpeed).orElse(0.0),
+                t.map(Telemetry::battery).orElse(OptionalDouble.empty()),
+                peers, Math.min(0xFFFF, t.map(Telemetry::lastReachedSeq).orElse(0)),
+                Math.min(0xFFFF_FFFFL, inbox.stats().droppedTotal()),
+                WireText.fit(setup.software(), StatusReport.MAX_TEXT_BYTES), protocolName);
+    }
+
+    /** Returns where the UAV is in the experiment. */
+    public synchronized NodeState nodeState() {
+        Optional<Telemetry> t = setup.copter().telemetry();
+        long lostAfter = ControlProtocol.LINK_LOST_AFTER.toNanos();
+        boolean linkLost = t.isEmpty() ? phase != Phase.CONFIGURING
+                : clock.nanoTime() - t.get().timeNanos() > lostAfter;
+        if (linkLost) {
+            return NodeState.LINK_LOST;
+        }
+        return switch (phase) {
+            case CONFIGURING -> NodeState.CONFIGURING;
+            case READY -> NodeState.READY;
+            case STARTED -> {
+                Telemetry now = t.get();
+                if (now.armed() || !everArmed) {
+                    yield NodeState.FLYING;  // flying, or about to take off
+                }
+                yield setup.plan().isFinished(now.lastReachedSeq()) ? NodeState.FINISHED
+                        : NodeState.LANDED;
+            }
+        };
+    }
+
+    /** Returns what the inbox accepted, ignored and dropped. */
+    public InboxStats inboxStats() {
+        return inbox.stats();
+    }
+
+    /** Returns the agent's own counters. */
+    public Stats stats() {
+        return new Stats(statusSent.get(), executed.get(), acksSent.get(), repeats.get(),
+                notForMe.get(), sendErrors.get());
+    }
+
+    private ActionResult execute(Action action) {
+        long now = clock.nanoTime();
+        return switch (action) {
+            case SETUP -> setUp();
+            case START -> start();
+            case HOLD -> overrides.hold(now);
+            case RESUME -> overrides.resume(now);
+            case LAND -> overrides.land(now);
+            case RTL -> overrides.returnToLaunch(now);
+            case RECOVER -> overrides.recover(now);
+        };
+    }
+
+    private ActionResult setUp() {
+        return switch (phase) {
+            case CONFIGURING -> {
+                ActionResult r = setup.experiment().setup();
+                if (r.done()) {
+                    phase = Phase.READY;
+                }
+                yield r;
+            }
+            case READY -> ActionResult.done("set up already");
+            case STARTED -> ActionResult.refused("started already");
+        };
+    }
+
+    private ActionResult start() {
+        return switch (phase) {
+            case CONFIGURING -> ActionResult.refused("not set up: send setup first");
+            case READY -> {
+                ActionResult r = setup.experiment().start();
+                if (r.done()) {
+                    phase = Phase.STARTED;
+                }
+                yield r;
+            }
+            case STARTED -> ActionResult.done("started already");
+        };
+    }
+
+    private boolean send(ControlMessage m) {
+        byte[] bytes = codec.encode(new Envelope(setup.id(), counter.next(), wall.millis(), m));
+        try {
+            out.broadcast(bytes, 0, bytes.length);
+            return true;
+        } catch (IOException | UncheckedIOException e) {
+            sendErrors.incrementAndGet();  // the next status goes out a second later
+            return false;
+        }
+    }
+}
