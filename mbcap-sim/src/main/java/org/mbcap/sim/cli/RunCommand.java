@@ -14,7 +14,9 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import org.mbcap.beacon.ProtocolState;
+import org.mbcap.control.FleetKeyException;
 import org.mbcap.log.JsonlEventLog;
+import org.mbcap.sim.experiment.ControlSettings;
 import org.mbcap.sim.experiment.Protocol;
 import org.mbcap.sim.experiment.RealTimeSimulation;
 import org.mbcap.sim.experiment.RunMetrics;
@@ -28,6 +30,7 @@ import org.mbcap.sim.experiment.Simulation;
 import org.mbcap.sim.experiment.SimulationResult;
 import org.mbcap.sim.export.StateSpan;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -44,7 +47,8 @@ import picocli.CommandLine.Spec;
                 + "Ctrl-C stops the run and still writes every output.", ""},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:success", "1:internal error", "2:bad command line",
-            "3:bad scenario or mission file", "130:interrupted (outputs written)"})
+            "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened",
+            "130:interrupted (outputs written)"})
 public final class RunCommand implements Callable<Integer> {
 
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
@@ -86,6 +90,9 @@ public final class RunCommand implements Callable<Integer> {
             + "metrics.json and events.jsonl.")
     private boolean noReport;
 
+    @Mixin
+    private ControlOptions control;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter err = spec.commandLine().getErr();
@@ -105,6 +112,19 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: --udp needs --realtime");
             return ExitCodes.USAGE;
         }
+        Optional<ControlSettings> controlSettings;
+        try {
+            controlSettings = control.open(realtime, VersionProvider.version());
+        } catch (ControlOptions.UsageException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.USAGE;
+        } catch (FleetKeyException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        } catch (IOException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.UNAVAILABLE;
+        }
         Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
         List<String> commandLine = new ArrayList<>(spec.commandLine().getParseResult()
                 .originalArgs());
@@ -113,6 +133,7 @@ public final class RunCommand implements Callable<Integer> {
                 VersionProvider.version(), scenario.name(), scenario.protocol().label(),
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
                         .orElse(scenario.uavs().size() + " UAVs"));
+        controlSettings.ifPresent(c -> stdout.println(control.describe(c)));
         stdout.flush();
         RunOutputs.writeManifest(scenario, VersionProvider.version(), commandLine, dir);
 
@@ -135,7 +156,7 @@ public final class RunCommand implements Callable<Integer> {
             RunOptions options = new RunOptions(trackEvery, beacons, Optional.of(events),
                     Optional.of(this::progress), interrupted::get);
             SimulationResult result = realtime
-                    ? new RealTimeSimulation(scenario, options, udp).run()
+                    ? new RealTimeSimulation(scenario, options, udp, controlSettings).run()
                     : new Simulation(scenario, options).run();
             events.flush();
             RunMetrics metrics = noReport

@@ -4,11 +4,16 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.net.DatagramSocket;
 import java.net.InetAddress;
+import java.time.InstantSource;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.TimeUnit;
+import org.mbcap.control.AgentSetup;
+import org.mbcap.control.ControlAgent;
+import org.mbcap.control.ControlEndpoint;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.net.DatagramSource;
@@ -34,7 +39,9 @@ import org.mbcap.sim.world.UavSetup;
  * {@link ThreadedRunner} threads and the system clock, over virtual copters stepped by a
  * physics thread. Beacons travel over the simulated channel (driven by its own thread in step
  * with the wall clock) or, with {@code udp}, over real UDP broadcast on the loopback network.
- * Not reproducible to the bit (threads and the wall clock decide the order), but the outcome
+ * With {@link ControlSettings}, every UAV also answers the fleet companion's control protocol
+ * over real UDP (status, commands, acks; docs/protocol.md), as on a real UAV. Not
+ * reproducible to the bit (threads and the wall clock decide the order), but the outcome
  * should match the fast-time run's.
  */
 public final class RealTimeSimulation {
@@ -45,13 +52,26 @@ public final class RealTimeSimulation {
     private final Scenario scenario;
     private final RunOptions options;
     private final boolean udp;
+    private final Optional<ControlSettings> control;
     private final Clock clock = Clock.system();
 
     /** Prepares a real-time run; with {@code udp}, beacons go over real loopback UDP. */
     public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp) {
+        this(scenario, options, udp, Optional.empty());
+    }
+
+    /**
+     * Prepares a real-time run whose UAVs also answer the fleet companion's control protocol
+     * as {@code control} says (docs/protocol.md). With control, a UAV that has flown and is
+     * back on the ground, disarmed, counts as done (a companion may land it short of its
+     * mission), and with {@code waitStart} the time limit counts from the first start.
+     */
+    public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp,
+            Optional<ControlSettings> control) {
         this.scenario = scenario;
         this.options = options;
         this.udp = udp;
+        this.control = control;
     }
 
     /** Flies the scenario in real time and returns the result. */
@@ -74,6 +94,9 @@ public final class RealTimeSimulation {
         InetAddress loopback = InetAddress.getByName("127.255.255.255");
         int port = udp ? freePort() : 0;
         long[] ids = new long[setups.size()];
+        StartGate gate = new StartGate(setups.size(), clock, t0,
+                control.map(ControlSettings::waitStart).orElse(false));
+        List<ControlAgent> agents = new ArrayList<>();
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
             ids[i] = s.id();
@@ -86,6 +109,7 @@ public final class RealTimeSimulation {
             byId.put(s.id(), copter);
             if (params == null) {
                 uavs.add(new SimUav(s, vc, null));
+                addAgent(agents, s, copter, null, gate, i);
                 continue;
             }
             SimUav[] self = new SimUav[1];
@@ -112,19 +136,23 @@ public final class RealTimeSimulation {
             self[0] = new SimUav(s, vc, node);
             uavs.add(self[0]);
             runners.add(new ThreadedRunner(node, clock, source));
+            addAgent(agents, s, copter, node, gate, i);
         }
         CollisionMonitor monitor = CollisionMonitor.paper(ids);
         monitor.onClose(recorder::onCollision);
-        Physics physics = new Physics(uavs, copters, monitor, recorder, t0);
+        Physics physics = new Physics(uavs, copters, monitor, recorder, t0, gate);
         Thread channelThread = new Thread(() -> driveChannel(channelClock, channelLock, t0,
                 physics), "sim-channel");
         channelThread.setDaemon(true);
         long wallStart = System.nanoTime();
+        Optional<ControlEndpoint> endpoint = control.map(c -> ControlEndpoint.start(c.socket(),
+                agents, clock));
         runners.forEach(ThreadedRunner::start);
         if (!udp && params != null) {
             channelThread.start();
         }
         boolean interrupted = physics.runUntilDone(Math.round(scenario.timeLimit() * 1e9));
+        endpoint.ifPresent(ControlEndpoint::close);
         for (ThreadedRunner r : runners) {
             r.close();
         }
@@ -159,6 +187,15 @@ public final class RealTimeSimulation {
                 interrupted, 0);
     }
 
+    /** Adds the control agent of UAV {@code s} (index {@code i}) when the run has control. */
+    private void addAgent(List<ControlAgent> agents, UavSetup s, SynchronizedCopter copter,
+            UavNode node, StartGate gate, int i) {
+        control.ifPresent(c -> agents.add(new ControlAgent(new AgentSetup(s.id(), copter,
+                Optional.ofNullable(node), s.flightPlan(), gate.experiment(i, s.startDelay()),
+                !c.waitStart(), c.software()), c.security(), c.socket(), clock,
+                InstantSource.system())));
+    }
+
     /** The physics thread's work: motion, telemetry, take-offs, the collision monitor. */
     private final class Physics {
         private final List<SimUav> uavs;
@@ -166,19 +203,23 @@ public final class RealTimeSimulation {
         private final CollisionMonitor monitor;
         private final RunRecorder recorder;
         private final long t0;
+        private final StartGate gate;
         private final long[] nextTelemetry;
         private final boolean[] started;
+        private final boolean[] flown;
         private volatile boolean done;
 
         Physics(List<SimUav> uavs, List<SynchronizedCopter> copters, CollisionMonitor monitor,
-                RunRecorder recorder, long t0) {
+                RunRecorder recorder, long t0, StartGate gate) {
             this.uavs = uavs;
             this.copters = copters;
             this.monitor = monitor;
             this.recorder = recorder;
             this.t0 = t0;
+            this.gate = gate;
             this.nextTelemetry = new long[uavs.size()];
             this.started = new boolean[uavs.size()];
+            this.flown = new boolean[uavs.size()];
             for (int i = 0; i < nextTelemetry.length; i++) {
                 // Stagger the 4 Hz samples over the period, as flight controllers are not
                 // synchronised.
@@ -204,7 +245,8 @@ public final class RealTimeSimulation {
                 for (int i = 0; i < n; i++) {
                     SimUav u = uavs.get(i);
                     SynchronizedCopter c = copters.get(i);
-                    if (!started[i] && now - t0 >= Math.round(u.setup().startDelay() * 1e9)) {
+                    if (!started[i] && gate.mayTakeOff(i, now,
+                            Math.round(u.setup().startDelay() * 1e9))) {
                         started[i] = true;
                         c.setSpeed(u.setup().speed());
                         c.arm();
@@ -230,6 +272,7 @@ public final class RealTimeSimulation {
                         ys[i] = p.y();
                         zs[i] = p.z();
                         air[i] = c.armed() && !c.landed();
+                        flown[i] |= air[i];
                         landing[i] = c.mode() == FlightMode.LAND || uavs.get(i).setup()
                                 .flightPlan().isFinished(c.lastReachedSeq());
                         SimUav u = uavs.get(i);
@@ -242,8 +285,12 @@ public final class RealTimeSimulation {
                 }
                 if (now >= nextPoll) {
                     nextPoll += 1_000_000_000L;
-                    boolean all = uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
-                    if (all || now - t0 >= limitNanos) {
+                    boolean all = true;
+                    for (int i = 0; i < n; i++) {
+                        all &= !Double.isNaN(uavs.get(i).finishedAt()) || grounded(i);
+                    }
+                    long from = gate.firstStart().orElse(now);
+                    if (all || now - from >= limitNanos) {
                         done = true;
                         return false;
                     }
@@ -260,6 +307,18 @@ public final class RealTimeSimulation {
                 }
                 sleepUntil(now + PHYSICS_PERIOD);
             }
+        }
+
+        /**
+         * Tells whether UAV {@code i} is back on the ground, disarmed, after flying: with a
+         * companion, which may land a UAV short of its mission, that ends its part of the run.
+         */
+        private boolean grounded(int i) {
+            if (control.isEmpty() || !flown[i]) {
+                return false;
+            }
+            SynchronizedCopter c = copters.get(i);
+            return c.landed() && !c.armed();
         }
     }
 
