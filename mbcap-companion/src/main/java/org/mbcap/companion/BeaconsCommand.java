@@ -1,0 +1,160 @@
+package org.mbcap.companion;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.net.DatagramPacket;
+import java.net.DatagramSocket;
+import java.net.InetSocketAddress;
+import java.net.SocketTimeoutException;
+import java.util.EnumMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import org.mbcap.beacon.Beacon;
+import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.PointEncoding;
+import org.mbcap.beacon.RejectReason;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.net.UdpBroadcastRadio;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code beacons}: decodes the MBCAP beacons on the air live, one line each, like the
+ * reference's protocol dialog (reference §10). Beacons are not signed (paper Fig. 3), so no key
+ * is needed; the point encoding (MBCAP-e float64 or MBCAP-i float32) is told by the length.
+ */
+@Command(name = "beacons", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        description = {"Listens on the beacon port and prints every MBCAP beacon heard: "
+                + "sender, protocol state, the UAV it avoids, event, speeds, position, "
+                + "predicted points.", "Runs until Ctrl-C or --for; undecodable datagrams are "
+                + "counted and summarised at the end."},
+        exitCodeListHeading = "%nExit codes:%n", exitCodeList = {"0:at least one beacon heard",
+            "1:internal error", "2:bad command line", "4:the beacon port cannot be opened",
+            "5:no beacon heard"})
+final class BeaconsCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Option(names = "--port", paramLabel = "PORT", description = "The beacon UDP port "
+            + "(default: ${DEFAULT-VALUE}, reference §2.3).",
+            defaultValue = "" + UdpBroadcastRadio.DEFAULT_PORT)
+    private int port;
+
+    @Option(names = "--for", paramLabel = "SECONDS", description = "Stop after this long "
+            + "(default: until Ctrl-C).")
+    private Double duration;
+
+    @Option(names = "--id", paramLabel = "N", description = "Only beacons from UAV N.")
+    private Long only;
+
+    @Option(names = "--json", description = "Print one JSON object a beacon.")
+    private boolean json;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (port < 1 || port > 65535 || (duration != null && !(duration > 0))) {
+            err.println("mbcap-companion: --port must be 1-65535 and --for > 0");
+            return ExitCodes.USAGE;
+        }
+        BeaconCodec wide = new BeaconCodec(PointEncoding.DOUBLE);
+        BeaconCodec narrow = new BeaconCodec(PointEncoding.FLOAT);
+        Map<RejectReason, Long> bad = new EnumMap<>(RejectReason.class);
+        long heard = 0;
+        try (DatagramSocket socket = new DatagramSocket(null)) {
+            socket.setReuseAddress(true);
+            socket.bind(new InetSocketAddress(port));
+            if (!json) {
+                out.println("Listening for MBCAP beacons on UDP port " + port + " (Ctrl-C to "
+                        + "quit)");
+                out.flush();
+            }
+            byte[] buf = new byte[BeaconCodec.MAX_DATAGRAM_BYTES + 1];
+            long end = duration == null ? Long.MAX_VALUE
+                    : System.nanoTime() + Math.round(duration * 1e9);
+            while (!Thread.currentThread().isInterrupted()) {
+                long left = (end - System.nanoTime()) / 1_000_000L;
+                if (left <= 0) {
+                    break;
+                }
+                socket.setSoTimeout((int) Math.min(left, 500));
+                DatagramPacket p = new DatagramPacket(buf, buf.length);
+                try {
+                    socket.receive(p);
+                } catch (SocketTimeoutException e) {
+                    continue;
+                }
+                DecodeResult r = wide.decode(buf, 0, p.getLength());
+                String preset = "MBCAP-e";
+                if (r instanceof DecodeResult.Rejected rej
+                        && rej.reason() == RejectReason.LENGTH_MISMATCH) {
+                    DecodeResult n = narrow.decode(buf, 0, p.getLength());
+                    if (n instanceof DecodeResult.Decoded) {
+                        r = n;
+                        preset = "MBCAP-i";
+                    }
+                }
+                if (r instanceof DecodeResult.Rejected rej) {
+                    bad.merge(rej.reason(), 1L, Long::sum);
+                    continue;
+                }
+                Beacon b = ((DecodeResult.Decoded) r).beacon();
+                if (only != null && b.senderId() != only) {
+                    continue;
+                }
+                heard++;
+                out.println(json ? json(b, preset, p) : line(b, preset));
+                out.flush();
+            }
+        } catch (IOException e) {
+            err.println("mbcap-companion: cannot listen on UDP port " + port + ": "
+                    + e.getMessage());
+            return ExitCodes.UNAVAILABLE;
+        }
+        if (!bad.isEmpty()) {
+            err.println("mbcap-companion: " + bad.values().stream().mapToLong(Long::longValue)
+                    .sum() + " datagram(s) on port " + port + " were not beacons: " + bad);
+        }
+        if (!json) {
+            out.println(heard + " beacon(s) heard.");
+        }
+        out.flush();
+        return heard > 0 ? ExitCodes.OK : ExitCodes.NO_ANSWER;
+    }
+
+    private static String line(Beacon b, String preset) {
+        UtmPoint p = b.points().isEmpty() ? new UtmPoint(0, 0, 0) : b.position();
+        return String.format(Locale.ROOT, "%s UAV %d %-14s avoiding %-4s event %d%s  speed "
+                + "%.1f/%.1f m/s  at %.1f,%.1f,%.1f  %d points  age %.0f ms  (%s)",
+                java.time.LocalTime.now().withNano(0), b.senderId(), b.state().label(),
+                b.idAvoiding() == Beacon.NO_UAV ? "-" : String.valueOf(b.idAvoiding()), b.event(),
+                b.landing() ? " LANDING" : "", b.speed(), b.plannedSpeed(), p.x(), p.y(), p.z(),
+                b.points().size(), b.ageNanos() / 1e6, preset);
+    }
+
+    private static String json(Beacon b, String preset, DatagramPacket from) {
+        UtmPoint p = b.points().isEmpty() ? new UtmPoint(0, 0, 0) : b.position();
+        var o = Json.object();
+        o.put("time", System.currentTimeMillis());
+        o.put("from", from.getAddress().getHostAddress());
+        o.put("id", b.senderId());
+        o.put("preset", preset);
+        o.put("state", b.state().name());
+        o.put("idAvoiding", b.idAvoiding());
+        o.put("event", b.event());
+        o.put("landing", b.landing());
+        o.put("speed", b.speed());
+        o.put("plannedSpeed", b.plannedSpeed());
+        o.putArray("position").add(p.x()).add(p.y()).add(p.z());
+        o.put("points", b.points().size());
+        o.put("ageMillis", b.ageNanos() / 1e6);
+        return o.toString();
+    }
+}

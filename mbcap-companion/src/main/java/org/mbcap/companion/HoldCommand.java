@@ -1,0 +1,24 @@
+package org.mbcap.companion;
+
+import org.mbcap.control.Action;
+import picocli.CommandLine.Command;
+
+/** {@code hold} (docs/protocol.md, "What each command does"): Stops and hovers (BRAKE); the
+ * protocol is paused until resume.
+ */
+@Command(name = "hold", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        description = {"Stops and hovers (BRAKE); the protocol is paused until resume.",
+            "Repeated until every UAV meant acknowledges or --timeout passes; prints who "
+                + "confirmed and who did not."},
+        exitCodeListHeading = "%nExit codes:%n", exitCodeList = {
+            "0:every UAV meant confirmed", "1:internal error", "2:bad command line",
+            "3:bad fleet key file", "4:the control port cannot be opened",
+            "5:some UAV did not answer, or none was heard", "6:some UAV refused"})
+final class HoldCommand extends ActionCommand {
+
+    @Override
+    Action action() {
+        return Action.HOLD;
+    }
+}
