@@ -17,13 +17,19 @@ import org.mbcap.control.Target;
  * Sends one command and collects the acks (docs/protocol.md, "Commands and acks"): the
  * command goes out again every retry interval, as the same request, until every UAV meant has
  * acked or the timeout passes. For {@code --all}, the UAVs meant are those heard (status or
- * ack) while waiting, which lasts at least one status period and a half so every UAV on the
- * air is heard once.
+ * ack) while waiting, which lasts at least one status period and a half, and at least 1.2 s
+ * after the first UAV is heard, so every UAV on the air is heard once.
  */
 final class Commander {
 
     /** How long an {@code --all} command waits at least, to hear every UAV's 1 Hz status. */
     static final long LEARN_FLEET_MILLIS = 1500;
+    /**
+     * How long an {@code --all} command listens after the first UAV is heard: every UAV on the
+     * air sends a status within a second, so the fleet is known by then even if the UAVs only
+     * came up after the command was first sent.
+     */
+    static final long AFTER_FIRST_HEARD_MILLIS = 1200;
 
     private final FleetLink link;
     private final long retryMillis;
@@ -68,6 +74,10 @@ final class Commander {
                 continue;
             }
             long sender = h.get().envelope().senderId();
+            if (target.all() && meant.isEmpty() && target.includes(sender)) {
+                learnEnd = Math.max(learnEnd, h.get().atNanos()
+                        + AFTER_FIRST_HEARD_MILLIS * 1_000_000L);
+            }
             if (h.get().envelope().message() instanceof StatusReport && target.includes(sender)) {
                 meant.add(sender);
             } else if (h.get().envelope().message() instanceof Ack a

@@ -1,0 +1,70 @@
+package org.mbcap.companion;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.net.DatagramSocket;
+import java.net.InetAddress;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.mbcap.beacon.Beacon;
+import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.PointEncoding;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.net.UdpBroadcastRadio;
+
+/**
+ * {@code beacons} decodes real MBCAP-e and MBCAP-i beacons broadcast on loopback UDP, and
+ * counts a datagram that is not a beacon without stopping.
+ */
+class BeaconsCommandTest {
+
+    @Test
+    void decodesBothPresetsLiveAndCountsJunk() throws Exception {
+        int port;
+        try (DatagramSocket s = new DatagramSocket(0)) {
+            port = s.getLocalPort();
+        }
+        Beacon wide = new Beacon(7, 3, ProtocolState.STAND_STILL, false, 9, 10f, 2.5f,
+                1_000_000, List.of(new UtmPoint(728200.5, 4373694.25, 10),
+                        new UtmPoint(728201, 4373694, 10)));
+        Beacon narrow = new Beacon(9, 3, ProtocolState.OVERTAKING, false, 7, 10f, 9f,
+                2_000_000, List.of(new UtmPoint(728300, 4373694, 10)));
+        byte[] e = new BeaconCodec(PointEncoding.DOUBLE).encode(wide);
+        byte[] i = new BeaconCodec(PointEncoding.FLOAT).encode(narrow);
+        CompletableFuture<Cli.Result> listening = CompletableFuture.supplyAsync(() ->
+                Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--json"));
+        CompletableFuture<Cli.Result> text = CompletableFuture.supplyAsync(() ->
+                Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--id", "9"));
+        Thread.sleep(800);
+        try (UdpBroadcastRadio radio = UdpBroadcastRadio.open(InetAddress.getByName(
+                "127.255.255.255"), port)) {
+            radio.broadcast(e, 0, e.length);
+            radio.broadcast(new byte[] {1, 2, 3}, 0, 3);
+            radio.broadcast(i, 0, i.length);
+        }
+        Cli.Result r = listening.get(10, TimeUnit.SECONDS);
+        assertThat(r.code()).as(r.toString()).isZero();
+        List<JsonNode> lines = r.jsonLines();
+        assertThat(lines).hasSize(2);
+        assertThat(lines.get(0).get("id").asLong()).isEqualTo(7);
+        assertThat(lines.get(0).get("preset").asText()).isEqualTo("MBCAP-e");
+        assertThat(lines.get(0).get("state").asText()).isEqualTo("STAND_STILL");
+        assertThat(lines.get(0).get("idAvoiding").asLong()).isEqualTo(9);
+        assertThat(lines.get(0).get("position").get(0).asDouble()).isEqualTo(728200.5);
+        assertThat(lines.get(0).get("points").asInt()).isEqualTo(2);
+        assertThat(lines.get(1).get("id").asLong()).isEqualTo(9);
+        assertThat(lines.get(1).get("preset").asText()).isEqualTo("MBCAP-i");
+        assertThat(r.err()).contains("1 datagram(s)").contains("TOO_SHORT");
+
+        Cli.Result t = text.get(10, TimeUnit.SECONDS);
+        assertThat(t.out()).contains("UAV 9 Overtaking").contains("avoiding 7")
+                .contains("(MBCAP-i)").doesNotContain("UAV 7 ").contains("1 beacon(s) heard.");
+
+        Cli.Result none = Cli.run("beacons", "--port", String.valueOf(port), "--for", "0.3");
+        assertThat(none.code()).isEqualTo(ExitCodes.NO_ANSWER);
+    }
+}
