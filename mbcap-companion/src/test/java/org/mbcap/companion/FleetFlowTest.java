@@ -136,10 +136,12 @@ class FleetFlowTest {
             Cli.Result recover = cli(sim, key, "recover", "--id", "2");
             assertThat(recover.code()).as(recover.toString()).isEqualTo(ExitCodes.OK);
             assertThat(recover.out()).contains("recover UAV 2: 1 done").contains("LOITER");
+            // They carry on: each poll finds 2 recovered and 1 and 3 under the protocol, until
+            // 1 or 3 has moved on or changed protocol state.
             Map<Long, JsonNode> before = status(sim, key);
-            Thread.sleep(1000);
-            Map<Long, JsonNode> after = status(sim, key);
-            for (Map<Long, JsonNode> s : List.of(before, after)) {
+            boolean carriedOn = false;
+            for (int poll = 0; poll < 12 && !carriedOn; poll++) {
+                Map<Long, JsonNode> s = status(sim, key);
                 assertThat(s.get(2L).get("mode").asText()).isEqualTo("LOITER");
                 assertThat(s.get(2L).get("protocolActivity").asText()).isEqualTo("STOPPED");
                 assertThat(s.get(2L).get("state").asText()).isEqualTo("FLYING");
@@ -147,10 +149,11 @@ class FleetFlowTest {
                     assertThat(s.get(id).get("protocolActivity").asText()).isEqualTo("ACTIVE");
                     assertThat(s.get(id).get("state").asText()).isEqualTo("FLYING");
                     assertThat(s.get(id).get("mode").asText()).isNotEqualTo("LOITER");
+                    carriedOn |= moved(before.get(id), s.get(id)) > 5 || !before.get(id)
+                            .get("protocolState").equals(s.get(id).get("protocolState"));
                 }
             }
-            assertThat(moved(before.get(1L), after.get(1L)) + moved(before.get(3L),
-                    after.get(3L))).as("1 and 3 still fly").isGreaterThan(1.0);
+            assertThat(carriedOn).as("1 and 3 moved on or changed state").isTrue();
 
             // land --all: each UAV acknowledges, and they land.
             Cli.Result land = cli(sim, key, "land", "--all", "--json");
@@ -163,7 +166,8 @@ class FleetFlowTest {
             });
             SimFleet.Ended ended = sim.await(40);
             assertThat(ended.code()).as(ended.err()).isZero();
-            assertThat(ended.out()).contains("Collisions: 0 soft (< 5 m), 0 hard (< 4 m)")
+            assertThat(ended.out()).contains("All UAVs on the ground")
+                    .contains("Collisions: 0 soft (< 5 m), 0 hard (< 4 m)")
                     .contains("Control protocol on UDP port " + sim.port())
                     .contains("fleet key " + FleetKey.read(key).idHex());
         }

@@ -28,6 +28,16 @@ import org.mbcap.runtime.UavNode;
  * <p>It must be given a fleet key, or be explicitly insecure (logged as such): a UAV without a
  * key refuses to start. Thread-safe: datagrams and status requests may come from different
  * threads.
+ *
+ * <p>On a UAV (the deployment jar), next to its {@code UavNode}:
+ * <pre>{@code
+ * ControlSocket socket = ControlSocket.open(broadcast, ControlProtocol.DEFAULT_PORT);
+ * ControlAgent agent = new ControlAgent(new AgentSetup(id, copter, Optional.of(node), plan,
+ *         Experiment.direct(copter, plannedSpeed), false, version),
+ *         ControlSecurity.signed(FleetKey.read(keyFile)), socket, clock, InstantSource.system());
+ * ControlEndpoint endpoint = ControlEndpoint.start(socket, List.of(agent), clock);
+ * // ... fly; endpoint.close() on shutdown
+ * }</pre>
  */
 public final class ControlAgent {
 

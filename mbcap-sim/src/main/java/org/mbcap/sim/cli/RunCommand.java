@@ -244,7 +244,9 @@ public final class RunCommand implements Callable<Integer> {
         RunMetrics.Fleet f = m.fleet();
         out.printf(Locale.ROOT, "%s after %.1f s simulated in %.2f s wall time (%.0fx real "
                 + "time).%n", r.interrupted() ? "Interrupted" : r.allFinished()
-                        ? "All UAVs finished" : "Time limit reached", r.simulatedSeconds(),
+                        ? "All UAVs finished" : r.simulatedSeconds() < r.scenario().timeLimit()
+                                ? "All UAVs on the ground" : "Time limit reached",
+                r.simulatedSeconds(),
                 r.wallSeconds(), r.realTimeFactor());
         int shown = 0;
         for (SimUav u : r.uavs()) {
