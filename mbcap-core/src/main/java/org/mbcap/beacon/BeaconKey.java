@@ -39,6 +39,17 @@ public final class BeaconKey {
         return new BeaconKey(keyId, mac.doFinal(LABEL.getBytes(StandardCharsets.US_ASCII)));
     }
 
+    /**
+     * Returns the key of id {@code keyId} whose secret is {@code derivedSecret}, the HMAC of
+     * {@link #LABEL} under the fleet key (as {@code FleetKey.beaconKey()} computes it).
+     */
+    public static BeaconKey of(int keyId, byte[] derivedSecret) {
+        if (derivedSecret.length < 16) {
+            throw new IllegalArgumentException("a beacon secret has at least 16 bytes");
+        }
+        return new BeaconKey(keyId, derivedSecret);
+    }
+
     /** Returns the key id the trailer names. */
     public int id() {
         return id;

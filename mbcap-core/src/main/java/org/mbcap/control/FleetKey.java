@@ -19,6 +19,7 @@ import java.util.Locale;
 import java.util.Set;
 import javax.crypto.Mac;
 import javax.crypto.spec.SecretKeySpec;
+import org.mbcap.beacon.BeaconKey;
 
 /**
  * The secret every UAV of a fleet and its companion share: 32 random bytes that key the
@@ -151,6 +152,16 @@ public final class FleetKey {
         } catch (GeneralSecurityException e) {
             throw new IllegalStateException("HmacSHA256 is part of every Java 17 runtime", e);
         }
+    }
+
+    /**
+     * Returns the key that signs beacons (docs/security.md): HMAC-SHA256 of {@link
+     * BeaconKey#LABEL} under this key, named by this key's id, so no tag signs both a beacon
+     * and a command.
+     */
+    public BeaconKey beaconKey() {
+        byte[] label = BeaconKey.LABEL.getBytes(StandardCharsets.US_ASCII);
+        return BeaconKey.of(id, mac(label, 0, label.length));
     }
 
     /** Tells whether {@code expected} is the MAC of the data, in constant time. */

@@ -8,6 +8,7 @@ import java.io.PrintWriter;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.time.Instant;
+import java.time.InstantSource;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
@@ -17,6 +18,14 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.function.BooleanSupplier;
 import java.util.function.Supplier;
+import org.mbcap.beacon.BeaconSecurity;
+import org.mbcap.control.ActionResult;
+import org.mbcap.control.AgentSetup;
+import org.mbcap.control.ControlAgent;
+import org.mbcap.control.ControlEndpoint;
+import org.mbcap.control.ControlSecurity;
+import org.mbcap.control.ControlSocket;
+import org.mbcap.control.Experiment;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmProjection;
@@ -126,10 +135,12 @@ public final class Deployment {
             copter.addTelemetryListener(rec::onTelemetry);
             copter.start();
             controller = new DeploymentController(copter);
-            remote = openRemoteControl(controller, radio);
-            recorder.record(clock.nanoTime(), "remote_control", "via", remote.describe());
             Flight flight = new Flight(copter, recorder);
-            code = flight.fly(radio);
+            try {
+                code = flight.fly(radio);
+            } finally {
+                remote = flight.remote;
+            }
             runner = flight.runner;
             outcome = flight.outcome;
             return code;
@@ -161,12 +172,59 @@ public final class Deployment {
     }
 
     /**
-     * The one place a remote control channel is plugged in: the companion's ControlAgent
-     * (core {@code control/}) will be created here from {@code controller} and the beacon
-     * radio's network, and is closed with the flight. Today there is none.
+     * The one place the remote control channel is plugged in: the companion's ControlAgent
+     * (core {@code control/}, docs/protocol.md) on the beacons' broadcast network, answering
+     * for {@code node}; {@code start} releases the deployment's own take-off sequence. It is
+     * closed with the flight.
      */
-    private RemoteControl openRemoteControl(DeploymentController c, UdpBroadcastRadio radio) {
-        return RemoteControl.NONE;
+    private RemoteControl openRemoteControl(MavlinkCopter copter, UavNode node, FlightPlan plan)
+            throws IOException {
+        ControlSecurity security = settings.fleetKey().map(ControlSecurity::signed)
+                .orElseGet(ControlSecurity::insecure);
+        ControlSocket socket = ControlSocket.open(settings.beacons().broadcast(),
+                settings.controlPort());
+        Experiment experiment = new Experiment() {
+            @Override
+            public ActionResult setup() {
+                if (copter.telemetry().isEmpty()) {
+                    return ActionResult.refused("no telemetry from the flight controller");
+                }
+                return copter.telemetry().get().armed()
+                        ? ActionResult.refused("armed already: land and disarm first")
+                        : ActionResult.done("ready");
+            }
+
+            @Override
+            public ActionResult start() {
+                return controller.start() ? ActionResult.done("taking off")
+                        : ActionResult.refused("the flight is stopping");
+            }
+        };
+        ControlAgent agent = new ControlAgent(new AgentSetup(settings.uavId(), copter,
+                Optional.of(node), plan, experiment, settings.autostart(), UavMain.version()),
+                security, socket, clock, InstantSource.system());
+        ControlEndpoint endpoint = ControlEndpoint.start(socket, List.of(agent), clock);
+        String via = "control protocol on UDP " + settings.controlPort() + ", "
+                + security.describe();
+        return new RemoteControl() {
+            @Override
+            public String describe() {
+                return via;
+            }
+
+            @Override
+            public void close() {
+                endpoint.close();
+                socket.close();
+            }
+        };
+    }
+
+    /** How beacons are signed: with the fleet key's beacon key, counting from now in µs. */
+    private BeaconSecurity beaconSecurity() {
+        return settings.fleetKey().map(k -> BeaconSecurity.signed(k.beaconKey(),
+                settings.requireAuth(), System.currentTimeMillis() * 1000))
+                .orElse(BeaconSecurity.NONE);
     }
 
     private void record(FlightRecorder recorder, CopterStats stats, int code, String outcome) {
@@ -191,6 +249,7 @@ public final class Deployment {
         private final MavlinkCopter copter;
         private final FlightRecorder recorder;
         private ThreadedRunner runner;
+        private RemoteControl remote = RemoteControl.NONE;
         private String outcome = "stopped";
 
         Flight(MavlinkCopter copter, FlightRecorder recorder) {
@@ -219,9 +278,21 @@ public final class Deployment {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }
             UavNode node = new UavNode(settings.uavId(), settings.params(), copter, radio, plan,
-                    speed, this::onProtocolEvent);
+                    speed, this::onProtocolEvent, beaconSecurity());
             runner = new ThreadedRunner(node, clock, radio);
             runner.start();
+            try {
+                remote = openRemoteControl(copter, node, plan);
+            } catch (IOException e) {
+                status("cannot open the control socket: " + e.getMessage());
+                return stoppedOr(ExitCodes.UNAVAILABLE, "no control socket");
+            }
+            recorder.record(clock.nanoTime(), "remote_control", "via", remote.describe(),
+                    "beacons", settings.fleetKey().isEmpty() ? "unsigned" : settings.requireAuth()
+                            ? "signed, signatures required" : "signed");
+            if (settings.fleetKey().isEmpty()) {
+                status("INSECURE: anyone on the network can command this UAV (--insecure)");
+            }
             status("protocol " + settings.params().name() + " running on "
                     + String.join(", ", runner.threadNames()));
             if (settings.autostart()) {

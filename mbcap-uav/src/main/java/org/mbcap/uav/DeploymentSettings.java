@@ -2,7 +2,9 @@ package org.mbcap.uav;
 
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Optional;
 import org.mbcap.mission.Mission;
+import org.mbcap.control.FleetKey;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.uav.mavlink.LinkSpec;
 
@@ -20,13 +22,21 @@ import org.mbcap.uav.mavlink.LinkSpec;
  * @param config the settings from {@code --config}
  * @param autostart whether to take off as soon as the set-up is done
  * @param commandLine the arguments, for run.json
+ * @param fleetKey the fleet key that authenticates commands, status and (signed) beacons;
+ *     empty with {@code --insecure} (bench tests, logged)
+ * @param requireAuth whether beacons that are not properly signed are ignored
+ * @param controlPort the UDP port of the control protocol
  */
 public record DeploymentSettings(LinkSpec fc, Path missionFile, Mission mission,
         BeaconTarget beacons, long uavId, String idSource, MbcapParams params, Path logDir,
-        UavConfig config, boolean autostart, List<String> commandLine) {
+        UavConfig config, boolean autostart, List<String> commandLine,
+        Optional<FleetKey> fleetKey, boolean requireAuth, int controlPort) {
 
-    /** Copies the command line. */
+    /** Copies the command line and checks that requiring signed beacons comes with a key. */
     public DeploymentSettings {
         commandLine = List.copyOf(commandLine);
+        if (requireAuth && fleetKey.isEmpty()) {
+            throw new IllegalArgumentException("--require-auth needs --fleet-key");
+        }
     }
 }

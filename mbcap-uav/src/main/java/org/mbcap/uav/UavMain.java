@@ -6,6 +6,7 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mbcap.mission.Mission;
@@ -14,6 +15,8 @@ import org.mbcap.mission.MissionFormatException;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.uav.mavlink.LinkSpec;
 import org.mbcap.uav.mavlink.LinkSpecParser;
+import org.mbcap.control.FleetKey;
+import org.mbcap.control.FleetKeyException;
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
@@ -89,6 +92,22 @@ public final class UavMain implements Callable<Integer> {
             + "Without it the UAV waits, beaconing on the ground, for a start command.")
     private boolean autostart;
 
+    @Option(names = "--fleet-key", paramLabel = "FILE", description = "The fleet key "
+            + "(mbcap-companion keygen): authenticates commands and status, and signs beacons.")
+    private Path fleetKey;
+
+    @Option(names = "--insecure", description = "Bench tests only: answer the control protocol "
+            + "without a key (logged). Without a key and without this, the UAV refuses to run.")
+    private boolean insecure;
+
+    @Option(names = "--require-auth", description = "Ignore beacons that are unsigned, wrongly "
+            + "signed or replayed (counted); needs --fleet-key (docs/security.md).")
+    private boolean requireAuth;
+
+    @Option(names = "--control-port", paramLabel = "PORT", defaultValue = "14655",
+            description = "UDP port of the control protocol (default ${DEFAULT-VALUE}).")
+    private int controlPort;
+
     /** Runs the command line and exits with its code. */
     public static void main(String[] args) {
         System.exit(commandLine().execute(args));
@@ -135,6 +154,28 @@ public final class UavMain implements Callable<Integer> {
                     ? "--protocol: " + e.getMessage() : e.getMessage()));
             return ExitCodes.USAGE;
         }
+        if (fleetKey == null && !insecure) {
+            err.println("mbcap-uav: no fleet key: give --fleet-key FILE (made with "
+                    + "mbcap-companion keygen) or, for bench tests, --insecure");
+            return ExitCodes.USAGE;
+        }
+        if (fleetKey != null && insecure) {
+            err.println("mbcap-uav: give --fleet-key or --insecure, not both");
+            return ExitCodes.USAGE;
+        }
+        if (requireAuth && fleetKey == null) {
+            err.println("mbcap-uav: --require-auth needs --fleet-key");
+            return ExitCodes.USAGE;
+        }
+        Optional<FleetKey> key = Optional.empty();
+        if (fleetKey != null) {
+            try {
+                key = Optional.of(FleetKey.read(fleetKey));
+            } catch (FleetKeyException e) {
+                err.println("mbcap-uav: --fleet-key " + e.getMessage());
+                return ExitCodes.BAD_INPUT;
+            }
+        }
         Mission read;
         UavConfig settings;
         try {
@@ -152,7 +193,8 @@ public final class UavMain implements Callable<Integer> {
                 DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss", Locale.ROOT)));
         List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
         Deployment deployment = new Deployment(new DeploymentSettings(link, mission, read,
-                target, uavId, idSource, params, dir, settings, autostart, args),
+                target, uavId, idSource, params, dir, settings, autostart, args, key,
+                requireAuth, controlPort),
                 spec.commandLine().getOut());
         Thread hook = new Thread(() -> stopAndWait(deployment), "mbcap-uav-stop");
         Runtime.getRuntime().addShutdownHook(hook);

@@ -1,5 +1,22 @@
 package org.mbcap.uav;
 
+import java.net.InetAddress;
+import java.security.SecureRandom;
+import java.util.Optional;
+import org.mbcap.beacon.BeaconVerifier;
+import org.mbcap.control.Ack;
+import org.mbcap.control.Action;
+import org.mbcap.control.Command;
+import org.mbcap.control.ControlCodec;
+import org.mbcap.control.ControlDecode;
+import org.mbcap.control.ControlProtocol;
+import org.mbcap.control.ControlSecurity;
+import org.mbcap.control.ControlSocket;
+import org.mbcap.control.Envelope;
+import org.mbcap.control.FleetKey;
+import org.mbcap.control.Outcome;
+import org.mbcap.control.StatusReport;
+import org.mbcap.control.Target;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -73,11 +90,18 @@ class UavJarIT {
         Path mission = ScriptedVehicle.moduleDir()
                 .resolveSibling("scenarios/examples/missions/quad.waypoints");
         Path logs = dir.resolve("logs");
-        try (DatagramSocket listener = beaconListener(beaconPort)) {
+        FleetKey key = FleetKey.generate(new SecureRandom());
+        Path keyFile = dir.resolve("fleet.key");
+        key.write(keyFile, false);
+        int controlPort = ScriptedVehicle.freeUdpPort();
+        try (DatagramSocket listener = beaconListener(beaconPort);
+                ControlSocket companion = ControlSocket.open(
+                        InetAddress.getByName("127.255.255.255"), controlPort)) {
             jar = java(dir, "--fc", "tcp:127.0.0.1:" + fcPort, "--mission", mission.toString(),
                     "--broadcast", "127.255.255.255:" + beaconPort, "--id",
-                    Long.toString(UAV_ID), "--protocol", "mbcap-e", "--log", logs.toString())
-                    .start();
+                    Long.toString(UAV_ID), "--protocol", "mbcap-e", "--log", logs.toString(),
+                    "--fleet-key", keyFile.toString(), "--require-auth", "--control-port",
+                    Integer.toString(controlPort)).start();
             Thread beaconReader = readBeacons(listener);
 
             // The mission goes up as ArduCopter asks for it (MISSION_REQUEST, 8 items).
@@ -95,12 +119,29 @@ class UavJarIT {
             assertThat(live).anyMatch(l -> l.contains("\"event\":\"mission_verified\","
                     + "\"same\":true"));
 
-            // Real UDP broadcast beacons from our id, in the wire format.
+            // Real UDP broadcast beacons from our id, in the wire format, signed with the
+            // fleet's beacon key (docs/security.md).
             assertThat(TestVehicle.await(5, () -> !beacons.isEmpty())).as("beacons").isTrue();
             BeaconCodec codec = new BeaconCodec(MbcapParams.preset("mbcap-e").pointEncoding());
             DecodeResult first = codec.decode(beacons.get(0));
             assertThat(first).isInstanceOf(DecodeResult.Decoded.class);
             assertThat(((DecodeResult.Decoded) first).beacon().senderId()).isEqualTo(UAV_ID);
+            byte[] signed = beacons.get(0);
+            assertThat(new BeaconVerifier(codec, List.of(key.beaconKey()), true)
+                    .check(signed, 0, signed.length)).as("signed beacon").isNull();
+
+            // It answers the control protocol: authenticated status, and a signed setup is
+            // acknowledged (the companion's part, issue 6).
+            ControlCodec control = new ControlCodec(ControlSecurity.signed(key));
+            assertThat(awaitMessage(companion, control, m -> m.envelope().senderId() == UAV_ID
+                    && m.envelope().message() instanceof StatusReport && m.authenticated()))
+                    .as("status from the jar").isTrue();
+            byte[] setup = control.encode(new Envelope(1, 1, System.currentTimeMillis(),
+                    new Command(77, Action.SETUP, Target.uav(UAV_ID))));
+            companion.broadcast(setup, 0, setup.length);
+            assertThat(awaitMessage(companion, control, m -> m.envelope().message()
+                    instanceof Ack a && a.requestId() == 77 && a.outcome() == Outcome.DONE))
+                    .as("setup acknowledged; jar says: %s", out(dir)).isTrue();
 
             // The flight controller falls silent for 5 s: the jar reports the lost link (no
             // heartbeat for 3 s) and carries on once it is back.
@@ -168,12 +209,36 @@ class UavJarIT {
         assertThat(out.get(0)).startsWith("mbcap-uav: ").contains("tcp:nowhere");
 
         p = java(dir, "--fc", "tcp:127.0.0.1:5760", "--mission", dir.resolve("none.waypoints")
-                .toString(), "--id", "7").start();
+                .toString(), "--id", "7", "--insecure").start();
         assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
         assertThat(p.exitValue()).isEqualTo(ExitCodes.BAD_INPUT);
         out = lines(dir.resolve("jar.out"));
         assertThat(out).hasSize(1);
         assertThat(out.get(0)).startsWith("mbcap-uav: --mission").contains("none.waypoints");
+
+        // Without a fleet key a UAV refuses to run unless told --insecure (issue 6).
+        p = java(dir, "--fc", "tcp:127.0.0.1:5760", "--mission", mission.toString(), "--id",
+                "7").start();
+        assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
+        assertThat(p.exitValue()).isEqualTo(ExitCodes.USAGE);
+        out = lines(dir.resolve("jar.out"));
+        assertThat(out).hasSize(1);
+        assertThat(out.get(0)).contains("no fleet key").contains("--insecure");
+    }
+
+    /** Waits up to 10 s for a control message that {@code wanted} accepts. */
+    private static boolean awaitMessage(ControlSocket socket, ControlCodec codec,
+            java.util.function.Predicate<ControlDecode.Decoded> wanted) throws IOException {
+        byte[] buf = new byte[ControlProtocol.MAX_DATAGRAM_BYTES];
+        long deadline = System.nanoTime() + 10_000_000_000L;
+        while (System.nanoTime() < deadline) {
+            Optional<ControlSocket.Received> r = socket.receive(buf, 200);
+            if (r.isPresent() && codec.decode(buf, 0, r.get().length())
+                    instanceof ControlDecode.Decoded d && wanted.test(d)) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private static DatagramSocket beaconListener(int port) throws IOException {
