@@ -49,6 +49,7 @@
     <fuzz.target>*FuzzTest</fuzz.target>
     <fuzz.duration>5s</fuzz.duration>
     <fuzz.runs>0</fuzz.runs>
+    <fuzz.instrument>org.mbcap.**</fuzz.instrument>
 
     <!-- Build plugins. -->
     <compiler-plugin.version>3.14.1</compiler-plugin.version>
@@ -210,6 +211,9 @@
                 <systemPropertyVariables>
                   <jazzer.max_duration>${fuzz.duration}</jazzer.max_duration>
                   <jazzer.max_executions>${fuzz.runs}</jazzer.max_executions>
+                  <!-- Coverage of our own code guides the fuzzer; instrumenting every library
+                       on the class path only slows the start. -->
+                  <jazzer.instrument>${fuzz.instrument}</jazzer.instrument>
                 </systemPropertyVariables>
               </configuration>
             </execution>
