@@ -132,7 +132,8 @@ public final class RealTimeSimulation {
                 source = queue;
             }
             UavNode node = new UavNode(s.id(), params, copter, radio, s.flightPlan(), s.speed(),
-                    e -> recorder.onProtocolEvent(self[0], e));
+                    e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario, streams,
+                    s.id()));
             self[0] = new SimUav(s, vc, node);
             uavs.add(self[0]);
             runners.add(new ThreadedRunner(node, clock, source));

@@ -8,8 +8,6 @@ import java.util.Map;
 import java.util.random.RandomGenerator;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
-import org.mbcap.beacon.BeaconKey;
-import org.mbcap.beacon.BeaconSecurity;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.beacon.DecodeResult;
 import org.mbcap.copter.Copter;
@@ -108,7 +106,7 @@ public final class Simulation {
                     if (!faulty || faults.maySend(index, scheduler.now())) {
                         self[0].radio().orElseThrow().broadcast(d, o, l);
                     }
-                }, s.flightPlan(), s.speed(), events, security(s.id()));
+                }, s.flightPlan(), s.speed(), events, BeaconKeys.of(scenario, streams, s.id()));
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
                 Inbox inbox = new Inbox();
@@ -186,17 +184,6 @@ public final class Simulation {
         u.tookOff(seconds(now));
         flying++;
         recorder.record(now, u.id(), "takeoff");
-    }
-
-    /** The beacon key of the run's fleet, drawn from the run seed (a simulated key file). */
-    private BeaconSecurity security(long id) {
-        BeaconAuthSpec auth = scenario.beaconAuth();
-        if (!auth.holdsKey(id)) {
-            return BeaconSecurity.NONE;
-        }
-        byte[] secret = new byte[32];
-        streams.stream("fleet-key").nextBytes(secret);
-        return BeaconSecurity.signed(BeaconKey.derive(1, secret), auth.required(), 1);
     }
 
     /**
