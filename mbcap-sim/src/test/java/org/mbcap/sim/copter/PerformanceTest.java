@@ -34,14 +34,17 @@ class PerformanceTest {
             fleet.add(c);
         }
         long step = 50_000_000L;
-        long start = System.nanoTime();
+        // CPU time of this thread, not wall time: a host busy with other work must not fail it.
+        java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory
+                .getThreadMXBean();
+        long start = cpu.getCurrentThreadCpuTime();
         for (int k = 1; k <= 20 * 60; k++) {
             long now = k * step;
             for (VirtualCopter c : fleet) {
                 c.advance(now, 0.05);
             }
         }
-        double seconds = (System.nanoTime() - start) * 1e-9;
+        double seconds = (cpu.getCurrentThreadCpuTime() - start) * 1e-9;
         assertThat(seconds).isLessThan(2.5);
         assertThat(fleet.get(0).lastReachedSeq()).isEqualTo(1);
         assertThat(fleet.get(0).trueGroundSpeed()).isGreaterThan(9);
