@@ -33,9 +33,9 @@ final class Autopilot {
 
     private final Airframe body;
     private final WaypointNavigator nav = new WaypointNavigator();
-    private final MissionSequencer mission;
+    private MissionSequencer mission;
     private final ReturnHome rtl;
-    private final CopterMission plan;
+    private CopterMission plan;
     private final IntConsumer onReached;
     private final double ground;
     private CopterConfig config;
@@ -179,6 +179,44 @@ final class Autopilot {
         }
         mode = FlightMode.AUTO;
         mission.resume(this);
+    }
+
+    /**
+     * Takes off where the copter stands and climbs to {@code z}, keeping its mode: the user
+     * take-off of GUIDED, LOITER, ALT_HOLD and POSHOLD (MAV_CMD_NAV_TAKEOFF; mavlink-notes §2.4).
+     */
+    void takeoff(double z) {
+        if (!armed || !landed) {
+            return;
+        }
+        landed = false;
+        hasFlown = true;
+        touchedDown = false;
+        guidedX = body.x;
+        guidedY = body.y;
+        guidedZ = z;
+        navFromTrueState();
+        flyGuided();
+    }
+
+    /** Sets the mode on the ground, where it moves nothing until the copter takes off. */
+    void setGroundMode(FlightMode m) {
+        if (landed) {
+            mode = m;
+        }
+    }
+
+    /**
+     * Replaces the mission (a MAVLink upload, or MISSION_SET_CURRENT); flying in AUTO, the
+     * copter flies the new one from its first item on, from where it is.
+     */
+    void replaceMission(CopterMission next) {
+        plan = next;
+        mission = new MissionSequencer(next, rtl);
+        missionComplete = false;
+        if (flying() && mode == FlightMode.AUTO) {
+            mission.start(this);
+        }
     }
 
     void brake() {

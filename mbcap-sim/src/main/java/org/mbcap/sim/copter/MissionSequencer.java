@@ -55,7 +55,13 @@ final class MissionSequencer {
      * GUIDED, ...): ArduCopter restarts the current command from the stopping point.
      */
     void resume(Autopilot ap) {
-        if (stage == Stage.COMPLETE || stage == Stage.IDLE) {
+        if (stage == Stage.IDLE) {
+            // AUTO entered in flight before the mission ever ran (a GUIDED take-off, then AUTO):
+            // ArduCopter starts it from its first item; a take-off already below is done at once.
+            start(ap);
+            return;
+        }
+        if (stage == Stage.COMPLETE) {
             ap.stopAndHold();
             return;
         }

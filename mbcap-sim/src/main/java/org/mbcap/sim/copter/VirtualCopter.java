@@ -36,13 +36,15 @@ public final class VirtualCopter implements Copter {
     private static final String SIM_WIND_DIR = "SIM_WIND_DIR";
     private static final double HEADING_MIN_SPEED = 0.5;
 
-    private enum Command { ARM, DISARM, START, RESUME, BRAKE, LOITER, GOTO, LAND, RTL, SPEED }
+    private enum Command {
+        ARM, DISARM, START, RESUME, BRAKE, LOITER, GOTO, LAND, RTL, SPEED, TAKEOFF
+    }
 
     private record Pending(Command command, long due, double x, double y, double z) {
     }
 
     private final long id;
-    private final CopterMission mission;
+    private CopterMission mission;
     private final Autopilot autopilot;
     private final GpsErrorProcess gps;
     private final TelemetryDelayLine delayLine;
@@ -401,6 +403,45 @@ public final class VirtualCopter implements Copter {
         return true;
     }
 
+    /**
+     * Takes off where it stands and climbs to {@code z} in the current mode (the user take-off
+     * of MAV_CMD_NAV_TAKEOFF); false unless armed and on the ground.
+     */
+    public boolean takeoff(double z) {
+        if (!willBeArmed() || willFly() || !Double.isFinite(z)) {
+            return false;
+        }
+        pending.addLast(new Pending(Command.TAKEOFF, due(), 0, 0, z));
+        return true;
+    }
+
+    /**
+     * Sets the flight mode while on the ground (a mode change before take-off, which moves
+     * nothing); false in the air.
+     */
+    public boolean setGroundMode(FlightMode m) {
+        if (m == null || m == FlightMode.UNKNOWN || willFly()) {
+            return false;
+        }
+        autopilot.setGroundMode(m);
+        return true;
+    }
+
+    /**
+     * Replaces the mission by {@code next}, whose home must be this one's; flying in AUTO it
+     * flies the new mission from its first item, from where it is.
+     *
+     * @throws IllegalArgumentException if the home differs
+     */
+    public void replaceMission(CopterMission next) {
+        if (!next.home().equals(mission.home())) {
+            throw new IllegalArgumentException("a replacement mission keeps the home: "
+                    + mission.home() + " != " + next.home());
+        }
+        mission = next;
+        autopilot.replaceMission(next);
+    }
+
     private boolean flyingCommand(Command c) {
         if (!willBeArmed() || !willFly()) {
             return false;
@@ -418,7 +459,7 @@ public final class VirtualCopter implements Copter {
     }
 
     /** Tells whether the copter is armed once the commands already given take effect. */
-    private boolean willBeArmed() {
+    public boolean willBeArmed() {
         boolean armed = autopilot.armed();
         for (Pending p : pending) {
             if (p.command() == Command.ARM) {
@@ -431,13 +472,13 @@ public final class VirtualCopter implements Copter {
     }
 
     /** Tells whether the copter is, or is about to be, in the air. */
-    private boolean willFly() {
+    public boolean willFly() {
         return autopilot.flying() || startPending();
     }
 
     private boolean startPending() {
         for (Pending p : pending) {
-            if (p.command() == Command.START) {
+            if (p.command() == Command.START || p.command() == Command.TAKEOFF) {
                 return true;
             }
         }
@@ -455,6 +496,7 @@ public final class VirtualCopter implements Copter {
             case GOTO -> autopilot.goTo(p.x(), p.y(), p.z());
             case LAND -> autopilot.land();
             case RTL -> autopilot.returnToLaunch();
+            case TAKEOFF -> autopilot.takeoff(p.z());
             case SPEED -> {
                 if (p.x() != config.wpSpeed()) {
                     config = config.withWpSpeed(p.x());
