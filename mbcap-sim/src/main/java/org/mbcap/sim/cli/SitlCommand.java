@@ -1,0 +1,161 @@
+package org.mbcap.sim.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.net.InetAddress;
+import java.net.UnknownHostException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.mbcap.runtime.Clock;
+import org.mbcap.sim.sitl.HomeLocation;
+import org.mbcap.sim.sitl.SitlOptions;
+import org.mbcap.sim.sitl.SitlServer;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code mbcap-sim sitl}: serves virtual copters behind MAVLink on SITL's port layout, for a
+ * ground station, pymavlink or {@code MavlinkCopter} (docs/sitl.md).
+ */
+@Command(name = "sitl", mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        header = "Serves virtual copters over MAVLink, the way ArduPilot SITL does.",
+        description = {"Copter i (from 0) listens on TCP port BASE + 10*i as sysid i+1, "
+                + "compid 1, MAVLink2, and answers as ArduCopter 4.x: heartbeat at 1 Hz, "
+                + "telemetry once requested, commands, modes, missions, parameters. Runs "
+                + "until Ctrl-C, or for --duration seconds. See docs/sitl.md.", ""},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:stopped after --duration", "1:internal error", "2:bad command line",
+            "4:a port cannot be opened", "130:stopped by Ctrl-C"})
+public final class SitlCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Option(names = "--count", paramLabel = "N", defaultValue = "1",
+            description = "How many copters, 1..254 (default: ${DEFAULT-VALUE}).")
+    private int count;
+
+    @Option(names = "--home", paramLabel = "LAT,LON,ALT,HEADING",
+            description = "Where the copters boot (altitude above sea level, heading in "
+                    + "degrees); once for all, or once per copter. Default: SITL's CMAC, "
+                    + "-35.363261,149.165230,584,353.")
+    private List<String> homes = new ArrayList<>();
+
+    @Option(names = "--spacing", paramLabel = "METRES", defaultValue = "0",
+            description = "With one --home, place copter i that many metres times i east of "
+                    + "it (default: ${DEFAULT-VALUE}: all on the home, as SITL).")
+    private double spacing;
+
+    @Option(names = "--speedup", paramLabel = "X", defaultValue = "1",
+            description = "Run the vehicles' clock X times faster than the wall, like SITL's "
+                    + "--speedup; rates and timeouts are in vehicle time (default: "
+                    + "${DEFAULT-VALUE}).")
+    private double speedup;
+
+    @Option(names = "--base-port", paramLabel = "PORT", defaultValue = "5760",
+            description = "Port of the first copter; the others follow 10 apart; 0 picks free "
+                    + "ports (default: ${DEFAULT-VALUE}).")
+    private int basePort;
+
+    @Option(names = "--bind", paramLabel = "ADDRESS", defaultValue = "127.0.0.1",
+            description = "Address to listen on; 0.0.0.0 for every interface (default: "
+                    + "${DEFAULT-VALUE}).")
+    private String bind;
+
+    @Option(names = "--duration", paramLabel = "SECONDS",
+            description = "Stop after this many wall-clock seconds (default: run until "
+                    + "Ctrl-C).")
+    private Double duration;
+
+    @Override
+    public Integer call() throws InterruptedException {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        SitlOptions options;
+        try {
+            options = options(err);
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-sim sitl: " + e.getMessage());
+            err.flush();
+            return ExitCodes.USAGE;
+        }
+        SitlServer server;
+        try {
+            server = SitlServer.start(options, Clock.system());
+        } catch (IOException e) {
+            err.println("mbcap-sim sitl: " + e.getMessage());
+            err.flush();
+            return ExitCodes.UNAVAILABLE;
+        }
+        CountDownLatch stopped = new CountDownLatch(1);
+        Thread hook = new Thread(() -> {
+            server.close();
+            stopped.countDown();
+        }, "mbcap-sim-sitl-shutdown");
+        Runtime.getRuntime().addShutdownHook(hook);
+        out.printf(Locale.ROOT, "mbcap-sim %s sitl: %d virtual cop%s, speedup %s, MAVLink2%n",
+                VersionProvider.version(), server.count(), server.count() == 1 ? "ter" : "ters",
+                trim(speedup));
+        for (int i = 0; i < server.count(); i++) {
+            out.printf(Locale.ROOT, "copter %d: tcp:%s:%d sysid %d compid 1 home %s%n", i + 1,
+                    options.bind().getHostAddress(), server.port(i), i + 1,
+                    server.copter(i).home());
+        }
+        out.println(duration == null ? "Serving; Ctrl-C stops." : "Serving for "
+                + trim(duration) + " s.");
+        out.flush();
+        if (duration == null) {
+            stopped.await();
+            return ExitCodes.INTERRUPTED;
+        }
+        boolean signalled = stopped.await(Math.round(duration * 1000), TimeUnit.MILLISECONDS);
+        if (!signalled) {
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException shuttingDown) {
+                // The JVM is exiting already; the hook closes the server.
+            }
+            server.close();
+        }
+        out.println("Stopped.");
+        out.flush();
+        return signalled ? ExitCodes.INTERRUPTED : ExitCodes.OK;
+    }
+
+    private SitlOptions options(PrintWriter err) {
+        if (duration != null && !(duration > 0)) {
+            throw new IllegalArgumentException("--duration must be > 0 s: " + duration);
+        }
+        List<HomeLocation> parsed = new ArrayList<>();
+        for (String h : homes) {
+            parsed.add(HomeLocation.parse(h));
+        }
+        if (parsed.isEmpty()) {
+            parsed.add(HomeLocation.CMAC);
+        }
+        InetAddress address;
+        try {
+            address = InetAddress.getByName(bind);
+        } catch (UnknownHostException e) {
+            throw new IllegalArgumentException("--bind: unknown address '" + bind + "'");
+        }
+        Object lock = new Object();
+        return new SitlOptions(count, parsed, spacing, speedup, address, basePort, line -> {
+            synchronized (lock) {
+                err.println(line);
+                err.flush();
+            }
+        });
+    }
+
+    private static String trim(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+}
