@@ -11,15 +11,17 @@ import java.util.Map;
  * asked last: REQUEST_DATA_STREAM sets a whole group ({@code start_stop} 0 stops it; at most
  * 50 Hz, the SRn_* limit), SET_MESSAGE_INTERVAL one message (interval -1 stops it, 0 restores
  * the group's rate). Times are the vehicle's [ns]; messages keep their cadence (the next one
- * is due a period after the last was due, not after it was sent), and a link that fell behind
- * by more than {@link #MAX_BURST} periods skips ahead instead of bursting. Thread-safe.
+ * is due a period after the last was due, not after it was sent). When the scheduler thread
+ * was held up (a busy machine at a high {@code --speedup}), what fell due in the last {@link
+ * #CATCH_UP_NANOS} is still sent, so the count per vehicle second stays the rate asked; older
+ * sends are skipped. Thread-safe.
  */
 public final class StreamScheduler {
 
     /** Highest REQUEST_DATA_STREAM rate [Hz]. */
     public static final int MAX_STREAM_HZ = 50;
-    /** Most sends of one message per call of {@link #due}. */
-    public static final int MAX_BURST = 4;
+    /** How far back in vehicle time missed sends are caught up [ns]. */
+    public static final long CATCH_UP_NANOS = 1_000_000_000L;
 
     private final Map<StreamedMessage, Long> interval = new EnumMap<>(StreamedMessage.class);
     private final Map<StreamedMessage, Long> groupInterval =
@@ -63,22 +65,21 @@ public final class StreamScheduler {
     }
 
     /**
-     * Returns the messages due at {@code now}, each as many times as it fell due (at most
-     * {@link #MAX_BURST}), and schedules their next sending.
+     * Returns the messages due at {@code now}, each as many times as it fell due within the
+     * last {@link #CATCH_UP_NANOS}, and schedules their next sending.
      */
     public synchronized List<StreamedMessage> due(long now) {
         List<StreamedMessage> out = new ArrayList<>();
         for (Map.Entry<StreamedMessage, Long> e : next.entrySet()) {
             long period = interval.get(e.getKey());
             long t = e.getValue();
-            int n = 0;
-            while (t <= now && n < MAX_BURST) {
+            long oldest = now - CATCH_UP_NANOS;
+            if (t < oldest) {
+                t += ((oldest - t) / period + 1) * period;
+            }
+            while (t <= now) {
                 out.add(e.getKey());
                 t += period;
-                n++;
-            }
-            if (t <= now) {
-                t = now + period;
             }
             e.setValue(t);
         }

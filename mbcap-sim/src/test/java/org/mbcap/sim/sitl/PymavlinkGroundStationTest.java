@@ -22,7 +22,7 @@ import org.mbcap.runtime.Clock;
  */
 class PymavlinkGroundStationTest {
 
-    private static final double SPEEDUP = 20;
+    private static final double SPEEDUP = 10;
 
     @Test
     void aPymavlinkGroundStationFliesAMissionAndTheCopterOutlivesTheLink() throws Exception {
