@@ -358,7 +358,9 @@ final class Autopilot {
                     mission.landComplete(this);
                 }
                 armed = false;
-            } else if (!touchedDown && groundTime >= config.disarmDelay()) {
+            } else if (!touchedDown && config.disarmDelay() > 0
+                    && groundTime >= config.disarmDelay()) {
+                // DISARM_DELAY 0 disables the auto-disarm, as in ArduCopter.
                 armed = false;
             }
         }

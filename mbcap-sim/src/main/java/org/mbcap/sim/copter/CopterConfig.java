@@ -29,7 +29,8 @@ package org.mbcap.sim.copter;
  * @param telemetryRateHz how often the engine should call {@code sample}: GLOBAL_POSITION_INT
  *     at 4 Hz (reference §1.7) [Hz]
  * @param missionEnd what the copter does when its mission ends at a waypoint
- * @param disarmDelay an armed copter left on the ground disarms after this, DISARM_DELAY [s]
+ * @param disarmDelay an armed copter left on the ground disarms after this, DISARM_DELAY [s];
+ *     0 never does
  * @param landDetectorSeconds after touch-down in a landing, the land detector confirms and
  *     the copter disarms after this (LAND_DETECTOR_TRIGGER_SEC) [s]
  */

@@ -144,8 +144,10 @@ public final class MavlinkSession implements Link, AutoCloseable {
         List<StreamedMessage> due = streams.due(now);
         boolean heartbeat = now >= nextHeartbeat;
         if (heartbeat) {
-            nextHeartbeat = nextHeartbeat == Long.MIN_VALUE ? now + HEARTBEAT_PERIOD
-                    : Math.max(nextHeartbeat + HEARTBEAT_PERIOD, now);
+            // Keep the 1 Hz cadence; after a held-up tick, one heartbeat, not a burst.
+            long next = nextHeartbeat == Long.MIN_VALUE ? now : nextHeartbeat;
+            next += HEARTBEAT_PERIOD;
+            nextHeartbeat = next <= now ? now + HEARTBEAT_PERIOD : next;
         }
         if (!heartbeat && due.isEmpty()) {
             return;

@@ -219,6 +219,31 @@ class SitlMissionAndParamsTest {
         }
     }
 
+    @Test
+    void disarmDelayDisarmsAnIdleArmedCopterAndZeroNever() throws Exception {
+        start(20);
+        try (TestGcs gcs = new TestGcs(server.port(0))) {
+            gcs.next(Heartbeat.class, 2000);
+            SitlCopter c = server.copter(0);
+            gcs.send(command(MavCmd.MAV_CMD_COMPONENT_ARM_DISARM, 1));
+            assertThat(ack(gcs, 400)).isEqualTo(MavResult.MAV_RESULT_ACCEPTED);
+            long armedAt = c.now();
+            waitFor(() -> !c.state().armed());
+            assertThat((c.now() - armedAt) / 1e9).isBetween(9.9, 12.0);     // DISARM_DELAY 10
+
+            gcs.send(ParamSet.builder().targetSystem(1).targetComponent(1)
+                    .paramId("DISARM_DELAY").paramValue(0).build());
+            gcs.next(ParamValue.class, v -> v.paramId().equals("DISARM_DELAY"), 2000);
+            gcs.send(command(MavCmd.MAV_CMD_COMPONENT_ARM_DISARM, 1));
+            assertThat(ack(gcs, 400)).isEqualTo(MavResult.MAV_RESULT_ACCEPTED);
+            long start = c.now();
+            while (c.now() - start < 30_000_000_000L) {
+                Thread.sleep(20);
+            }
+            assertThat(c.state().armed()).isTrue();
+        }
+    }
+
     // ---- helpers ----------------------------------------------------------------------------
 
     private static void upload(TestGcs gcs, MissionItemInt... items) throws Exception {
