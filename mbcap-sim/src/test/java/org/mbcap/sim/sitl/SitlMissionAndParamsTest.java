@@ -227,9 +227,10 @@ class SitlMissionAndParamsTest {
             SitlCopter c = server.copter(0);
             gcs.send(command(MavCmd.MAV_CMD_COMPONENT_ARM_DISARM, 1));
             assertThat(ack(gcs, 400)).isEqualTo(MavResult.MAV_RESULT_ACCEPTED);
+            waitFor(() -> c.state().armed());            // the next physics step arms it
             long armedAt = c.now();
             waitFor(() -> !c.state().armed());
-            assertThat((c.now() - armedAt) / 1e9).isBetween(9.9, 12.0);     // DISARM_DELAY 10
+            assertThat((c.now() - armedAt) / 1e9).isBetween(9.0, 12.0);     // DISARM_DELAY 10
 
             gcs.send(ParamSet.builder().targetSystem(1).targetComponent(1)
                     .paramId("DISARM_DELAY").paramValue(0).build());

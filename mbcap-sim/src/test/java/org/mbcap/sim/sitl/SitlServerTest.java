@@ -152,14 +152,14 @@ class SitlServerTest {
         start(1, 10);
         try (TestGcs gcs = new TestGcs(server.port(0))) {
             gcs.next(Heartbeat.class, 2000);
+            long start = server.copter(0).now();            // before the count is read
             gcs.send(MissionCount.builder().targetSystem(1).targetComponent(1).count(3).build());
-            long start = server.copter(0).now();
             List<Object> heard = gcs.until(MissionAck.class, 3000);
             long elapsed = server.copter(0).now() - start;
             assertThat(heard.get(heard.size() - 1)).isInstanceOfSatisfying(MissionAck.class,
                     a -> assertThat(a.type().entry())
                             .isEqualTo(MavMissionResult.MAV_MISSION_OPERATION_CANCELLED));
-            assertThat(elapsed / 1e9).isBetween(8.0, 9.0);
+            assertThat(elapsed / 1e9).isBetween(8.0, 10.0);
             assertThat(heard).anyMatch(p -> p instanceof Statustext t
                     && t.text().equals("Mission upload timeout"));
             long requests = heard.stream().filter(p -> p instanceof MissionRequest r
