@@ -133,6 +133,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     private long linkLosses;
     private long reopens;
     private long streamRequests;
+    private long badPositions;
 
     /** Prepares the copter on {@code spec}; {@link #start()} opens the link. */
     public MavlinkCopter(LinkSpec spec, MavlinkCopterConfig config, Clock clock) {
@@ -533,7 +534,8 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     }
 
     private void onHeartbeat(InboundMessage m, Heartbeat hb, long now, List<Runnable> after) {
-        if (hb.autopilot().value() == EnumValue.of(MavAutopilot.MAV_AUTOPILOT_INVALID).value()) {
+        if (Enums.value(hb.autopilot())
+                == EnumValue.of(MavAutopilot.MAV_AUTOPILOT_INVALID).value()) {
             return;  // a ground station, a companion computer or a gimbal, not the autopilot
         }
         if (vehicle == null) {
@@ -551,7 +553,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         lastHeartbeat = now;
         silentSince = now;
         FlightMode newMode = FlightMode.fromCustomMode(hb.customMode());
-        armed = (hb.baseMode().value() & SAFETY_ARMED) != 0;
+        armed = (Enums.value(hb.baseMode(), 0) & SAFETY_ARMED) != 0;
         if (newMode != mode) {
             CopterEvent e = new CopterEvent.ModeChanged(now, mode, newMode);
             after.add(() -> emit(e));
@@ -582,15 +584,15 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         if (p instanceof GlobalPositionInt g) {
             return onPosition(g, now);
         } else if (p instanceof GpsRawInt gps) {
-            gpsFixType = gps.fixType().value();
+            gpsFixType = Enums.value(gps.fixType());
         } else if (p instanceof SysStatus s) {
             battery = s.batteryRemaining() < 0 ? OptionalDouble.empty()
                     : OptionalDouble.of(Math.min(100, s.batteryRemaining()) / 100.0);
         } else if (p instanceof HomePosition h) {
             onHome(h);
         } else if (p instanceof CommandAck ack) {
-            CommandResult r = CommandResult.fromMavResult(ack.result().value());
-            int command = ack.command().value();
+            CommandResult r = CommandResult.fromMavResult(Enums.value(ack.result()));
+            int command = Enums.value(ack.command());
             commands.onAck(command, r, now, commandsDone);
             List<ModeChanger.Outcome> done = new ArrayList<>();
             modes.onAck(vehicle, command, r, now, done);
@@ -602,7 +604,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
             CopterEvent e = new CopterEvent.ItemReached(now, r.seq());
             after.add(() -> emit(e));
         } else if (p instanceof Statustext s) {
-            CopterEvent e = new CopterEvent.StatusText(now, s.severity().value(), s.text());
+            CopterEvent e = new CopterEvent.StatusText(now, Enums.value(s.severity()), s.text());
             after.add(() -> emit(e));
         } else if (p instanceof MissionRequest || p instanceof MissionRequestInt
                 || p instanceof MissionAck || p instanceof MissionCount
@@ -643,7 +645,15 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
             double h = Math.atan2(east, north);
             heading = h < 0 ? h + 2 * Math.PI : h;
         }
-        UtmPoint position = projection.toUtm(new GeoPoint(lat, lon, g.relativeAlt() / 1000.0));
+        UtmPoint position;
+        try {
+            position = projection.toUtm(new GeoPoint(lat, lon, g.relativeAlt() / 1000.0));
+        } catch (IllegalArgumentException farOff) {
+            // A position the run's UTM zone cannot hold (a corrupt or foreign fix, found by
+            // MavlinkMessageFuzzTest): drop the sample, keep the last good one.
+            badPositions++;
+            return null;
+        }
         telemetry = new Telemetry(now, position, speed, -g.vz() / 100.0, heading, mode, armed,
                 lastReachedSeq, battery);
         return telemetry;

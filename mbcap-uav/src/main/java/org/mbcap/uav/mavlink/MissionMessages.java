@@ -38,8 +38,9 @@ final class MissionMessages {
 
     /** Returns the values of a received MISSION_ITEM_INT. */
     static MavMissionItem fromItemInt(MissionItemInt m) {
-        return new MavMissionItem(m.seq(), m.frame().value(), m.command().value(), m.param1(),
-                m.param2(), m.param3(), m.param4(), m.x(), m.y(), m.z(), m.autocontinue() != 0);
+        return new MavMissionItem(m.seq(), Enums.value(m.frame()), Enums.value(m.command()),
+                m.param1(), m.param2(), m.param3(), m.param4(), m.x(), m.y(), m.z(),
+                m.autocontinue() != 0);
     }
 
     /** Returns a MISSION_ACK with result {@code type}. */

@@ -69,7 +69,7 @@ final class MissionUpload implements MissionTransfer {
             intRequests++;
             answer(r.seq(), now);
         } else if (payload instanceof MissionAck a && MissionMessages.isMission(a.missionType())) {
-            onAck(a.type().value(), now, done);
+            onAck(Enums.value(a.type()), now, done);
         }
     }
 
