@@ -1,12 +1,17 @@
 package org.mbcap.sim.engine;
 
-import java.util.PriorityQueue;
+import java.util.Arrays;
 import org.mbcap.runtime.Clock;
 
 /**
  * A discrete-event scheduler and the virtual clock of a fast-time run (ARCHITECTURE.md, "Two
  * runners"): events run in order of time, then {@link Phase}, then insertion, so a run with a
  * given seed is reproducible to the bit. The clock jumps from event to event.
+ *
+ * <p>The queue is a binary heap over parallel primitive arrays: each slot holds the event's
+ * time and one long packing its phase above its insertion number, so ordering two events
+ * reads two arrays and never the event objects. Large fleets keep tens of thousands of events
+ * pending, and comparisons through objects were a cache miss each.
  *
  * <p>Single-threaded: schedule and run from one thread.
  */
@@ -20,17 +25,13 @@ public final class EventScheduler implements Clock {
     }
 
     private static final class Event implements Cancellable {
-        long time;
-        final int phase;
-        long seq;
+        final long phaseKey;
         final Task task;
         final long period;
         boolean cancelled;
 
-        Event(long time, Phase phase, long seq, Task task, long period) {
-            this.time = time;
-            this.phase = phase.ordinal();
-            this.seq = seq;
+        Event(Phase phase, Task task, long period) {
+            this.phaseKey = (long) phase.ordinal() << SEQ_BITS;
             this.task = task;
             this.period = period;
         }
@@ -41,14 +42,14 @@ public final class EventScheduler implements Clock {
         }
     }
 
-    private final PriorityQueue<Event> queue = new PriorityQueue<>(1024, (a, b) -> {
-        int c = Long.compare(a.time, b.time);
-        if (c != 0) {
-            return c;
-        }
-        c = Integer.compare(a.phase, b.phase);
-        return c != 0 ? c : Long.compare(a.seq, b.seq);
-    });
+    /** Insertion numbers take the low bits of an order key, the phase the bits above. */
+    private static final int SEQ_BITS = 56;
+    private static final int INITIAL_CAPACITY = 1024;
+
+    private long[] times = new long[INITIAL_CAPACITY];
+    private long[] keys = new long[INITIAL_CAPACITY];
+    private Event[] events = new Event[INITIAL_CAPACITY];
+    private int size;
     private long now;
     private long nextSeq;
     private long executed;
@@ -76,7 +77,7 @@ public final class EventScheduler implements Clock {
 
     /** Returns how many events wait (cancelled ones included until they come up). */
     public int pending() {
-        return queue.size();
+        return size;
     }
 
     /** Schedules {@code task} once at {@code time} (not before now) in {@code phase}. */
@@ -105,8 +106,8 @@ public final class EventScheduler implements Clock {
             throw new IllegalArgumentException("cannot schedule in the past: " + time + " < "
                     + now);
         }
-        Event e = new Event(time, phase, nextSeq++, task, period);
-        queue.add(e);
+        Event e = new Event(phase, task, period);
+        push(time, e);
         return e;
     }
 
@@ -117,22 +118,21 @@ public final class EventScheduler implements Clock {
     public void runUntil(long endTime) {
         stopped = false;
         while (!stopped) {
-            Event e = queue.peek();
-            if (e == null || e.time > endTime) {
+            if (size == 0 || times[0] > endTime) {
                 now = Math.max(now, endTime);
                 return;
             }
-            queue.poll();
+            long time = times[0];
+            Event e = events[0];
+            removeTop();
             if (e.cancelled) {
                 continue;
             }
-            now = e.time;
+            now = time;
             executed++;
             e.task.run(now);
             if (e.period > 0 && !e.cancelled) {
-                e.time += e.period;
-                e.seq = nextSeq++;
-                queue.add(e);
+                push(time + e.period, e);
             }
         }
     }
@@ -140,5 +140,69 @@ public final class EventScheduler implements Clock {
     /** Makes {@link #runUntil} return after the event now running. */
     public void stop() {
         stopped = true;
+    }
+
+    private void push(long time, Event e) {
+        if (size == times.length) {
+            int grown = 2 * size;
+            times = Arrays.copyOf(times, grown);
+            keys = Arrays.copyOf(keys, grown);
+            events = Arrays.copyOf(events, grown);
+        }
+        long key = e.phaseKey | nextSeq++;
+        int i = size++;
+        // Sift up: move parents that come later down until the new event's place is found.
+        while (i > 0) {
+            int parent = (i - 1) >>> 1;
+            if (!before(time, key, times[parent], keys[parent])) {
+                break;
+            }
+            move(parent, i);
+            i = parent;
+        }
+        set(i, time, key, e);
+    }
+
+    private void removeTop() {
+        int last = --size;
+        long time = times[last];
+        long key = keys[last];
+        Event e = events[last];
+        events[last] = null;
+        if (last == 0) {
+            return;
+        }
+        // Sift the last event down from the root.
+        int i = 0;
+        int half = last >>> 1;
+        while (i < half) {
+            int child = 2 * i + 1;
+            int right = child + 1;
+            if (right < last && before(times[right], keys[right], times[child], keys[child])) {
+                child = right;
+            }
+            if (!before(times[child], keys[child], time, key)) {
+                break;
+            }
+            move(child, i);
+            i = child;
+        }
+        set(i, time, key, e);
+    }
+
+    private static boolean before(long timeA, long keyA, long timeB, long keyB) {
+        return timeA < timeB || timeA == timeB && keyA < keyB;
+    }
+
+    private void move(int from, int to) {
+        times[to] = times[from];
+        keys[to] = keys[from];
+        events[to] = events[from];
+    }
+
+    private void set(int i, long time, long key, Event e) {
+        times[i] = time;
+        keys[i] = key;
+        events[i] = e;
     }
 }

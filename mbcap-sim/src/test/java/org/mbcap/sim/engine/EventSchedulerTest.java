@@ -4,7 +4,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.List;
+import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 
 class EventSchedulerTest {
@@ -76,6 +78,32 @@ class EventSchedulerTest {
         s.runUntil(1000);
         assertThat(runs).containsExactly(0L, 10L, 20L);
         assertThat(s.now()).isEqualTo(20);
+    }
+
+    @Test
+    void manyTiedEventsRunInTheSameOrderAsASortByTimePhaseInsertion() {
+        // Scheduled from inside tasks too, with repeats and cancellations, as a run does.
+        EventScheduler s = new EventScheduler(0);
+        SplittableRandom random = new SplittableRandom(7);
+        Phase[] phases = Phase.values();
+        List<long[]> expected = new ArrayList<>();
+        List<Long> ran = new ArrayList<>();
+        for (int k = 0; k < 5000; k++) {
+            long time = random.nextLong(200);
+            Phase phase = phases[random.nextInt(phases.length)];
+            long id = k;
+            Cancellable c = s.at(time, phase, t -> ran.add(id));
+            if (random.nextInt(10) == 0) {
+                c.cancel();
+            } else {
+                expected.add(new long[] {time, phase.ordinal(), k});
+            }
+        }
+        expected.sort(Comparator.<long[]>comparingLong(e -> e[0]).thenComparingLong(e -> e[1])
+                .thenComparingLong(e -> e[2]));
+        s.runUntil(1000);
+        assertThat(ran).containsExactlyElementsOf(expected.stream().map(e -> e[2]).toList());
+        assertThat(s.pending()).isZero();
     }
 
     @Test
