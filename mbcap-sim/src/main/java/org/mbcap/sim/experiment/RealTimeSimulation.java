@@ -80,6 +80,7 @@ public final class RealTimeSimulation {
             CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
             VirtualCopter vc = new VirtualCopter(s.id(), config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), t0);
+            CopterParams.apply(scenario.copterParams(), vc);
             SynchronizedCopter copter = new SynchronizedCopter(vc);
             copters.add(copter);
             byId.put(s.id(), copter);
@@ -229,7 +230,8 @@ public final class RealTimeSimulation {
                         ys[i] = p.y();
                         zs[i] = p.z();
                         air[i] = c.armed() && !c.landed();
-                        landing[i] = c.mode() == FlightMode.LAND;
+                        landing[i] = c.mode() == FlightMode.LAND || uavs.get(i).setup()
+                                .flightPlan().isFinished(c.lastReachedSeq());
                         SimUav u = uavs.get(i);
                         if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
                             u.finished(recorder.seconds(now));
