@@ -15,10 +15,12 @@ import java.util.Optional;
  * {@code expiryNanos} after their data was captured (10 s by default).
  *
  * <p>Thread-safe for one writer (the Listener) and any number of readers (the
- * CollisionDetector). The store is an open-addressing table of immutable entries keyed by the
- * sender id: an offer costs a probe and one reference store, no boxing, which matters in
- * fleets where a UAV hears hundreds of beacons a second. Readers see a consistent snapshot of
- * each slot (entries are immutable, so publishing them by a plain store is safe).
+ * CollisionDetector). The store is an open-addressing table of immutable {@link HeardBeacon}s
+ * keyed by the sender id: an offer costs a probe and one reference store, no boxing, which
+ * matters in fleets where a UAV hears hundreds of beacons a second. Readers see a consistent
+ * snapshot of each slot (the beacons are immutable, so publishing them by a plain store is
+ * safe). The writer probes and ages slots through private arrays of ids and data times that
+ * mirror the slots, so an offer or a purge reads primitives, not one object per slot.
  */
 public final class BeaconTable {
 
@@ -44,14 +46,13 @@ public final class BeaconTable {
             Comparator.comparingLong(HeardBeacon::senderId).reversed();
     private static final int INITIAL_SLOTS = 16;
 
-    /** A slot's content: immutable, so a racing reader sees it whole. */
-    private record Entry(long id, long dataTimeNanos, HeardBeacon heard) {
-    }
-
     private final long ownId;
     private final long expiryNanos;
     /** Power-of-two sized; null slots are free. Replaced whole on growth and purge. */
-    private volatile Entry[] slots = new Entry[INITIAL_SLOTS];
+    private volatile HeardBeacon[] slots = new HeardBeacon[INITIAL_SLOTS];
+    /** The writer's copies of each occupied slot's sender id and data time. */
+    private long[] ids = new long[INITIAL_SLOTS];
+    private long[] dataTimes = new long[INITIAL_SLOTS];
     private volatile int size;
 
     /** Creates an empty table for UAV {@code ownId}. */
@@ -73,24 +74,35 @@ public final class BeaconTable {
         }
         long id = beacon.senderId();
         long dataTime = receivedAtNanos - beacon.ageNanos();
-        Entry[] s = slots;
-        int i = find(s, id);
-        Entry old = s[i];
-        if (old != null && dataTime < old.dataTimeNanos() - REORDER_TOLERANCE_NANOS) {
+        HeardBeacon[] s = slots;
+        long[] keys = ids;
+        int mask = s.length - 1;
+        int i = (int) mix(id) & mask;
+        while (s[i] != null && keys[i] != id) {
+            i = (i + 1) & mask;
+        }
+        boolean added = s[i] == null;
+        if (!added && dataTime < dataTimes[i] - REORDER_TOLERANCE_NANOS) {
             return Offer.OUTDATED;
         }
-        s[i] = new Entry(id, dataTime, new HeardBeacon(beacon, receivedAtNanos, dataTime));
-        if (old == null && ++size * 2 > s.length) {
-            slots = rehash(s, s.length * 2, Long.MIN_VALUE);
+        keys[i] = id;
+        dataTimes[i] = dataTime;
+        s[i] = new HeardBeacon(beacon, receivedAtNanos, dataTime);
+        if (added && ++size * 2 > s.length) {
+            rehash(s.length * 2, Long.MIN_VALUE);
         }
         return Offer.STORED;
     }
 
     /** Returns the newest beacon of {@code senderId}, whatever its age. */
     public Optional<HeardBeacon> latest(long senderId) {
-        Entry[] s = slots;
-        Entry e = s[find(s, senderId)];
-        return e == null ? Optional.empty() : Optional.of(e.heard());
+        HeardBeacon[] s = slots;
+        int mask = s.length - 1;
+        int i = (int) mix(senderId) & mask;
+        while (s[i] != null && s[i].senderId() != senderId) {
+            i = (i + 1) & mask;
+        }
+        return Optional.ofNullable(s[i]);
     }
 
     /** Returns the beacons not yet expired at {@code nowNanos}, highest sender id first. */
@@ -106,9 +118,9 @@ public final class BeaconTable {
      * order: for callers that scan them all and keep a scratch list.
      */
     public void collectFresh(long nowNanos, List<HeardBeacon> into) {
-        for (Entry e : slots) {
-            if (e != null && nowNanos - e.dataTimeNanos() <= expiryNanos) {
-                into.add(e.heard());
+        for (HeardBeacon h : slots) {
+            if (h != null && nowNanos - h.dataTimeNanos() <= expiryNanos) {
+                into.add(h);
             }
         }
     }
@@ -116,9 +128,9 @@ public final class BeaconTable {
     /** Returns every stored beacon, expired or not, highest sender id first. */
     public List<HeardBeacon> all() {
         List<HeardBeacon> out = new ArrayList<>(size);
-        for (Entry e : slots) {
-            if (e != null) {
-                out.add(e.heard());
+        for (HeardBeacon h : slots) {
+            if (h != null) {
+                out.add(h);
             }
         }
         out.sort(HIGHEST_ID_FIRST);
@@ -127,15 +139,15 @@ public final class BeaconTable {
 
     /** Removes the beacons expired at {@code nowNanos} and returns how many went. */
     public int purge(long nowNanos) {
-        Entry[] s = slots;
+        HeardBeacon[] s = slots;
         int expired = 0;
-        for (Entry e : s) {
-            if (e != null && nowNanos - e.dataTimeNanos() > expiryNanos) {
+        for (int i = 0; i < s.length; i++) {
+            if (s[i] != null && nowNanos - dataTimes[i] > expiryNanos) {
                 expired++;
             }
         }
         if (expired > 0) {
-            slots = rehash(s, s.length, nowNanos - expiryNanos);
+            rehash(s.length, nowNanos - expiryNanos);
             size -= expired;
         }
         return expired;
@@ -146,25 +158,30 @@ public final class BeaconTable {
         return size;
     }
 
-    /** Returns the slot of {@code id}: where it is, or the free slot where it would go. */
-    private static int find(Entry[] s, long id) {
-        int mask = s.length - 1;
-        int i = (int) mix(id) & mask;
-        while (s[i] != null && s[i].id() != id) {
-            i = (i + 1) & mask;
-        }
-        return i;
-    }
-
-    /** Copies the entries with data time at or after {@code keepFrom} into a new table. */
-    private static Entry[] rehash(Entry[] from, int length, long keepFrom) {
-        Entry[] to = new Entry[length];
-        for (Entry e : from) {
-            if (e != null && e.dataTimeNanos() >= keepFrom) {
-                to[find(to, e.id())] = e;
+    /**
+     * Replaces the slots by a table of {@code length} holding the beacons with data time at or
+     * after {@code keepFrom}, in the order of the old slots, then publishes it.
+     */
+    private void rehash(int length, long keepFrom) {
+        HeardBeacon[] from = slots;
+        HeardBeacon[] to = new HeardBeacon[length];
+        long[] toIds = new long[length];
+        long[] toTimes = new long[length];
+        int mask = length - 1;
+        for (int k = 0; k < from.length; k++) {
+            if (from[k] != null && dataTimes[k] >= keepFrom) {
+                int i = (int) mix(ids[k]) & mask;
+                while (to[i] != null) {
+                    i = (i + 1) & mask;
+                }
+                to[i] = from[k];
+                toIds[i] = ids[k];
+                toTimes[i] = dataTimes[k];
             }
         }
-        return to;
+        ids = toIds;
+        dataTimes = toTimes;
+        slots = to;
     }
 
     /** SplitMix64's finaliser: spreads ids such as consecutive small numbers or MACs. */

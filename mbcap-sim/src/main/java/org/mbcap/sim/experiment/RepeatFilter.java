@@ -1,11 +1,9 @@
 package org.mbcap.sim.experiment;
 
 import java.util.Arrays;
-import java.util.BitSet;
-import java.util.HashMap;
-import java.util.Map;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.sim.engine.RandomStreams;
 
 /**
  * Decodes each simulated transmission once, and spares a receiver a datagram that would
@@ -18,16 +16,26 @@ import org.mbcap.beacon.DecodeResult;
  * spend most of their time in these deliveries, each touching another UAV's memory. Copies
  * whose state, landing flag, avoided id or points changed are always delivered, and so is a
  * new prediction with the same content (a hovering UAV's): its data is a second younger.
+ *
+ * <p>A transmission's own work (decode, compare with the sender's previous one) is done once;
+ * what each receiver costs is one bit read and one bit set in the sender's two bit sets,
+ * plain {@code long[]}s indexed by receiver, and senders are found in an open-addressing
+ * table keyed by the primitive id (no boxing).
  */
 final class RepeatFilter {
 
-    /** The verdict for one copy: deliver this decoded beacon, or skip it. */
+    /** What is known of one sender: its last transmission, and who got it and the one before. */
     private static final class Sender {
+        final long id;
         byte[] last;
         int lastLength;
         long lastDataTime;
-        BitSet previous = new BitSet();
-        BitSet current = new BitSet();
+        long[] previous = new long[1];
+        long[] current = new long[1];
+
+        Sender(long id) {
+            this.id = id;
+        }
     }
 
     private static final int AGE_FROM = 30;
@@ -36,7 +44,9 @@ final class RepeatFilter {
     private static final long SAME_DATA = 20_000_000L;
 
     private final BeaconCodec codec;
-    private final Map<Long, Sender> senders = new HashMap<>();
+    /** Power-of-two sized, at most half full; null slots are free. */
+    private Sender[] senders = new Sender[64];
+    private int senderCount;
     private byte[] transmission;
     private DecodeResult decoded;
     private Sender sender;
@@ -56,22 +66,27 @@ final class RepeatFilter {
         if (data != transmission) {
             transmission = data;
             decoded = codec.decode(data, 0, length);
-            sender = senders.computeIfAbsent(fromId, k -> new Sender());
+            sender = sender(fromId);
             long dataTime = decoded instanceof DecodeResult.Decoded d
                     ? now - d.beacon().ageNanos() : Long.MIN_VALUE;
             repeat = sender.last != null && dataTime != Long.MIN_VALUE
                     && Math.abs(dataTime - sender.lastDataTime) <= SAME_DATA
                     && sameButAge(sender.last, sender.lastLength, data, length);
             sender.lastDataTime = dataTime;
-            BitSet swap = sender.previous;
+            long[] swap = sender.previous;
             sender.previous = sender.current;
             sender.current = swap;
-            sender.current.clear();
+            Arrays.fill(swap, 0L);
             sender.last = data;
             sender.lastLength = length;
         }
-        boolean held = repeat && sender.previous.get(receiverIndex);
-        sender.current.set(receiverIndex);
+        boolean held = repeat && get(sender.previous, receiverIndex);
+        int word = receiverIndex >>> 6;
+        if (word >= sender.current.length) {
+            sender.current = Arrays.copyOf(sender.current,
+                    Math.max(word + 1, 2 * sender.current.length));
+        }
+        sender.current[word] |= 1L << receiverIndex;
         if (held) {
             skipped++;
             return null;
@@ -82,6 +97,39 @@ final class RepeatFilter {
     /** Returns the copies skipped so far. */
     long skipped() {
         return skipped;
+    }
+
+    private static boolean get(long[] bits, int i) {
+        int word = i >>> 6;
+        return word < bits.length && (bits[word] & 1L << i) != 0;
+    }
+
+    /** Returns the sender with id {@code id}, added if new. */
+    private Sender sender(long id) {
+        int mask = senders.length - 1;
+        int i = (int) RandomStreams.mix(id) & mask;
+        while (senders[i] != null) {
+            if (senders[i].id == id) {
+                return senders[i];
+            }
+            i = (i + 1) & mask;
+        }
+        Sender added = new Sender(id);
+        senders[i] = added;
+        if (++senderCount * 2 > senders.length) {
+            Sender[] old = senders;
+            senders = new Sender[2 * old.length];
+            for (Sender x : old) {
+                if (x != null) {
+                    int j = (int) RandomStreams.mix(x.id) & (senders.length - 1);
+                    while (senders[j] != null) {
+                        j = (j + 1) & (senders.length - 1);
+                    }
+                    senders[j] = x;
+                }
+            }
+        }
+        return added;
     }
 
     private static boolean sameButAge(byte[] a, int la, byte[] b, int lb) {

@@ -104,9 +104,9 @@ final class NeighbourGrid {
 
     /**
      * Writes the indices of the UAVs within the range of UAV {@code i} (itself excluded) and
-     * their distances [m] into {@code out} and {@code dist}, which must hold {@code n − 1}
-     * entries; returns how many. The order is deterministic. Distances are horizontal; with an
-     * infinite range they are not computed and read 0.
+     * their distances [m] into {@code out} and {@code dist}, which must hold {@code n}
+     * entries (they serve as scratch too); returns how many. The order is deterministic.
+     * Distances are horizontal; with an infinite range they are not computed and read 0.
      */
     int query(int i, int[] out, double[] dist) {
         int found = 0;
@@ -121,8 +121,10 @@ final class NeighbourGrid {
         }
         double x = xs[i];
         double y = ys[i];
-        // A generous square test skips the sqrt for most non-neighbours; hits are confirmed
-        // on the distance itself, so "in range" means exactly distance <= range.
+        // A generous square test keeps the candidates, without a branch: about a third of the
+        // UAVs in the 3 x 3 cells pass it, at random, which a branch mispredicts half the
+        // time. Candidates are then confirmed on the distance itself, so "in range" means
+        // exactly distance <= range.
         double prefilter = range * range * (1 + 1e-9);
         int cx = cellX(x);
         int cy = cellY(y);
@@ -135,17 +137,21 @@ final class NeighbourGrid {
                 double dx = sortedX[k] - x;
                 double dy = sortedY[k] - y;
                 double d2 = dx * dx + dy * dy;
-                if (d2 <= prefilter) {
-                    int j = members[k];
-                    double d = Math.sqrt(d2);
-                    if (j != i && d <= range) {
-                        out[found] = j;
-                        dist[found++] = d;
-                    }
-                }
+                out[found] = k;
+                dist[found] = d2;
+                found += d2 <= prefilter ? 1 : 0;
             }
         }
-        return found;
+        int hits = 0;
+        for (int c = 0; c < found; c++) {
+            int j = members[out[c]];
+            double d = Math.sqrt(dist[c]);
+            if (j != i && d <= range) {
+                out[hits] = j;
+                dist[hits++] = d;
+            }
+        }
+        return hits;
     }
 
     private int cellX(double x) {
