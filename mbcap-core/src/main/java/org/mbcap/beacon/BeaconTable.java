@@ -66,6 +66,19 @@ public final class BeaconTable {
 
     /** Stores {@code beacon}, received at {@code receivedAtNanos}, if it is news. */
     public Offer offer(Beacon beacon, long receivedAtNanos) {
+        return offer(beacon, receivedAtNanos, null);
+    }
+
+    /**
+     * Stores {@code heard} itself, if it is news: the same as {@link #offer(Beacon, long)} of
+     * its beacon and receive time. A simulated channel that hands one frame to many receivers
+     * at one instant dates it once and shares the immutable record among their tables.
+     */
+    public Offer offer(HeardBeacon heard) {
+        return offer(heard.beacon(), heard.receivedAtNanos(), heard);
+    }
+
+    private Offer offer(Beacon beacon, long receivedAtNanos, HeardBeacon heard) {
         if (beacon.senderId() == ownId) {
             return Offer.OWN;
         }
@@ -87,7 +100,7 @@ public final class BeaconTable {
         }
         keys[i] = id;
         dataTimes[i] = dataTime;
-        s[i] = new HeardBeacon(beacon, receivedAtNanos, dataTime);
+        s[i] = heard != null ? heard : new HeardBeacon(beacon, receivedAtNanos, dataTime);
         if (added && ++size * 2 > s.length) {
             rehash(s.length * 2, Long.MIN_VALUE);
         }

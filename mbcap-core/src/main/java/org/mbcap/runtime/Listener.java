@@ -1,11 +1,14 @@
 package org.mbcap.runtime;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.util.EnumMap;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicLongArray;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.BeaconTable;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.beacon.RejectReason;
 
 /**
@@ -31,15 +34,24 @@ public final class Listener {
         }
     }
 
+    private static final VarHandle DATAGRAMS = counter("datagrams");
+    private static final VarHandle STORED = counter("stored");
+    private static final VarHandle OWN = counter("own");
+    private static final VarHandle EMPTY = counter("empty");
+    private static final VarHandle OUTDATED = counter("outdated");
+
     private final BeaconCodec codec;
     private final BeaconTable table;
-    // One writer (the listener thread): volatile fields, next to the table reference, rather
-    // than an atomic array elsewhere in memory, keep a delivery to one cache line here.
-    private volatile long datagrams;
-    private volatile long stored;
-    private volatile long own;
-    private volatile long empty;
-    private volatile long outdated;
+    // One writer (the listener thread): plain fields next to the table reference, rather
+    // than an atomic array elsewhere in memory, keep a delivery to one cache line here. They
+    // are written with release stores and read with acquire loads: a thread reading stats()
+    // sees current counts in order, without the full fence that a volatile store costs on
+    // x86 at every datagram (it also waits for the table's store of the beacon to drain).
+    private long datagrams;
+    private long stored;
+    private long own;
+    private long empty;
+    private long outdated;
     private final AtomicLongArray rejected = new AtomicLongArray(RejectReason.values().length);
     private long lastPurge = Long.MIN_VALUE;
 
@@ -59,21 +71,49 @@ public final class Listener {
      * hands the same bytes to many receivers decodes them once (the outcome is identical).
      */
     public void onDecoded(DecodeResult result, long now) {
-        datagrams++;
         if (result instanceof DecodeResult.Decoded d) {
-            switch (table.offer(d.beacon(), now)) {
-                case STORED -> stored++;
-                case OWN -> own++;
-                case EMPTY -> empty++;
-                case OUTDATED -> outdated++;
-                default -> throw new IllegalStateException("unknown offer result");
-            }
+            count(table.offer(d.beacon(), now));
         } else {
+            DATAGRAMS.setRelease(this, datagrams + 1);
             rejected.incrementAndGet(((DecodeResult.Rejected) result).reason().ordinal());
         }
+        purgeIfDue(now);
+    }
+
+    /**
+     * Handles a well-formed datagram already decoded and dated, received at {@code
+     * heard.receivedAtNanos()}: the same as {@link #onDecoded} of its beacon, except that the
+     * table may keep {@code heard} itself (a simulated channel shares one among the receivers
+     * of a frame).
+     */
+    public void onHeard(HeardBeacon heard) {
+        count(table.offer(heard));
+        purgeIfDue(heard.receivedAtNanos());
+    }
+
+    private void count(BeaconTable.Offer offer) {
+        DATAGRAMS.setRelease(this, datagrams + 1);
+        switch (offer) {
+            case STORED -> STORED.setRelease(this, stored + 1);
+            case OWN -> OWN.setRelease(this, own + 1);
+            case EMPTY -> EMPTY.setRelease(this, empty + 1);
+            case OUTDATED -> OUTDATED.setRelease(this, outdated + 1);
+            default -> throw new IllegalStateException("unknown offer result");
+        }
+    }
+
+    private void purgeIfDue(long now) {
         if (lastPurge == Long.MIN_VALUE || now - lastPurge >= PURGE_PERIOD_NANOS) {
             table.purge(now);
             lastPurge = now;
+        }
+    }
+
+    private static VarHandle counter(String name) {
+        try {
+            return MethodHandles.lookup().findVarHandle(Listener.class, name, long.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
         }
     }
 
@@ -83,6 +123,8 @@ public final class Listener {
         for (RejectReason r : RejectReason.values()) {
             byReason.put(r, rejected.get(r.ordinal()));
         }
-        return new Stats(datagrams, stored, own, empty, outdated, Map.copyOf(byReason));
+        return new Stats((long) DATAGRAMS.getAcquire(this), (long) STORED.getAcquire(this),
+                (long) OWN.getAcquire(this), (long) EMPTY.getAcquire(this),
+                (long) OUTDATED.getAcquire(this), Map.copyOf(byReason));
     }
 }

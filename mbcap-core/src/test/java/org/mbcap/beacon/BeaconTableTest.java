@@ -22,6 +22,25 @@ class BeaconTableTest {
     private static final UtmPoint B = new UtmPoint(4, 5, 6);
 
     @Test
+    void aSharedHeardBeaconIsStoredItselfAndJudgedLikeItsBeacon() {
+        HeardBeacon shared = HeardBeacon.received(beacon(1, 300_000_000L, A), 2 * SECOND);
+        BeaconTable other = new BeaconTable(OWN + 1, 10 * SECOND);
+        assertThat(table.offer(shared)).isEqualTo(BeaconTable.Offer.STORED);
+        assertThat(other.offer(shared)).isEqualTo(BeaconTable.Offer.STORED);
+        assertThat(table.latest(1).orElseThrow()).isSameAs(shared);
+        assertThat(other.latest(1).orElseThrow()).isSameAs(shared);
+        // Older data than the stored one is outdated, as through offer(Beacon, long).
+        HeardBeacon older = HeardBeacon.received(beacon(1, 1_500_000_000L, B), 2_100_000_000L);
+        assertThat(table.offer(older)).isEqualTo(BeaconTable.Offer.OUTDATED);
+        assertThat(table.offer(HeardBeacon.received(beacon(OWN, 0, A), 0)))
+                .isEqualTo(BeaconTable.Offer.OWN);
+        assertThat(table.offer(HeardBeacon.received(beacon(2, 0), 0)))
+                .isEqualTo(BeaconTable.Offer.EMPTY);
+        assertThat(table.latest(1).orElseThrow()).isSameAs(shared);
+        assertThat(table.size()).isEqualTo(1);
+    }
+
+    @Test
     void dropsItsOwnBeacon() {
         assertThat(table.offer(beacon(OWN, 0, A), 0)).isEqualTo(BeaconTable.Offer.OWN);
         assertThat(table.size()).isZero();
