@@ -2,40 +2,76 @@ package org.mbcap.sim.experiment;
 
 import java.util.Arrays;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.runtime.Listener;
 
 /**
- * Holds the datagrams delivered to one UAV until its CollisionDetector next reads its beacon
+ * Holds the datagrams delivered to each UAV until its CollisionDetector next reads its beacon
  * table, then hands them to its Listener in arrival order with their arrival times.
  *
  * <p>Only the detector reads the table, once a period, so the table it reads is the same as
  * if each datagram had been stored on arrival; but a delivery becomes one append instead of a
  * walk through another UAV's table, and the walk happens once, in cache, right before the
  * detector reads. Fast-time only; on threads the Listener stores on arrival.
+ *
+ * <p>One store for the whole fleet, indexed by the receiver's channel index: a delivery reads
+ * the receiver's fill from one small {@code int[]} and writes one reference, which every
+ * receiver of the same frame shares, so it touches one cache line of the receiver's, not an
+ * object and two arrays. A well-formed frame is held as the {@link HeardBeacon} its
+ * receivers' tables store (dated once, not once per receiver); a malformed one as a {@link
+ * Copy}.
  */
 final class Inbox {
 
-    private Object[] items = new Object[16];
-    private long[] times = new long[16];
-    private int size;
-
-    /** Appends datagram {@code d}, delivered at {@code now}. */
-    void add(DecodeResult d, long now) {
-        if (size == items.length) {
-            items = Arrays.copyOf(items, size * 2);
-            times = Arrays.copyOf(times, size * 2);
-        }
-        items[size] = d;
-        times[size] = now;
-        size++;
+    /** A frame the codec rejected, as it arrived: shared by every receiver of that frame. */
+    record Copy(DecodeResult decoded, long arrivedAt) {
     }
 
-    /** Hands every held datagram to {@code listener}, oldest first, and empties. */
-    void drainTo(Listener listener) {
-        for (int k = 0; k < size; k++) {
-            listener.onDecoded((DecodeResult) items[k], times[k]);
-            items[k] = null;
+    private static final int INITIAL = 16;
+
+    private final Object[][] items;
+    private final int[] sizes;
+
+    /** Creates empty inboxes for receivers {@code 0 .. receivers - 1}. */
+    Inbox(int receivers) {
+        items = new Object[receivers][];
+        sizes = new int[receivers];
+    }
+
+    /** Appends a well-formed frame, dated, to the inbox of {@code receiver}. */
+    void add(int receiver, HeardBeacon heard) {
+        append(receiver, heard);
+    }
+
+    /** Appends a rejected frame to the inbox of {@code receiver}. */
+    void add(int receiver, Copy rejected) {
+        append(receiver, rejected);
+    }
+
+    private void append(int receiver, Object copy) {
+        Object[] held = items[receiver];
+        int size = sizes[receiver];
+        if (held == null || size == held.length) {
+            held = held == null ? new Object[INITIAL] : Arrays.copyOf(held, size * 2);
+            items[receiver] = held;
         }
-        size = 0;
+        held[size] = copy;
+        sizes[receiver] = size + 1;
+    }
+
+    /** Hands every datagram held for {@code receiver} to {@code listener}, oldest first. */
+    void drainTo(int receiver, Listener listener) {
+        Object[] held = items[receiver];
+        int size = sizes[receiver];
+        for (int k = 0; k < size; k++) {
+            if (held[k] instanceof HeardBeacon h) {
+                listener.onHeard(h);
+            } else {
+                Copy c = (Copy) held[k];
+                listener.onDecoded(c.decoded(), c.arrivedAt());
+            }
+            held[k] = null;
+        }
+        sizes[receiver] = 0;
     }
 }

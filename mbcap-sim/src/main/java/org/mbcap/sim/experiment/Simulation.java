@@ -7,6 +7,7 @@ import java.util.Map;
 import java.util.random.RandomGenerator;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.protocol.MbcapParams;
@@ -51,7 +52,11 @@ public final class Simulation {
     private final boolean[] airborne;
     private final boolean[] landing;
     private final RepeatFilter repeats;
-    private final Map<Long, Inbox> inboxes = new HashMap<>();
+    private final Inbox inbox;
+    private DecodeResult lastDecoded;
+    private long lastArrival;
+    private HeardBeacon lastHeard;
+    private Inbox.Copy lastRejected;
     private int flying;
     private boolean interrupted;
     private long wallStart;
@@ -68,6 +73,7 @@ public final class Simulation {
         this.repeats = codec == null ? null : new RepeatFilter(codec);
         this.channel = new Channel(scenario.channel(), scheduler, streams);
         List<UavSetup> setups = FleetBuilder.build(scenario);
+        this.inbox = new Inbox(setups.size());
         long[] ids = new long[setups.size()];
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
@@ -85,11 +91,9 @@ public final class Simulation {
                         .orElseThrow().broadcast(d, o, l), s.flightPlan(), s.speed(), events);
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
-                Inbox inbox = new Inbox();
-                inboxes.put(s.id(), inbox);
                 int index = i;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
-                        (from, data, len, now) -> deliver(inbox, index, from, data, len, now)));
+                        (from, data, len, now) -> deliver(index, from, data, len, now)));
             } else {
                 uav = new SimUav(s, copter, null);
             }
@@ -115,7 +119,9 @@ public final class Simulation {
                 u.copter().advance(now, dt);
             }
         });
-        for (SimUav u : uavs) {
+        for (int i = 0; i < uavs.size(); i++) {
+            SimUav u = uavs.get(i);
+            int index = i;
             RandomGenerator phase = streams.stream("phase", u.id());
             long start = Math.round(u.setup().startDelay() * 1e9);
             scheduler.at(start, Phase.PHYSICS, now -> takeOff(u, now));
@@ -136,10 +142,9 @@ public final class Simulation {
                             }
                         });
                 long checkPeriod = params.riskCheckPeriodNanos();
-                Inbox inbox = inboxes.get(u.id());
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
                         Phase.DETECTOR, now -> {
-                            inbox.drainTo(node.listener());
+                            inbox.drainTo(index, node.listener());
                             node.detector().step(now);
                         });
             }
@@ -157,11 +162,26 @@ public final class Simulation {
         recorder.record(now, u.id(), "takeoff");
     }
 
-    /** Decodes each transmission once and skips copies a receiver already holds. */
-    private void deliver(Inbox inbox, int index, long from, byte[] data, int length, long now) {
+    /**
+     * Decodes each transmission once, skips copies a receiver already holds, and dates the
+     * beacon once for all of its receivers (they hear it at the same instant).
+     */
+    private void deliver(int index, long from, byte[] data, int length, long now) {
         DecodeResult copy = repeats.accept(from, data, length, index, now);
-        if (copy != null) {
-            inbox.add(copy, now);
+        if (copy == null) {
+            return;
+        }
+        if (copy != lastDecoded || now != lastArrival) {
+            lastDecoded = copy;
+            lastArrival = now;
+            lastHeard = copy instanceof DecodeResult.Decoded d
+                    ? HeardBeacon.received(d.beacon(), now) : null;
+            lastRejected = lastHeard == null ? new Inbox.Copy(copy, now) : null;
+        }
+        if (lastHeard != null) {
+            inbox.add(index, lastHeard);
+        } else {
+            inbox.add(index, lastRejected);
         }
     }
 
@@ -218,8 +238,9 @@ public final class Simulation {
         scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
         long end = scheduler.now();
         double t = seconds(end);
-        for (SimUav u : uavs) {
-            u.node().ifPresent(n -> inboxes.get(u.id()).drainTo(n.listener()));
+        for (int i = 0; i < uavs.size(); i++) {
+            int index = i;
+            uavs.get(i).node().ifPresent(n -> inbox.drainTo(index, n.listener()));
         }
         for (SimUav u : uavs) {
             u.closeStates(t);
