@@ -44,6 +44,15 @@ public interface Copter {
     /** Holds position in LOITER, the mode a pilot takes over from. */
     boolean loiter();
 
+    /**
+     * Gives the sticks back to the pilot: cancels any RC override this side has sent (the
+     * fleet companion's {@code recover}; reference §10, "recover control"). A copter that
+     * never overrides the radio has nothing to release.
+     */
+    default boolean releaseRcOverrides() {
+        return true;
+    }
+
     /** Arms the motors. */
     boolean arm();
 
@@ -52,4 +61,13 @@ public interface Copter {
 
     /** Sets the planned horizontal speed [m/s] (DO_CHANGE_SPEED). */
     boolean setSpeed(double speed);
+
+    /**
+     * Tells whether commands can reach the flight controller now. A MAVLink copter says false
+     * while its link is lost (no heartbeat for 3 s); the protocol then waits instead of
+     * commanding. An in-process copter is always linked.
+     */
+    default boolean linkUp() {
+        return true;
+    }
 }

@@ -48,6 +48,15 @@ final class Inbox {
         append(receiver, rejected);
     }
 
+    /** Appends {@code decoded}, arrived at {@code arrivedAt}, to the inbox of {@code receiver}. */
+    void add(int receiver, DecodeResult decoded, long arrivedAt) {
+        if (decoded instanceof DecodeResult.Decoded d) {
+            append(receiver, HeardBeacon.received(d.beacon(), arrivedAt));
+        } else {
+            append(receiver, new Copy(decoded, arrivedAt));
+        }
+    }
+
     private void append(int receiver, Object copy) {
         Object[] held = items[receiver];
         int size = sizes[receiver];
