@@ -10,6 +10,7 @@ import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.copter.Copter;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
@@ -58,7 +59,11 @@ public final class Simulation {
     private final boolean[] airborne;
     private final boolean[] landing;
     private final RepeatFilter repeats;
-    private final Map<Long, Inbox> inboxes = new HashMap<>();
+    private final Inbox inbox;
+    private DecodeResult lastDecoded;
+    private long lastArrival;
+    private HeardBeacon lastHeard;
+    private Inbox.Copy lastRejected;
     private final FaultInjector faults;
     private final boolean faulty;
     private int flying;
@@ -77,6 +82,7 @@ public final class Simulation {
         this.repeats = codec == null ? null : new RepeatFilter(codec);
         this.channel = new Channel(scenario.channel(), scheduler, streams);
         List<UavSetup> setups = FleetBuilder.build(scenario);
+        this.inbox = new Inbox(setups.size());
         long[] ids = new long[setups.size()];
         for (int i = 0; i < setups.size(); i++) {
             ids[i] = setups.get(i).id();
@@ -109,12 +115,10 @@ public final class Simulation {
                 }, s.flightPlan(), s.speed(), events, BeaconKeys.of(scenario, streams, s.id()));
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
-                Inbox inbox = new Inbox();
-                inboxes.put(s.id(), inbox);
                 Listener verifying = node.listener().verifies() ? node.listener() : null;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
-                        (from, data, len, now) -> deliver(inbox, verifying, index, from, data,
-                                len, now)));
+                        (from, data, len, now) -> deliver(verifying, index, from, data, len,
+                                now)));
             } else {
                 uav = new SimUav(s, copter, null);
             }
@@ -164,10 +168,9 @@ public final class Simulation {
                             }
                         });
                 long checkPeriod = params.riskCheckPeriodNanos();
-                Inbox inbox = inboxes.get(u.id());
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
                         Phase.DETECTOR, now -> {
-                            inbox.drainTo(node.listener());
+                            inbox.drainTo(k, node.listener());
                             node.detector().step(faulty ? now + faults.clockOffset(k, now)
                                     : now);
                         });
@@ -220,8 +223,8 @@ public final class Simulation {
     }
 
     /** Decodes each transmission once and skips copies a receiver already holds. */
-    private void deliver(Inbox inbox, Listener verifying, int index, long from, byte[] data,
-            int length, long now) {
+    private void deliver(Listener verifying, int index, long from, byte[] data, int length,
+            long now) {
         if (faulty && faults.lost(index, from, now)) {
             return;
         }
@@ -242,15 +245,27 @@ public final class Simulation {
             return;
         }
         if (!faulty) {
-            inbox.add(copy, now);
+            // Every receiver hears the frame at the same instant: date it once for all.
+            if (copy != lastDecoded || now != lastArrival) {
+                lastDecoded = copy;
+                lastArrival = now;
+                lastHeard = copy instanceof DecodeResult.Decoded d
+                        ? HeardBeacon.received(d.beacon(), now) : null;
+                lastRejected = lastHeard == null ? new Inbox.Copy(copy, now) : null;
+            }
+            if (lastHeard != null) {
+                inbox.add(index, lastHeard);
+            } else {
+                inbox.add(index, lastRejected);
+            }
             return;
         }
         // The receiver stamps arrivals with its own clock, which a clock jump moves.
         long delay = faults.deliveryDelay();
         if (delay == 0) {
-            inbox.add(copy, now + faults.clockOffset(index, now));
+            inbox.add(index, copy, now + faults.clockOffset(index, now));
         } else {
-            scheduler.at(now + delay, Phase.RADIO, t -> inbox.add(copy,
+            scheduler.at(now + delay, Phase.RADIO, t -> inbox.add(index, copy,
                     t + faults.clockOffset(index, t)));
         }
     }
@@ -316,8 +331,9 @@ public final class Simulation {
         scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
         long end = scheduler.now();
         double t = seconds(end);
-        for (SimUav u : uavs) {
-            u.node().ifPresent(n -> inboxes.get(u.id()).drainTo(n.listener()));
+        for (int i = 0; i < uavs.size(); i++) {
+            int index = i;
+            uavs.get(i).node().ifPresent(n -> inbox.drainTo(index, n.listener()));
         }
         for (SimUav u : uavs) {
             u.closeStates(t);
