@@ -27,7 +27,11 @@ class InterruptTest {
                 + "\"randomFleet\": {\"uavs\": 200, \"waypoints\": 200}}");
         Path out = dir.resolve("out");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
+        // A JVM keeps SIGINT ignored if it inherits it ignored (a build started in the
+        // background, e.g. under nohup): python restores the default before exec'ing java.
+        Process p = new ProcessBuilder("python3", "-c", "import os, signal, sys; "
+                + "signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], "
+                + "sys.argv[1:])", java, "-cp", System.getProperty("java.class.path"),
                 Main.class.getName(), "run", scenario.toString(), "--out", out.toString())
                 .redirectErrorStream(true).redirectOutput(dir.resolve("log.txt").toFile())
                 .start();
