@@ -235,7 +235,8 @@ public final class Deployment {
                     stats.link().bytesSkipped(), "crc_errors", stats.link().crcErrors(),
                     "unknown_messages", stats.link().unknownMessages(), "heartbeats",
                     stats.heartbeats(), "link_losses", stats.linkLosses(), "mode_retries",
-                    stats.modeRetries(), "command_resends", stats.commandResends());
+                    stats.modeRetries(), "command_resends", stats.commandResends(),
+                    "bad_positions", stats.badPositions());
         }
         recorder.record(now, "shutdown", "exit_code", code, "outcome", outcome, "stop_reason",
                 stopReason);

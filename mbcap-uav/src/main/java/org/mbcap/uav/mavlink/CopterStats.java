@@ -10,7 +10,8 @@ package org.mbcap.uav.mavlink;
  * @param modeRetries mode requests sent again for want of a confirming heartbeat
  * @param commandResends COMMAND_LONGs sent again for want of an ACK
  * @param streamRequests times the telemetry streams were (re)requested
+ * @param badPositions positions dropped because the run's UTM zone cannot hold them
  */
 public record CopterStats(LinkStats link, long heartbeats, long linkLosses, long reopens,
-        long modeRetries, long commandResends, long streamRequests) {
+        long modeRetries, long commandResends, long streamRequests, long badPositions) {
 }

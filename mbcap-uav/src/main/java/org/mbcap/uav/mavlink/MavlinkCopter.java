@@ -248,7 +248,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     public CopterStats stats() {
         synchronized (lock) {
             return new CopterStats(link.stats(), heartbeats, linkLosses, reopens,
-                    modes.retries(), commands.resends(), streamRequests);
+                    modes.retries(), commands.resends(), streamRequests, badPositions);
         }
     }
 
