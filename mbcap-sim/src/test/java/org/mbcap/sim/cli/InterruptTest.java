@@ -27,6 +27,9 @@ class InterruptTest {
                 + "\"randomFleet\": {\"uavs\": 200, \"waypoints\": 200}}");
         Path out = dir.resolve("out");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        Process need = new ProcessBuilder("bash", Path.of("..", "tools", "test-env", "need.sh")
+                .toString(), "python3").inheritIO().start();
+        assertThat(need.waitFor()).as("python3 there or installed by need.sh").isZero();
         // A JVM keeps SIGINT ignored if it inherits it ignored (a build started in the
         // background, e.g. under nohup): python restores the default before exec'ing java.
         Process p = new ProcessBuilder("python3", "-c", "import os, signal, sys; "
