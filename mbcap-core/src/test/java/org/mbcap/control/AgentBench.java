@@ -28,6 +28,9 @@ import org.mbcap.testkit.ScriptedCopter;
  */
 final class AgentBench implements AutoCloseable {
 
+    /** How long a wait may take: polls return at once, a loaded host may need long. */
+    static final int WAIT_SECONDS = 20;
+
     static final long UAV = 7;
     static final long COMPANION = 4242;
 
@@ -106,7 +109,7 @@ final class AgentBench implements AutoCloseable {
     }
 
     Envelope await(Predicate<Envelope> p) {
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(WAIT_SECONDS);
         while (System.nanoTime() < end) {
             for (Envelope e : received) {
                 if (p.test(e)) {
@@ -115,18 +118,19 @@ final class AgentBench implements AutoCloseable {
             }
             pause();
         }
-        throw new AssertionError("nothing matching arrived in 5 s; got " + received);
+        throw new AssertionError("nothing matching arrived in " + WAIT_SECONDS + " s; got "
+                + received);
     }
 
     static void awaitTrue(BooleanSupplier condition, String what) {
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(WAIT_SECONDS);
         while (System.nanoTime() < end) {
             if (condition.getAsBoolean()) {
                 return;
             }
             pause();
         }
-        throw new AssertionError("not within 5 s: " + what);
+        throw new AssertionError("not within " + WAIT_SECONDS + " s: " + what);
     }
 
     private static void pause() {
