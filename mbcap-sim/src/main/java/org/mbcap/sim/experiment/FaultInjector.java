@@ -149,9 +149,10 @@ public final class FaultInjector {
             lostInjected++;
             return true;
         }
-        if (spec.burstLoss().isPresent()) {
-            FaultSpec.BurstLoss b = spec.burstLoss().get();
-            int pair = receiver * ids.length + indexOf.get(senderId);
+        Integer sender = bad.length == 0 ? null : indexOf.get(senderId);
+        if (sender != null) {  // a stranger (the spoofer) is not a pair of the fleet
+            FaultSpec.BurstLoss b = spec.burstLoss().orElseThrow();
+            int pair = receiver * ids.length + sender;
             double u = burstRandom.nextDouble();
             bad[pair] = bad[pair] ? u >= b.badToGood() : u < b.goodToBad();
             if (bad[pair]) {

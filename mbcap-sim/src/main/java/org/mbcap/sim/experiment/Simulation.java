@@ -232,11 +232,11 @@ public final class Simulation {
             // Signatures and counters are checked per receiver, on arrival: no shared decode.
             long delay = faulty ? faults.deliveryDelay() : 0;
             if (delay == 0) {
-                verifying.onDatagram(data, 0, length, now + faults.clockOffset(index, now));
+                verifying.onDatagram(data, 0, length, receivedAt(index, now));
             } else {
                 byte[] copy = Arrays.copyOf(data, length);
                 scheduler.at(now + delay, Phase.RADIO, t -> verifying.onDatagram(copy, 0,
-                        length, t + faults.clockOffset(index, t)));
+                        length, receivedAt(index, t)));
             }
             return;
         }
@@ -263,11 +263,16 @@ public final class Simulation {
         // The receiver stamps arrivals with its own clock, which a clock jump moves.
         long delay = faults.deliveryDelay();
         if (delay == 0) {
-            inbox.add(index, copy, now + faults.clockOffset(index, now));
+            inbox.add(index, copy, receivedAt(index, now));
         } else {
             scheduler.at(now + delay, Phase.RADIO, t -> inbox.add(index, copy,
-                    t + faults.clockOffset(index, t)));
+                    receivedAt(index, t)));
         }
+    }
+
+    /** When UAV {@code index}'s own clock says a frame arrived at {@code t}: a jump moves it. */
+    private long receivedAt(int index, long t) {
+        return faulty ? t + faults.clockOffset(index, t) : t;
     }
 
     /** Returns the fault injector of this run: what the faults did, once it has run. */

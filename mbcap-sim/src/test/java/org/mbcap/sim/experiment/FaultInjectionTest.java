@@ -57,6 +57,8 @@ class FaultInjectionTest {
         }
         assertThat(lost / 2e5).isCloseTo(0.2, within(0.02));
         assertThat((double) lost / bursts).isCloseTo(10, within(1.0));
+        // A stranger (the spoofer) is no pair of the fleet: it has no Markov state to lose by.
+        assertThat(f.lost(0, Long.MAX_VALUE, 0)).isFalse();
     }
 
     @Test
