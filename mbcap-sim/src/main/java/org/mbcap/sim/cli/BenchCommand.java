@@ -3,6 +3,7 @@ package org.mbcap.sim.cli;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import java.io.PrintWriter;
 import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
 import java.util.List;
@@ -35,7 +36,9 @@ import picocli.CommandLine.Spec;
         header = "Measures simulation speed for random fleets (Algorithms 1-2).",
         description = {"Flies a random fleet of each size for --seconds of simulated time "
                 + "(MBCAP-e, 800 m fixed-range channel, no recording) and prints simulated "
-                + "seconds per wall second and the peak heap.", ""})
+                + "seconds per wall second and the peak heap. Before each measured run an "
+                + "untimed run of the same fleet for --warmup seconds lets the JIT compile "
+                + "the paths that size takes, as a long simulation would.", ""})
 public final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -50,6 +53,11 @@ public final class BenchCommand implements Callable<Integer> {
             description = "Simulated seconds per size (default: ${DEFAULT-VALUE}).")
     private double seconds;
 
+    @Option(names = "--warmup", paramLabel = "S", defaultValue = "60",
+            description = "Untimed simulated seconds before each size (default: "
+                    + "${DEFAULT-VALUE}; 0: none).")
+    private double warmup;
+
     @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|none",
             defaultValue = "mbcap-e", description = "Protocol (default: ${DEFAULT-VALUE}).")
     private String protocol;
@@ -62,27 +70,38 @@ public final class BenchCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         Optional<Protocol> p = Protocol.parse(protocol);
-        if (p.isEmpty() || !(seconds > 0) || sizes.stream().anyMatch(n -> n < 1)) {
-            spec.commandLine().getErr().println("mbcap-sim: bad --protocol, --seconds or "
-                    + "--uavs");
+        if (p.isEmpty() || !(seconds > 0) || !(warmup >= 0)
+                || sizes.stream().anyMatch(n -> n < 1)) {
+            spec.commandLine().getErr().println("mbcap-sim: bad --protocol, --seconds, "
+                    + "--warmup or --uavs");
             return ExitCodes.USAGE;
         }
-        out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size, "
-                + "%d cores%n", p.get().label(), seed, seconds,
+        out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size "
+                + "after %.0f s of warm-up, %d cores%n", p.get().label(), seed, seconds, warmup,
                 Runtime.getRuntime().availableProcessors());
-        run(scenario(25, Math.min(seconds, 120), p.get()));  // warm the JIT up
-        out.println("  UAVs   sim s/wall s   wall s   events/s   deliveries   peak heap");
+        out.println("  UAVs   sim s/wall s   wall s   sim s/cpu s   events/s   deliveries"
+                + "   peak heap");
         for (int n : sizes) {
+            if (warmup > 0) {
+                run(scenario(n, warmup, p.get()));
+            }
             System.gc();
             resetPeaks();
+            long cpuStart = CPU.getCurrentThreadCpuTime();
             SimulationResult r = run(scenario(n, seconds, p.get()));
-            out.printf(Locale.ROOT, "  %4d   %12.1f   %6.1f   %8.2fM   %10d   %6.0f MB%n", n,
-                    r.realTimeFactor(), r.wallSeconds(), r.schedulerEvents() / r.wallSeconds()
-                            / 1e6, r.channel().received(), peakHeapBytes() / 1e6);
+            // CPU time of this thread, which flies the whole run: on a shared host the wall
+            // figure falls with the load of others, this one much less.
+            double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart) / 1e9;
+            out.printf(Locale.ROOT, "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB%n",
+                    n, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
+                    r.schedulerEvents() / r.wallSeconds() / 1e6, r.channel().received(),
+                    peakHeapBytes() / 1e6);
             out.flush();
         }
         return ExitCodes.OK;
     }
+
+    private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
 
     private Scenario scenario(int n, double limit, Protocol p) {
         return new Scenario("bench", "bench-" + n, "random fleet of " + n, seed, p,

@@ -1,0 +1,50 @@
+package org.mbcap.sim.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.util.Arrays;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import picocli.CommandLine;
+
+/** {@code mbcap-sim bench} in-process, on fleets small enough for the suite. */
+class BenchCommandTest {
+
+    private static String[] run(int expectedCode, String... args) {
+        CommandLine cmd = Main.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cmd.setOut(new PrintWriter(out));
+        cmd.setErr(new PrintWriter(err));
+        assertThat(cmd.execute(args)).as(err.toString()).isEqualTo(expectedCode);
+        return new String[] {out.toString(), err.toString()};
+    }
+
+    @Test
+    void printsOneRowPerSizeWithRatesAndHeap() {
+        String out = run(ExitCodes.OK, "bench", "--uavs", "3,6", "--seconds", "20",
+                "--warmup", "2")[0];
+        assertThat(out).contains("mbcap-e, seed 1, 20 s simulated per size after 2 s of warm-up");
+        List<String> rows = out.lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB")).toList();
+        assertThat(rows).hasSize(2);
+        for (int i = 0; i < 2; i++) {
+            String[] f = rows.get(i).trim().split("\\s+");
+            assertThat(Integer.parseInt(f[0])).isEqualTo(i == 0 ? 3 : 6);
+            double wallRate = Double.parseDouble(f[1]);
+            double cpuRate = Double.parseDouble(f[3]);
+            assertThat(wallRate).as(Arrays.toString(f)).isGreaterThan(1);
+            // One thread flies the run: it cannot have used more CPU than wall time, bar
+            // rounding of the two clocks.
+            assertThat(cpuRate).as(Arrays.toString(f)).isGreaterThan(wallRate * 0.9);
+            assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
+        }
+    }
+
+    @Test
+    void refusesANegativeWarmUp() {
+        String err = run(ExitCodes.USAGE, "bench", "--uavs", "3", "--warmup", "-1")[1];
+        assertThat(err).contains("bad --protocol, --seconds, --warmup or --uavs");
+    }
+}
