@@ -47,23 +47,27 @@ final class CarrierSense {
      * Returns whether {@code x} may send its head-of-line frame at {@code now}; if not, starts
      * its backoff and schedules {@link Endpoint#accessTask} for when the backoff ends.
      * {@code afterOwnFrame} marks the post-backoff at the end of x's own frame. x's neighbour
-     * cache must be current.
+     * cache must be current; {@code hot} is the channel's per-UAV array of frame times.
      */
-    boolean mayStartNow(Endpoint x, long now, boolean afterOwnFrame, Endpoint[] all) {
+    boolean mayStartNow(Endpoint x, long now, boolean afterOwnFrame, long[] hot) {
         long sensedEnd = Endpoint.NEVER;
-        long latestEnd = x.txEnd;
+        long ownEnd = hot[x.index * Channel.STRIDE + Channel.TX_END];
+        long latestEnd = ownEnd;
+        int[] neighbours = x.neighbours;
         for (int k = 0; k < x.neighbourCount; k++) {
-            Endpoint j = all[x.neighbours[k]];
+            int jb = neighbours[k] * Channel.STRIDE;
+            long txEnd = hot[jb + Channel.TX_END];
             // A frame only just begun is not yet sensed: the one before it is the last heard.
-            long heardEnd = j.txStart + CCA_NANOS <= now ? j.txEnd : j.prevTxEnd;
+            long heardEnd = hot[jb + Channel.TX_START] + CCA_NANOS <= now ? txEnd
+                    : hot[jb + Channel.PREV_TX_END];
             sensedEnd = Math.max(sensedEnd, heardEnd);
-            latestEnd = Math.max(latestEnd, j.txEnd);
+            latestEnd = Math.max(latestEnd, txEnd);
         }
         boolean busy = sensedEnd > now - difs;
         if (busy) {
             x.deferred++;
         }
-        if (!busy && !afterOwnFrame && x.txEnd <= now - difs) {
+        if (!busy && !afterOwnFrame && ownEnd <= now - difs) {
             return true;
         }
         x.slotsLeft = x.backoffRandom.nextInt(window + 1);

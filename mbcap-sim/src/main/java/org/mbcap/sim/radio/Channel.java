@@ -41,9 +41,33 @@ import org.mbcap.sim.engine.Phase;
  * // radio is the org.mbcap.net.Radio the UAV's Beaconing task sends through
  * }</pre>
  *
+ * <p>What the loops over a frame's receivers read and write (each UAV's own frame times, its
+ * reception state, whether it contends, its received count) lies in one {@code long[]}, a
+ * 64-byte line per UAV: a frame to 80 neighbours touches 80 lines of one small array instead
+ * of 80 endpoints scattered over the heap with their queues and random streams.
+ *
  * <p>Single-threaded: call it from the scheduler's thread only.
  */
 public final class Channel {
+
+    /** Longs per UAV in {@link #hot}. */
+    static final int STRIDE = 8;
+    /** Start of the UAV's latest own frame. */
+    static final int TX_START = 0;
+    /** End of the UAV's latest own frame. */
+    static final int TX_END = 1;
+    /** End of the own frame before it (half duplex looks at both). */
+    static final int PREV_TX_END = 2;
+    /** End of the latest frame audible at the UAV. */
+    static final int AIR_END = 3;
+    /** The frame (if any) still clean at the UAV. */
+    static final int CLEAN = 4;
+    /** The clean frame before it. */
+    static final int PREV_CLEAN = 5;
+    /** 1 while the UAV contends for the medium (its backoff can freeze), else 0. */
+    static final int CONTENDING = 6;
+    /** Frames of others the UAV received. */
+    static final int RECEIVED = 7;
 
     private final ChannelConfig config;
     private final EventScheduler scheduler;
@@ -56,6 +80,8 @@ public final class Channel {
     private final Map<Long, Endpoint> byId = new HashMap<>();
     private final ArrayDeque<Transmission> spare = new ArrayDeque<>();
     private Endpoint[] endpoints = new Endpoint[16];
+    private Receiver[] receivers = new Receiver[16];
+    private long[] hot = new long[16 * STRIDE];
     private int count;
     private double[] xs = new double[16];
     private double[] ys = new double[16];
@@ -105,6 +131,8 @@ public final class Channel {
         if (count == endpoints.length) {
             int size = 2 * count;
             endpoints = Arrays.copyOf(endpoints, size);
+            receivers = Arrays.copyOf(receivers, size);
+            hot = Arrays.copyOf(hot, size * STRIDE);
             xs = Arrays.copyOf(xs, size);
             ys = Arrays.copyOf(ys, size);
             scratchIndices = new int[size];
@@ -112,6 +140,14 @@ public final class Channel {
         }
         Endpoint e = new Endpoint(this, count, uavId, position, receiver, streams,
                 scheduler.now(), framesEnded);
+        int b = count * STRIDE;
+        hot[b + TX_START] = Endpoint.NEVER;
+        hot[b + TX_END] = Endpoint.NEVER;
+        hot[b + PREV_TX_END] = Endpoint.NEVER;
+        hot[b + AIR_END] = Endpoint.NEVER;
+        hot[b + CLEAN] = Endpoint.NO_FRAME;
+        hot[b + PREV_CLEAN] = Endpoint.NO_FRAME;
+        receivers[count] = receiver;
         endpoints[count++] = e;
         byId.put(uavId, e);
         stale = true;
@@ -151,9 +187,10 @@ public final class Channel {
         // Every frame of another UAV that ended since x attached was offered to x once; those
         // x never saw were beyond its audible range.
         long offered = framesEnded - x.framesEndedAtAttach - x.ownFramesEnded;
-        long decided = x.lostWhileSending + x.lostToCollision + x.lostBufferFull + x.received;
+        long received = hot[x.index * STRIDE + RECEIVED];
+        long decided = x.lostWhileSending + x.lostToCollision + x.lostBufferFull + received;
         return new ChannelStats(x.sent, x.waitedForOwnFrame, x.deferred, offered - decided,
-                x.lostWhileSending, x.lostToCollision, x.lostBufferFull, x.received,
+                x.lostWhileSending, x.lostToCollision, x.lostBufferFull, received,
                 x.airtimeNanos, scheduler.now() - x.attachedAt);
     }
 
@@ -186,76 +223,89 @@ public final class Channel {
             return;
         }
         updateNeighbours(x, now);
-        if (carrierSense.mayStartNow(x, now, afterOwnFrame, endpoints)) {
+        if (carrierSense.mayStartNow(x, now, afterOwnFrame, hot)) {
             start(x, now);
+        } else {
+            hot[x.index * STRIDE + CONTENDING] = 1;
         }
     }
 
     private void start(Endpoint x, long now) {
         Transmission tx = x.queue.pollFirst();
-        tx.seq = ++lastFrame;
+        long seq = ++lastFrame;
+        long end = now + Airtime.nanos(tx.data.length);
+        tx.seq = seq;
         tx.start = now;
-        tx.end = now + Airtime.nanos(tx.data.length);
+        tx.end = end;
         x.access = Endpoint.Access.SENDING;
-        x.prevTxEnd = x.txEnd;
-        x.txStart = now;
-        x.txEnd = tx.end;
-        x.airtimeNanos += tx.end - now;
+        long[] h = hot;
+        int xb = x.index * STRIDE;
+        h[xb + PREV_TX_END] = h[xb + TX_END];
+        h[xb + TX_START] = now;
+        h[xb + TX_END] = end;
+        h[xb + CONTENDING] = 0;
+        x.airtimeNanos += end - now;
         updateNeighbours(x, now);
         tx.setReceivers(x.neighbours, x.distances, x.neighbourCount);
         boolean collisions = config.collisionDetection();
         boolean sensing = config.carrierSense();
+        int[] neighbours = x.neighbours;
         for (int k = 0; k < x.neighbourCount; k++) {
-            Endpoint r = endpoints[x.neighbours[k]];
+            int rb = neighbours[k] * STRIDE;
             if (collisions) {
                 // At most one frame at a time is clean at r: a frame that starts while another
                 // is audible there spoils both (no capture effect).
-                if (r.airEnd > now) {
-                    r.cleanFrame = Endpoint.NO_FRAME;
+                if (h[rb + AIR_END] > now) {
+                    h[rb + CLEAN] = Endpoint.NO_FRAME;
                 } else {
-                    r.prevCleanFrame = r.cleanFrame;
-                    r.cleanFrame = tx.seq;
+                    h[rb + PREV_CLEAN] = h[rb + CLEAN];
+                    h[rb + CLEAN] = seq;
                 }
-                r.airEnd = Math.max(r.airEnd, tx.end);
+                h[rb + AIR_END] = Math.max(h[rb + AIR_END], end);
             }
-            if (sensing) {
-                carrierSense.frameStarted(r, now, tx.end);
+            if (sensing && h[rb + CONTENDING] != 0) {
+                carrierSense.frameStarted(endpoints[neighbours[k]], now, end);
             }
         }
-        scheduler.at(tx.end, Phase.RADIO, tx);
+        scheduler.at(end, Phase.RADIO, tx);
     }
 
     void endOfAirtime(Transmission tx) {
         long now = tx.end;
+        long txStart = tx.start;
+        long seq = tx.seq;
         Endpoint s = tx.sender;
         framesEnded++;
         s.ownFramesEnded++;
         byte[] data = tx.data;
         int length = data.length;
         boolean collisions = config.collisionDetection();
-        int capacity = config.receiveBufferBytes();
+        boolean draws = linkLoss.draws();
+        // The receive buffer is drained the moment a frame is delivered (class comment), so it
+        // is empty at every arrival: only a frame larger than the buffer finds it full.
+        boolean tooBig = length > config.receiveBufferBytes();
+        long[] h = hot;
+        Receiver[] sinks = receivers;
+        int[] rs = tx.receivers;
         for (int k = 0; k < tx.receiverCount; k++) {
-            Endpoint r = endpoints[tx.receivers[k]];
-            if (linkLoss.lost(s, r, tx.distances[k], tx.start)) {
+            int ri = rs[k];
+            if (draws && linkLoss.lost(s, endpoints[ri], tx.distances[k], txStart)) {
                 continue;
             }
+            int rb = ri * STRIDE;
             // r's frames never overlap each other; if its latest began just now, the one
             // before is the one that may have overlapped this frame.
-            boolean rSent = r.txStart < now ? r.txEnd > tx.start : r.prevTxEnd > tx.start;
+            boolean rSent = h[rb + TX_START] < now ? h[rb + TX_END] > txStart
+                    : h[rb + PREV_TX_END] > txStart;
             if (rSent) {
-                r.lostWhileSending++;
-            } else if (collisions && r.cleanFrame != tx.seq && r.prevCleanFrame != tx.seq) {
-                r.lostToCollision++;
-            } else if (r.bufferedBytes + length > capacity) {
-                r.lostBufferFull++;
+                endpoints[ri].lostWhileSending++;
+            } else if (collisions && h[rb + CLEAN] != seq && h[rb + PREV_CLEAN] != seq) {
+                endpoints[ri].lostToCollision++;
+            } else if (tooBig) {
+                endpoints[ri].lostBufferFull++;
             } else {
-                r.bufferedBytes += length;
-                r.received++;
-                try {
-                    r.receiver.receive(s.uavId, data, length, now);
-                } finally {
-                    r.bufferedBytes -= length;
-                }
+                h[rb + RECEIVED]++;
+                sinks[ri].receive(s.uavId, data, length, now);
             }
         }
         tx.clear();

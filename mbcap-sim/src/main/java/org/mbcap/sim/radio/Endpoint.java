@@ -51,16 +51,8 @@ public final class Endpoint implements Radio {
     long accessAt = NEVER;
     Cancellable accessEvent = () -> { };
 
-    // Own frames: the latest one and the end of the one before (half duplex looks at both).
-    long txStart = NEVER;
-    long txEnd = NEVER;
-    long prevTxEnd = NEVER;
-
-    // Reception: end of the latest audible frame, and the frame (if any) still clean here.
-    long airEnd = NEVER;
-    long cleanFrame = NO_FRAME;
-    long prevCleanFrame = NO_FRAME;
-    int bufferedBytes;
+    // What the channel's per-receiver loops read (own frames' times, reception, the received
+    // count) lives in Channel's hot array, one line per UAV, not here.
 
     // Neighbours in audible range, cached per position snapshot.
     int[] neighbours = new int[0];
@@ -76,7 +68,6 @@ public final class Endpoint implements Radio {
     long lostWhileSending;
     long lostToCollision;
     long lostBufferFull;
-    long received;
 
     Endpoint(Channel channel, int index, long uavId, Supplier<UtmPoint> position,
             Receiver receiver, RandomStreams streams, long attachedAt, long framesEndedAtAttach) {

@@ -25,6 +25,11 @@ final class LinkLoss {
         this.pairSeed = pairSeed;
     }
 
+    /** Tells whether this model ever loses a frame in audible range (only the 5 GHz fit). */
+    boolean draws() {
+        return draws;
+    }
+
     /**
      * Tests whether the frame {@code from} began sending at {@code start} is lost at {@code to},
      * {@code distance} metres away.

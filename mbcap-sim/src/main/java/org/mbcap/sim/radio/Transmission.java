@@ -11,6 +11,8 @@ import org.mbcap.sim.engine.EventScheduler;
 final class Transmission implements EventScheduler.Task {
 
     private static final byte[] NO_BYTES = new byte[0];
+    private static final int[] NO_RECEIVERS = new int[0];
+    private static final double[] NO_DISTANCES = new double[0];
 
     private final Channel channel;
     Endpoint sender;
@@ -18,8 +20,8 @@ final class Transmission implements EventScheduler.Task {
     long seq;
     long start;
     long end;
-    int[] receivers = new int[0];
-    double[] distances = new double[0];
+    int[] receivers = NO_RECEIVERS;
+    double[] distances = NO_DISTANCES;
     int receiverCount;
 
     Transmission(Channel channel) {
@@ -33,15 +35,14 @@ final class Transmission implements EventScheduler.Task {
         receiverCount = 0;
     }
 
-    /** Copies the first {@code count} receivers and their distances. */
+    /**
+     * Takes the first {@code count} receivers and their distances: the sender's neighbour
+     * cache, shared rather than copied, since the channel leaves a sender's cache alone while
+     * its frame is on the air (the next query is for its next frame).
+     */
     void setReceivers(int[] indices, double[] dist, int count) {
-        if (receivers.length < count) {
-            int size = Math.max(count, 2 * receivers.length);
-            receivers = new int[size];
-            distances = new double[size];
-        }
-        System.arraycopy(indices, 0, receivers, 0, count);
-        System.arraycopy(dist, 0, distances, 0, count);
+        receivers = indices;
+        distances = dist;
         receiverCount = count;
     }
 
@@ -49,6 +50,8 @@ final class Transmission implements EventScheduler.Task {
     void clear() {
         sender = null;
         data = NO_BYTES;
+        receivers = NO_RECEIVERS;
+        distances = NO_DISTANCES;
         receiverCount = 0;
     }
 
