@@ -96,7 +96,7 @@ public final class ThreadedRunner implements AutoCloseable {
             long wait = next - now;
             if (wait > 0) {
                 try {
-                    TimeUnit.NANOSECONDS.sleep(wait);
+                    TimeUnit.NANOSECONDS.sleep(Math.max(1, clock.wallNanos(wait)));
                 } catch (InterruptedException e) {
                     return;
                 }

@@ -14,10 +14,8 @@ import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Future;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.function.BooleanSupplier;
-import java.util.function.Supplier;
 import org.mbcap.beacon.BeaconSecurity;
 import org.mbcap.control.ActionResult;
 import org.mbcap.control.AgentSetup;
@@ -26,21 +24,17 @@ import org.mbcap.control.ControlEndpoint;
 import org.mbcap.control.ControlSecurity;
 import org.mbcap.control.ControlSocket;
 import org.mbcap.control.Experiment;
-import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.mission.FlightPlans;
 import org.mbcap.mission.Mission;
-import org.mbcap.mission.MissionCommand;
-import org.mbcap.mission.MissionItem;
 import org.mbcap.net.UdpBroadcastRadio;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
-import org.mbcap.uav.mavlink.CommandResult;
 import org.mbcap.uav.mavlink.CopterEvent;
 import org.mbcap.uav.mavlink.CopterStats;
 import org.mbcap.uav.mavlink.MavMissionItem;
@@ -59,10 +53,6 @@ import org.mbcap.uav.mavlink.UploadReport;
  */
 public final class Deployment {
 
-    private static final long POLL_MILLIS = 100;
-    private static final long PROGRESS_NANOS = 5_000_000_000L;
-    private static final long STEP_TIMEOUT_SECONDS = 10;
-
     private final DeploymentSettings settings;
     private final PrintWriter out;
     private final Clock clock = Clock.system();
@@ -71,6 +61,8 @@ public final class Deployment {
     private volatile String stopReason = "";
     private volatile DeploymentController controller;
     private volatile boolean finished;
+    private final FlightSteps steps = new FlightSteps(clock, this::status,
+            () -> stopRequested, () -> stopReason, this::requestStop);
 
     /** Prepares the flight; {@code out} gets one status line per step. */
     public Deployment(DeploymentSettings settings, PrintWriter out) {
@@ -362,91 +354,21 @@ public final class Deployment {
         }
 
         private boolean takeOff(Mission mission, FlightPlan plan, double speed) {
-            double altitude = takeoffAltitude(mission, plan);
-            copter.setSpeed(speed);
-            if (!step("switch to GUIDED", () -> copter.changeMode(FlightMode.GUIDED))) {
-                return false;
-            }
-            if (!command("arm", copter.armDisarm(true))) {
-                return false;
-            }
-            if (!await(copter::armed, STEP_TIMEOUT_SECONDS, () -> { })) {
-                outcome = "the heartbeat never said armed";
-                return false;
-            }
-            if (!command("take off", copter.takeoff(altitude))) {
-                copter.armDisarm(false);
-                return false;
-            }
-            status(String.format(Locale.ROOT, "taking off to %.1f m", altitude));
-            double climbTimeout = 30 + 2 * altitude;
-            if (!await(() -> copter.telemetry().map(t -> t.position().z() >= 0.9 * altitude)
-                    .orElse(false), climbTimeout, () -> { })) {
-                outcome = "did not reach the take-off altitude";
-                copter.land();
-                return false;
-            }
-            return step("switch to AUTO", () -> copter.changeMode(FlightMode.AUTO));
+            double altitude = FlightSteps.takeoffAltitude(mission, plan,
+                    settings.config().takeoffAltitude());
+            Optional<String> failed = steps.takeOff(copter, altitude, speed);
+            failed.ifPresent(f -> outcome = f);
+            return failed.isEmpty();
         }
 
         private int flyUntilLanded(Mission mission, FlightPlan plan) {
-            List<MissionItem> items = mission.items();
-            MissionCommand last = items.get(items.size() - 1).command();
-            boolean endsOnGround = last == MissionCommand.LAND
-                    || last == MissionCommand.RETURN_TO_LAUNCH;
-            boolean[] landCommanded = {false};
-            boolean landed = await(() -> {
-                if (!endsOnGround && !landCommanded[0]
-                        && plan.isFinished(copter.lastReachedSeq())) {
-                    landCommanded[0] = copter.land();  // the mission ends in the air
-                    if (landCommanded[0]) {
-                        status("mission finished: landing");
-                    }
-                }
-                return !copter.armed() && copter.linkUp();
-            }, 0, () -> { });
-            if (!landed) {
+            if (!steps.flyUntilLanded(copter, mission, plan)) {
                 status("stopped in flight: the flight controller goes on with its mission");
                 return stoppedOr(ExitCodes.OK, "stopped in flight");
             }
             outcome = "landed and disarmed";
             status(outcome);
             return ExitCodes.OK;
-        }
-
-        private double takeoffAltitude(Mission mission, FlightPlan plan) {
-            MissionItem first = mission.items().get(0);
-            if (first.command() == MissionCommand.TAKEOFF) {
-                return plan.point(0).z();
-            }
-            return settings.config().takeoffAltitude().orElse(plan.point(0).z());
-        }
-
-        private boolean step(String what, Supplier<Future<FlightMode>> action) {
-            try {
-                get(action.get(), STEP_TIMEOUT_SECONDS);
-                return !stopRequested;
-            } catch (ExecutionException | TimeoutException e) {
-                outcome = "cannot " + what + ": " + reason(e);
-                status(outcome);
-                return false;
-            }
-        }
-
-        private boolean command(String what, Future<CommandResult> result) {
-            CommandResult r;
-            try {
-                r = get(result, STEP_TIMEOUT_SECONDS);
-            } catch (ExecutionException | TimeoutException e) {
-                r = CommandResult.NO_ACK;
-            }
-            if (r != CommandResult.ACCEPTED) {
-                outcome = "cannot " + what + ": the flight controller answered " + r
-                        + " (see its status texts in events.jsonl)";
-                status(outcome);
-                return false;
-            }
-            return !stopRequested;
         }
 
         private void onProtocolEvent(ProtocolEvent e) {
@@ -466,53 +388,17 @@ public final class Deployment {
         }
     }
 
-    /** Waits for {@code condition}; false on a timeout (0 = none) or a stop. */
     private boolean await(BooleanSupplier condition, double timeoutSeconds, Runnable progress) {
-        long start = clock.nanoTime();
-        long nextProgress = start + PROGRESS_NANOS;
-        while (!stopRequested) {
-            if (condition.getAsBoolean()) {
-                return true;
-            }
-            long now = clock.nanoTime();
-            if (timeoutSeconds > 0 && now - start > timeoutSeconds * 1e9) {
-                return false;
-            }
-            if (now >= nextProgress) {
-                nextProgress += PROGRESS_NANOS;
-                progress.run();
-            }
-            try {
-                Thread.sleep(POLL_MILLIS);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                requestStop("interrupt");
-            }
-        }
-        return false;
+        return steps.await(condition, timeoutSeconds, progress);
     }
 
-    /** Waits for {@code f}, but no longer than a stop. */
     private <T> T get(Future<T> f, long timeoutSeconds) throws ExecutionException,
             TimeoutException {
-        long deadline = clock.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutSeconds);
-        while (!stopRequested && clock.nanoTime() < deadline) {
-            try {
-                return f.get(POLL_MILLIS, TimeUnit.MILLISECONDS);
-            } catch (TimeoutException e) {
-                // poll again
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                requestStop("interrupt");
-            }
-        }
-        throw new TimeoutException(stopRequested ? "stopped by " + stopReason
-                : "no answer in " + timeoutSeconds + " s");
+        return steps.get(f, timeoutSeconds);
     }
 
     private static String reason(Exception e) {
-        Throwable c = e instanceof ExecutionException && e.getCause() != null ? e.getCause() : e;
-        return c.getMessage() == null ? c.toString() : c.getMessage();
+        return FlightSteps.reason(e);
     }
 
     private void report(CopterEvent e) {

@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -13,6 +14,7 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Consumer;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.control.FleetKeyException;
 import org.mbcap.log.JsonlEventLog;
@@ -28,7 +30,11 @@ import org.mbcap.sim.experiment.ScenarioLoader;
 import org.mbcap.sim.experiment.SimUav;
 import org.mbcap.sim.experiment.Simulation;
 import org.mbcap.sim.experiment.SimulationResult;
+import org.mbcap.sim.experiment.ViaMavlinkOptions;
+import org.mbcap.sim.experiment.ViaMavlinkSimulation;
 import org.mbcap.sim.export.StateSpan;
+import org.mbcap.sim.sitl.SitlOptions;
+import org.mbcap.sim.sitl.SitlProcesses;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -47,7 +53,8 @@ import picocli.CommandLine.Spec;
                 + "Ctrl-C stops the run and still writes every output.", ""},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:success", "1:internal error", "2:bad command line",
-            "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened",
+            "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened, "
+                + "or --via-mavlink cannot reach its copters",
             "130:interrupted (outputs written)"})
 public final class RunCommand implements Callable<Integer> {
 
@@ -86,6 +93,33 @@ public final class RunCommand implements Callable<Integer> {
             + "on the loopback network instead of the simulated channel.")
     private boolean udp;
 
+    @Option(names = "--via-mavlink", description = "Fly in real time the ArduSim way: each "
+            + "UAV's protocol node drives its copter over MAVLink (MavlinkCopter, as the "
+            + "Raspberry Pi jar does) on TCP 5760 + 10*i of an in-process SITL-style copter "
+            + "booted at the UAV's start (docs/via-mavlink.md).")
+    private boolean viaMavlink;
+
+    @Option(names = "--speedup", paramLabel = "S", description = "With --via-mavlink: run the "
+            + "copters, the MAVLink drivers and the protocol S times faster than the wall "
+            + "clock, every period and timeout kept in vehicle time (SITL's --speedup; "
+            + "default 1, real time).")
+    private Double speedup;
+
+    @Option(names = "--base-port", paramLabel = "PORT", description = "With --via-mavlink: "
+            + "the first copter's TCP port (default 5760; 0 takes free ports).")
+    private Integer basePort;
+
+    @Option(names = "--sitl-binary", paramLabel = "PATH", description = "Implies "
+            + "--via-mavlink: start one real ArduPilot SITL process (arducopter) per UAV as "
+            + "ArduSim does (-S -I<i> --model + --speedup S --defaults FILE --home ...), on TCP "
+            + "5760 + 10*i, instead of the in-process copters.")
+    private Path sitlBinary;
+
+    @Option(names = "--sitl-defaults", paramLabel = "FILE", description = "With "
+            + "--sitl-binary: the parameter file for arducopter --defaults (default: "
+            + "copter.parm next to the binary, if there).")
+    private Path sitlDefaults;
+
     @Option(names = "--no-report", description = "Skip the file outputs but run.json, "
             + "metrics.json and events.jsonl.")
     private boolean noReport;
@@ -108,8 +142,16 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: " + e.getMessage());
             return ExitCodes.USAGE;
         }
-        if (udp && !realtime) {
-            err.println("mbcap-sim: --udp needs --realtime");
+        viaMavlink |= sitlBinary != null;
+        Optional<ViaMavlinkOptions> via;
+        try {
+            via = viaMavlinkOptions(scenario, stdout);
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.USAGE;
+        }
+        if (udp && !realtime && !viaMavlink) {
+            err.println("mbcap-sim: --udp needs --realtime or --via-mavlink");
             return ExitCodes.USAGE;
         }
         Optional<ControlSettings> controlSettings;
@@ -155,9 +197,22 @@ public final class RunCommand implements Callable<Integer> {
             boolean beacons = scenario.randomFleet().map(f -> f.uavs() <= 10).orElse(true);
             RunOptions options = new RunOptions(trackEvery, beacons, Optional.of(events),
                     Optional.of(this::progress), interrupted::get);
-            SimulationResult result = realtime
-                    ? new RealTimeSimulation(scenario, options, udp, controlSettings).run()
-                    : new Simulation(scenario, options).run();
+            SimulationResult result;
+            if (via.isPresent()) {
+                ViaMavlinkSimulation run = new ViaMavlinkSimulation(scenario, options, udp,
+                        via.get());
+                try {
+                    result = run.run();
+                } catch (IOException e) {
+                    err.println("\rmbcap-sim: --via-mavlink: " + e.getMessage());
+                    return ExitCodes.UNAVAILABLE;
+                }
+                run.linkReports().forEach(l -> stdout.println("  " + l));
+            } else {
+                result = realtime
+                        ? new RealTimeSimulation(scenario, options, udp, controlSettings).run()
+                        : new Simulation(scenario, options).run();
+            }
             events.flush();
             RunMetrics metrics = noReport
                     ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(), commandLine,
@@ -175,6 +230,61 @@ public final class RunCommand implements Callable<Integer> {
                 }
             }
         }
+    }
+
+    /**
+     * Checks the --via-mavlink options before anything runs: one-line errors for a missing or
+     * non-executable --sitl-binary, options without --via-mavlink, a scenario it cannot fly.
+     */
+    private Optional<ViaMavlinkOptions> viaMavlinkOptions(Scenario scenario, PrintWriter stdout) {
+        if (!viaMavlink) {
+            if (speedup != null || basePort != null || sitlDefaults != null) {
+                throw new IllegalArgumentException("--speedup, --base-port and --sitl-defaults "
+                        + "need --via-mavlink");
+            }
+            return Optional.empty();
+        }
+        if (realtime) {
+            throw new IllegalArgumentException("give --via-mavlink or --realtime, not both "
+                    + "(--via-mavlink runs in real time)");
+        }
+        if (sitlBinary != null) {
+            SitlProcesses.check(sitlBinary);
+            if (basePort != null && basePort != SitlOptions.SITL_BASE_PORT) {
+                throw new IllegalArgumentException("--base-port: arducopter instances listen "
+                        + "on 5760 + 10*i (-I<i>)");
+            }
+        } else if (sitlDefaults != null) {
+            throw new IllegalArgumentException("--sitl-defaults needs --sitl-binary");
+        }
+        Optional<Path> defaults = Optional.ofNullable(sitlDefaults);
+        if (sitlDefaults != null && !Files.isRegularFile(sitlDefaults)) {
+            throw new IllegalArgumentException("--sitl-defaults " + sitlDefaults
+                    + ": no such file");
+        }
+        if (sitlBinary != null && defaults.isEmpty()) {
+            Path parm = sitlBinary.toAbsolutePath().resolveSibling("copter.parm");
+            defaults = Files.isRegularFile(parm) ? Optional.of(parm) : Optional.empty();
+        }
+        ViaMavlinkSimulation.homes(scenario);
+        int port = basePort == null ? SitlOptions.SITL_BASE_PORT : basePort;
+        if (port != 0 && (port < 1 || port + 10L * (scenario.uavs().size() - 1) > 65_535)) {
+            throw new IllegalArgumentException("--base-port " + port + " leaves no room for "
+                    + scenario.uavs().size() + " copters 10 ports apart");
+        }
+        double s = speedup == null ? 1 : speedup;
+        Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
+        Consumer<String> log = line -> {
+            synchronized (stdout) {
+                stdout.println("  " + line);
+                stdout.flush();
+            }
+        };
+        stdout.printf(Locale.ROOT, "--via-mavlink runs in real time%s: %s%n", s == 1 ? ""
+                : String.format(Locale.ROOT, " sped up %sx (--speedup)", s), sitlBinary == null
+                ? "in-process SITL-style copters" : "arducopter processes from " + sitlBinary);
+        return Optional.of(new ViaMavlinkOptions(s, port, Optional.ofNullable(sitlBinary),
+                defaults, dir.resolve("sitl"), log));
     }
 
     private Scenario load() throws ScenarioException, IOException {

@@ -102,7 +102,7 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
             boolean done = !Double.isNaN(u.finishedAt());
             Double flight = done ? u.finishedAt() - u.takeoffAt() : null;
             uavs.add(new Uav(u.id(), u.setup().speed(), u.takeoffAt(), flight, done,
-                    u.copter().pathLength(), s.risksDetected(), s.event(), s.deadlocksSolved(),
+                    u.pathLength(), s.risksDetected(), s.event(), s.deadlocksSolved(),
                     s.deadlocksFailed(), u.emergencyLanded(), secondsInState(u.states()),
                     b.sent(), b.minBytes(), b.maxBytes(), rejected,
                     finite(minSeparationOf(result, i))));

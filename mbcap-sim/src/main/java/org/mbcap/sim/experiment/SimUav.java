@@ -54,9 +54,26 @@ public final class SimUav {
         return setup;
     }
 
-    /** Returns the virtual copter. */
+    /**
+     * Returns the virtual copter: null in a run against real SITL processes, where only the
+     * telemetry tells where the copter is ({@link #pathLength()} then sums the track).
+     */
     public VirtualCopter copter() {
         return copter;
+    }
+
+    /** Returns the length of the flown path [m]. */
+    public double pathLength() {
+        if (copter != null) {
+            return copter.pathLength();
+        }
+        double sum = 0;
+        synchronized (this) {
+            for (int i = 1; i < track.size(); i++) {
+                sum += track.get(i).position().distance3d(track.get(i - 1).position());
+            }
+        }
+        return sum;
     }
 
     /** Returns the protocol node, if the fleet flies with a protocol. */
@@ -151,6 +168,11 @@ public final class SimUav {
         UtmPoint p = copter.truePosition();
         track.add(new TrackPoint(t, p, copter.telemetry().map(x -> x.heading()).orElse(0.0),
                 copter.trueGroundSpeed(), copter.trueVerticalSpeed()));
+    }
+
+    /** Records a track point measured elsewhere (the telemetry of a real SITL process). */
+    synchronized void addTrackPoint(TrackPoint p) {
+        track.add(p);
     }
 
     /** Records the own prediction if a new one was built, with {@code toSeconds}. */

@@ -248,6 +248,14 @@ public final class SitlCopter {
         return model.truePosition();
     }
 
+    /**
+     * Returns the flight model, the ground truth of a via-MAVLink run (docs/via-mavlink.md);
+     * read it while holding this copter's lock.
+     */
+    public VirtualCopter model() {
+        return model;
+    }
+
     /** Returns the home, altitude above mean sea level. */
     public synchronized HomeLocation home() {
         return home;

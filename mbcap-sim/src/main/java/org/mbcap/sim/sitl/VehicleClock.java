@@ -37,4 +37,9 @@ public final class VehicleClock implements Clock {
     public long nanoTime() {
         return Math.round((wall.nanoTime() - wallStart) * speedup);
     }
+
+    @Override
+    public long wallNanos(long nanos) {
+        return (long) Math.ceil(nanos / speedup);
+    }
 }
