@@ -1,0 +1,151 @@
+package org.mbcap.sim.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.util.List;
+import java.util.Optional;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.mbcap.sim.experiment.Scenario;
+import org.mbcap.sim.experiment.ScenarioLoader;
+import org.mbcap.sim.experiment.ViaMavlinkSimulation;
+import org.mbcap.sim.sitl.HomeLocation;
+import org.mbcap.sim.sitl.SitlProcesses;
+import picocli.CommandLine;
+
+/**
+ * {@code run --sitl-binary}: arducopter is not installed here, so a stand-in script records
+ * the command line it got (in its instance folder) and execs {@code mbcap-sim sitl} on the
+ * port instance i of a real SITL would take (5760 + 10·i). It proves the launcher's command
+ * lines (ArduSim's), the wait for the ports, the flight over MAVLink, and that every process
+ * is gone at the end, also when one fails to start. Bad input: one line, exit 2.
+ */
+class SitlBinaryTest {
+
+    private static final String SCENARIO = """
+            {"name": "two-short", "seed": 1, "protocol": "mbcap-e", "altitude": 10,
+             "timeLimit": 300, "uavs": [
+              {"id": 1, "speed": 10, "waypoints": [{"east": 0, "north": 0},
+                                                   {"east": 60, "north": 0}]},
+              {"id": 2, "speed": 10, "waypoints": [{"east": 0, "north": 300},
+                                                   {"east": -60, "north": 300}]}]}
+            """;
+
+    private record Outcome(int code, String out, String err) {
+    }
+
+    private static Outcome run(String... args) {
+        CommandLine cmd = Main.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cmd.setOut(new PrintWriter(out));
+        cmd.setErr(new PrintWriter(err));
+        int code = cmd.execute(args);
+        return new Outcome(code, out.toString(), err.toString());
+    }
+
+    /** Writes the stand-in arducopter; {@code failing} instance exits 3 at once. */
+    private static Path fakeArducopter(Path dir, int failing) throws Exception {
+        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        String script = "#!/bin/sh\n"
+                + "echo \"$$ $*\" > args.txt\n"
+                + "i=''; home=''; speed=''\n"
+                + "while [ $# -gt 0 ]; do case \"$1\" in\n"
+                + "  -I*) i=\"${1#-I}\";; --home) home=\"$2\"; shift;;\n"
+                + "  --speedup) speed=\"$2\"; shift;; esac; shift; done\n"
+                + "[ \"$i\" = '" + failing + "' ] && { echo 'no eeprom'; exit 3; }\n"
+                + "exec '" + java + "' -cp '" + System.getProperty("java.class.path") + "' "
+                + "org.mbcap.sim.cli.Main sitl --count 1 --base-port $((5760 + 10 * i)) "
+                + "--home \"$home\" --speedup \"$speed\"\n";
+        Path p = dir.resolve("arducopter");
+        Files.writeString(p, script);
+        Files.setPosixFilePermissions(p, PosixFilePermissions.fromString("rwxr-xr-x"));
+        return p;
+    }
+
+    private static long pidOf(Path args) throws Exception {
+        return Long.parseLong(Files.readString(args).split(" ", 2)[0]);
+    }
+
+    private static boolean alive(long pid) {
+        return ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false);
+    }
+
+    @Test
+    void flysThroughOneSitlProcessPerUavAndKillsThemAtTheEnd(@TempDir Path dir)
+            throws Exception {
+        Path scenario = dir.resolve("two.json");
+        Files.writeString(scenario, SCENARIO);
+        Path binary = fakeArducopter(dir, -1);
+        Path out = dir.resolve("out");
+        Outcome o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
+                "--speedup", "10", "--out", out.toString());
+        assertThat(o.code()).as(o.out() + o.err()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains("--via-mavlink runs in real time sped up 10.0x")
+                .contains("arducopter SITL processes; UAV 1 on tcp:127.0.0.1:5760, UAV 2 on "
+                        + "tcp:127.0.0.1:5770")
+                .contains("All UAVs finished").contains("0 soft (< 5 m), 0 hard (< 4 m)");
+        Scenario s = ScenarioLoader.load(scenario);
+        List<HomeLocation> homes = ViaMavlinkSimulation.homes(s);
+        for (int i = 0; i < 2; i++) {
+            Path args = out.resolve("sitl").resolve("sitl-" + i).resolve("args.txt");
+            String line = Files.readString(args).strip();
+            String expected = String.join(" ", SitlProcesses.commandLine(binary, i, 10,
+                    Optional.empty(), homes.get(i)).subList(1, 9));
+            assertThat(line.substring(line.indexOf(' ') + 1)).isEqualTo(expected);
+            assertThat(expected).startsWith("-S -I" + i + " --model + --speedup 10 --home ");
+            assertThat(alive(pidOf(args))).as("SITL instance %d still running", i).isFalse();
+        }
+        assertThat(out.resolve("metrics.json")).isNotEmptyFile();
+        assertThat(out.resolve("paths/1_path.csv")).isNotEmptyFile();
+        assertThat(Files.readString(out.resolve("events.jsonl"))).contains("\"finished\"");
+    }
+
+    @Test
+    void aProcessThatDiesAtStartIsReportedAndTheOthersAreKilled(@TempDir Path dir)
+            throws Exception {
+        Path scenario = dir.resolve("two.json");
+        Files.writeString(scenario, SCENARIO);
+        Path binary = fakeArducopter(dir, 1);
+        Path out = dir.resolve("out");
+        Outcome o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
+                "--out", out.toString());
+        assertThat(o.code()).isEqualTo(ExitCodes.UNAVAILABLE);
+        assertThat(o.err()).contains("SITL instance 1 exited with code 3 before listening on "
+                + "5770: no eeprom");
+        long first = pidOf(out.resolve("sitl").resolve("sitl-0").resolve("args.txt"));
+        assertThat(alive(first)).as("instance 0 killed").isFalse();
+    }
+
+    @Test
+    void aMissingOrNonExecutableBinaryIsOneLineAndExitTwo(@TempDir Path dir) throws Exception {
+        Path scenario = dir.resolve("two.json");
+        Files.writeString(scenario, SCENARIO);
+        Outcome missing = run("run", scenario.toString(), "--via-mavlink", "--sitl-binary",
+                dir.resolve("nope").toString(), "--out", dir.resolve("o1").toString());
+        assertThat(missing.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(missing.err().strip()).isEqualTo("mbcap-sim: --sitl-binary "
+                + dir.resolve("nope") + ": no such file");
+        assertThat(dir.resolve("o1")).doesNotExist();
+
+        Path plain = dir.resolve("arducopter");
+        Files.writeString(plain, "#!/bin/sh\n");
+        Outcome notExecutable = run("run", scenario.toString(), "--sitl-binary",
+                plain.toString());
+        assertThat(notExecutable.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(notExecutable.err().strip()).isEqualTo("mbcap-sim: --sitl-binary " + plain
+                + ": not executable (chmod +x it)");
+
+        Outcome both = run("run", scenario.toString(), "--via-mavlink", "--realtime");
+        assertThat(both.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(both.err()).contains("not both");
+        Outcome speedupAlone = run("run", scenario.toString(), "--speedup", "4");
+        assertThat(speedupAlone.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(speedupAlone.err()).contains("need --via-mavlink");
+    }
+}
