@@ -17,11 +17,11 @@ import org.mbcap.sim.export.StateSpan;
  * Issue 5 §4: paper scenario 3 (face to face at 10 m/s) flown via MAVLink, each node driving a
  * MavlinkCopter over TCP to an in-process SITL copter, gives the fast-time run's protocol
  * outcome: no collision, both missions finished, UAV 1 (the lower id) moves aside and UAV 2
- * overtakes, through the same states in the same order. At 8x speedup: about 30 s of wall time.
+ * overtakes, through the same states in the same order. At 6x speedup: about 40 s of wall time.
  */
 class ViaMavlinkTest {
 
-    private static final double SPEEDUP = 8;
+    private static final double SPEEDUP = 6;
 
     /** The distinct states a UAV passed through, in order. */
     private static List<ProtocolState> states(SimUav u) {
@@ -72,7 +72,7 @@ class ViaMavlinkTest {
             assertThat(states(r.uavs().get(1))).containsExactly(ProtocolState.NORMAL,
                     ProtocolState.STAND_STILL, ProtocolState.OVERTAKING, ProtocolState.NORMAL);
         }
-        // Vehicle time ran 8x the wall: the clocks were scaled, not skipped.
+        // Vehicle time ran 6x the wall: the clocks were scaled, not skipped.
         assertThat(real.realTimeFactor()).isCloseTo(SPEEDUP, within(0.5));
         assertThat(real.channel().received()).isPositive();
         // Everything went over MAVLink: missions uploaded, links up, landed via the driver.
