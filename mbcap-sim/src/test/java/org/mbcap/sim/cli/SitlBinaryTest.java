@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.nio.file.attribute.PosixFilePermissions;
 import java.util.List;
 import java.util.Optional;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.mbcap.sim.experiment.Scenario;
@@ -120,6 +121,45 @@ class SitlBinaryTest {
                 + "5770: no eeprom");
         long first = pidOf(out.resolve("sitl").resolve("sitl-0").resolve("args.txt"));
         assertThat(alive(first)).as("instance 0 killed").isFalse();
+    }
+
+    @Test
+    void ctrlCStopsTheRunAndLeavesNoSitlProcessBehind(@TempDir Path dir) throws Exception {
+        Path scenario = dir.resolve("two.json");
+        Files.writeString(scenario, SCENARIO);
+        Path binary = fakeArducopter(dir, -1);
+        Path out = dir.resolve("out");
+        Path log = dir.resolve("log.txt");
+        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        Process need = new ProcessBuilder("bash", Path.of("..", "tools", "test-env", "need.sh")
+                .toString(), "python3").inheritIO().start();
+        assertThat(need.waitFor()).as("python3 there or installed by need.sh").isZero();
+        // python restores SIGINT's default before exec'ing java (see InterruptTest).
+        Process p = new ProcessBuilder("python3", "-c", "import os, signal, sys; "
+                + "signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], "
+                + "sys.argv[1:])", java, "-cp", System.getProperty("java.class.path"),
+                Main.class.getName(), "run", scenario.toString(), "--sitl-binary",
+                binary.toString(), "--out", out.toString())
+                .redirectErrorStream(true).redirectOutput(log.toFile()).start();
+        try {
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(90);
+            while (!Files.readString(log).contains("taking off")
+                    && p.isAlive() && System.nanoTime() < deadline) {
+                Thread.sleep(100);
+            }
+            assertThat(p.isAlive()).as("still running: " + Files.readString(log)).isTrue();
+            new ProcessBuilder("kill", "-INT", Long.toString(p.pid())).start().waitFor();
+            assertThat(p.waitFor(60, TimeUnit.SECONDS)).as("exited").isTrue();
+        } finally {
+            p.destroyForcibly();
+        }
+        assertThat(p.exitValue()).isEqualTo(130);
+        for (int i = 0; i < 2; i++) {
+            long pid = pidOf(out.resolve("sitl").resolve("sitl-" + i).resolve("args.txt"));
+            assertThat(alive(pid)).as("SITL instance %d still running", i).isFalse();
+        }
+        assertThat(Files.readString(out.resolve("metrics.json"))).contains("\"interrupted\"");
+        assertThat(Files.readString(log)).contains("Interrupted after");
     }
 
     @Test
