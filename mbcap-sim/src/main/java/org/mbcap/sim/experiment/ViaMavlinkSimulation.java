@@ -11,14 +11,10 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.TimeoutException;
 import java.util.function.IntFunction;
 import java.util.function.IntUnaryOperator;
 import org.mbcap.copter.FlightMode;
-import org.mbcap.copter.Telemetry;
 import org.mbcap.geo.GeoPoint;
-import org.mbcap.geo.UtmPoint;
 import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.Mission;
 import org.mbcap.net.DatagramSource;
@@ -28,10 +24,8 @@ import org.mbcap.protocol.MbcapParams;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
-import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
-import org.mbcap.sim.export.TrackPoint;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.radio.ChannelStats;
 import org.mbcap.sim.radio.ReceiveQueue;
@@ -45,12 +39,7 @@ import org.mbcap.sim.sitl.VehicleClock;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
-import org.mbcap.uav.mavlink.CopterStats;
-import org.mbcap.uav.mavlink.LinkSpecParser;
 import org.mbcap.uav.mavlink.MavlinkCopter;
-import org.mbcap.uav.mavlink.MavlinkCopterConfig;
-import org.mbcap.uav.mavlink.MissionItems;
-import org.mbcap.uav.mavlink.UploadReport;
 
 /**
  * A scenario flown the ArduSim way (docs/via-mavlink.md): every UAV's protocol node drives a
@@ -70,15 +59,14 @@ public final class ViaMavlinkSimulation {
     private static final long MONITOR_PERIOD = 100_000_000L;
     private static final long SAMPLE_PERIOD = 250_000_000L;
     private static final long POLL_PERIOD = 1_000_000_000L;
-    private static final double READY_TIMEOUT = 120;
+    static final double READY_TIMEOUT = 120;
 
     private final Scenario scenario;
     private final RunOptions options;
     private final boolean udp;
     private final ViaMavlinkOptions via;
     private final List<String> linkReports = new ArrayList<>();
-    private volatile boolean stop;
-    private volatile String stopReason = "the end of the run";
+    private final MavlinkFlight.RunStop stop = new MavlinkFlight.RunStop();
 
     /** Prepares the run; {@code udp} sends beacons over real loopback UDP. */
     public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp,
@@ -141,7 +129,7 @@ public final class ViaMavlinkSimulation {
         try {
             return fly(fleet);
         } finally {
-            stop = true;
+            stop.request("the end of the run");
             fleet.close();
         }
     }
@@ -174,8 +162,8 @@ public final class ViaMavlinkSimulation {
         List<UavSetup> setups = FleetBuilder.build(scenario);
         Map<Long, UavSpec> specs = new HashMap<>();
         scenario.uavs().forEach(u -> specs.put(u.id(), u));
-        List<Flight> flights = new ArrayList<>();
-        Map<Long, Flight> byId = new HashMap<>();
+        List<MavlinkFlight> flights = new ArrayList<>();
+        Map<Long, MavlinkFlight> byId = new HashMap<>();
         RunRecorder recorder = new RunRecorder(options.eventLog(), t0,
                 u -> byId.get(u.id()).truth().position());
         Object channelLock = new Object();
@@ -186,7 +174,8 @@ public final class ViaMavlinkSimulation {
         StringBuilder ports = new StringBuilder();
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
-            Flight f = new Flight(i, s, specs.get(s.id()).mission(), fleet, clock);
+            MavlinkFlight f = new MavlinkFlight(i, s, specs.get(s.id()).mission(), fleet, clock,
+                    FleetBuilder.projection(scenario), options.trackEvery(), stop, via.log());
             flights.add(f);
             byId.put(s.id(), f);
             ports.append(i == 0 ? "" : ", ").append("UAV ").append(s.id()).append(" on tcp:")
@@ -202,9 +191,9 @@ public final class ViaMavlinkSimulation {
         boolean interrupted = false;
         CollisionMonitor monitor;
         try {
-            for (Flight f : flights) {
+            for (MavlinkFlight f : flights) {
                 if (params == null) {
-                    f.uav = new SimUav(f.setup, f.model(), null);
+                    f.attach(new SimUav(f.setup(), f.model(), null), null);
                     continue;
                 }
                 Radio radio;
@@ -217,7 +206,7 @@ public final class ViaMavlinkSimulation {
                 } else {
                     ReceiveQueue queue = new ReceiveQueue();
                     radios.add(queue);
-                    var endpoint = channel.attach(f.setup.id(), () -> f.truth().position(),
+                    var endpoint = channel.attach(f.setup().id(), () -> f.truth().position(),
                             queue);
                     radio = (d, o, l) -> {
                         synchronized (channelLock) {
@@ -227,20 +216,19 @@ public final class ViaMavlinkSimulation {
                     source = queue;
                 }
                 SimUav[] self = new SimUav[1];
-                UavNode node = new UavNode(f.setup.id(), params, f.copter, radio,
-                        f.setup.flightPlan(), f.setup.speed(),
+                UavNode node = new UavNode(f.setup().id(), params, f.copter(), radio,
+                        f.setup().flightPlan(), f.setup().speed(),
                         e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario,
-                        streams, f.setup.id()));
-                self[0] = new SimUav(f.setup, f.model(), node);
-                f.uav = self[0];
-                f.runner = new ThreadedRunner(node, clock, source);
+                        streams, f.setup().id()));
+                self[0] = new SimUav(f.setup(), f.model(), node);
+                f.attach(self[0], new ThreadedRunner(node, clock, source));
             }
             long[] ids = setups.stream().mapToLong(UavSetup::id).toArray();
             monitor = CollisionMonitor.paper(ids);
             monitor.onClose(recorder::onCollision);
             CountDownLatch ready = new CountDownLatch(flights.size());
             long[] release = {0};
-            for (Flight f : flights) {
+            for (MavlinkFlight f : flights) {
                 f.start(ready, release, recorder);
             }
             if (!udp && params != null) {
@@ -255,20 +243,20 @@ public final class ViaMavlinkSimulation {
                 synchronized (release) {
                     release[0] = clock.nanoTime();
                 }
-                for (Flight f : flights) {
-                    if (f.runner != null) {
-                        f.runner.start();
-                        runners.add(f.runner);
-                    }
+                for (MavlinkFlight f : flights) {
+                    f.runner().ifPresent(r -> {
+                        r.start();
+                        runners.add(r);
+                    });
                 }
                 interrupted = watch(flights, monitor, recorder, clock, release[0]);
             }
         } finally {
-            stop = true;
+            stop.request("the end of the run");
             for (ThreadedRunner r : runners) {
                 r.close();
             }
-            for (Flight f : flights) {
+            for (MavlinkFlight f : flights) {
                 f.join();
             }
             for (AutoCloseable r : radios) {
@@ -278,8 +266,8 @@ public final class ViaMavlinkSimulation {
                     via.log().accept("cannot close a radio: " + e.getMessage());
                 }
             }
-            for (Flight f : flights) {
-                f.closeCopter();
+            for (MavlinkFlight f : flights) {
+                report(f.closeCopter());
             }
             if (channelThread != null) {
                 try {
@@ -291,9 +279,9 @@ public final class ViaMavlinkSimulation {
         }
         double t = recorder.seconds(clock.nanoTime());
         List<SimUav> uavs = new ArrayList<>();
-        for (Flight f : flights) {
-            f.uav.closeStates(t);
-            uavs.add(f.uav);
+        for (MavlinkFlight f : flights) {
+            f.uav().closeStates(t);
+            uavs.add(f.uav());
         }
         monitor.finish(t);
         double[] perUav = new double[uavs.size()];
@@ -311,13 +299,13 @@ public final class ViaMavlinkSimulation {
     }
 
     /** Waits until every UAV is connected with its mission uploaded; true if interrupted. */
-    private boolean awaitReady(List<Flight> flights, CountDownLatch ready, Clock clock)
+    private boolean awaitReady(List<MavlinkFlight> flights, CountDownLatch ready, Clock clock)
             throws IOException {
         long start = clock.nanoTime();
         while (ready.getCount() > 0) {
-            for (Flight f : flights) {
-                if (f.failure != null) {
-                    throw new IOException("UAV " + f.setup.id() + ": " + f.failure);
+            for (MavlinkFlight f : flights) {
+                if (f.failure() != null) {
+                    throw new IOException("UAV " + f.setup().id() + ": " + f.failure());
                 }
             }
             if (options.interrupted().getAsBoolean()) {
@@ -333,8 +321,8 @@ public final class ViaMavlinkSimulation {
     }
 
     /** The monitor loop: tracks, collisions, the end of the run; true if interrupted. */
-    private boolean watch(List<Flight> flights, CollisionMonitor monitor, RunRecorder recorder,
-            Clock clock, long release) {
+    private boolean watch(List<MavlinkFlight> flights, CollisionMonitor monitor,
+            RunRecorder recorder, Clock clock, long release) {
         int n = flights.size();
         double[] xs = new double[n];
         double[] ys = new double[n];
@@ -349,37 +337,37 @@ public final class ViaMavlinkSimulation {
             long now = clock.nanoTime();
             if (now >= nextSample) {
                 nextSample += SAMPLE_PERIOD;
-                for (Flight f : flights) {
+                for (MavlinkFlight f : flights) {
                     f.sample(recorder.seconds(now));
                 }
             }
             if (now >= nextMonitor) {
                 nextMonitor += MONITOR_PERIOD;
                 for (int i = 0; i < n; i++) {
-                    Truth s = flights.get(i).truth();
+                    MavlinkFlight.Truth s = flights.get(i).truth();
                     xs[i] = s.position().x();
                     ys[i] = s.position().y();
                     zs[i] = s.position().z();
                     air[i] = s.air();
-                    landing[i] = s.mode() == FlightMode.LAND || flights.get(i).setup
+                    landing[i] = s.mode() == FlightMode.LAND || flights.get(i).setup()
                             .flightPlan().isFinished(s.lastReachedSeq());
                 }
                 monitor.check(recorder.seconds(now), xs, ys, zs, air, landing);
             }
             if (now >= nextPoll) {
                 nextPoll += POLL_PERIOD;
-                if (flights.stream().allMatch(f -> f.ended) || now - release >= limit) {
+                if (flights.stream().allMatch(MavlinkFlight::ended) || now - release >= limit) {
                     return false;
                 }
                 if (options.interrupted().getAsBoolean()) {
-                    stopReason = "an interruption";
+                    stop.request("an interruption");
                     return true;
                 }
                 double s = recorder.seconds(now);
                 options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(),
                         via.speedup(), monitor.count(CollisionMonitor.Severity.SOFT, false),
                         monitor.count(CollisionMonitor.Severity.HARD, false),
-                        (int) flights.stream().filter(f -> !f.ended).count()));
+                        (int) flights.stream().filter(f -> !f.ended()).count()));
             }
             long next = Math.min(nextSample, Math.min(nextMonitor, nextPoll));
             sleepWall(Math.max(1, clock.wallNanos(next - clock.nanoTime()) / 1_000_000));
@@ -388,7 +376,7 @@ public final class ViaMavlinkSimulation {
 
     /** Keeps the channel's virtual clock in step with the vehicles' clock. */
     private void driveChannel(Clock clock, EventScheduler scheduler, Object lock, long t0) {
-        while (!stop) {
+        while (!stop.requested()) {
             synchronized (lock) {
                 scheduler.runUntil(Math.max(scheduler.now(), clock.nanoTime() - t0));
             }
@@ -401,7 +389,7 @@ public final class ViaMavlinkSimulation {
     }
 
     /** Where the copters are and how to reach them. */
-    private static final class Fleet implements AutoCloseable {
+    static final class Fleet implements AutoCloseable {
         private final Clock clock;
         private final IntUnaryOperator ports;
         private final IntFunction<Optional<SitlCopter>> copters;
@@ -430,163 +418,6 @@ public final class ViaMavlinkSimulation {
         public void close() {
             closer.run();
         }
-    }
-
-    /** Where a copter truly is, what it does, and whether it is in the air. */
-    private record Truth(UtmPoint position, boolean air, FlightMode mode, int lastReachedSeq) {
-    }
-
-    /** One UAV: its MAVLink driver, protocol node and the thread that flies its steps. */
-    private final class Flight {
-        private final UavSetup setup;
-        private final Mission mission;
-        private final Clock clock;
-        private final Optional<SitlCopter> sitl;
-        private final MavlinkCopter copter;
-        private final int port;
-        private Thread flightThread;
-        private SimUav uav;
-        private ThreadedRunner runner;
-        private volatile String failure;
-        private volatile boolean ended;
-        private volatile boolean flown;
-
-        Flight(int index, UavSetup setup, Mission mission, Fleet fleet, Clock clock) {
-            this.setup = setup;
-            this.mission = mission;
-            this.clock = clock;
-            this.sitl = fleet.copter(index);
-            MavlinkCopterConfig config = MavlinkCopterConfig.DEFAULTS.withProjection(
-                    FleetBuilder.projection(scenario));
-            this.copter = new MavlinkCopter(LinkSpecParser.parse("tcp:127.0.0.1:"
-                    + fleet.port(index)), config, clock);
-            this.port = fleet.port(index);
-        }
-
-        VirtualCopter model() {
-            return sitl.map(SitlCopter::model).orElse(null);
-        }
-
-        void start(CountDownLatch ready, long[] release, RunRecorder recorder) {
-            copter.start();
-            flightThread = new Thread(() -> {
-                try {
-                    fly(ready, release, recorder);
-                } catch (RuntimeException e) {
-                    failure = "internal error: " + e;
-                    via.log().accept("UAV " + setup.id() + ": " + failure);
-                } finally {
-                    ended = true;
-                }
-            }, "uav-" + setup.id() + "-flight");
-            flightThread.setDaemon(true);
-            flightThread.start();
-        }
-
-        private void fly(CountDownLatch ready, long[] release, RunRecorder recorder) {
-            String who = "UAV " + setup.id() + ": ";
-            FlightSteps steps = new FlightSteps(clock, line -> via.log().accept(who + line),
-                    () -> stop, () -> stopReason, why -> stop = true);
-            if (!steps.await(() -> copter.linkUp() && copter.home().isPresent()
-                    && copter.gpsFix() && copter.telemetry().isPresent(), READY_TIMEOUT,
-                    () -> { })) {
-                failure = stop ? "stopped" : "the copter was not ready (link "
-                        + (copter.linkUp() ? "up" : "down: " + copter.lastLinkError()) + ")";
-                return;
-            }
-            GeoPoint home = copter.home().orElseThrow();
-            try {
-                UploadReport r = steps.get(copter.uploadMission(MissionItems.forUpload(mission,
-                        home)), 60);
-                via.log().accept(String.format(Locale.ROOT, "%smission uploaded: %d items "
-                        + "(home included) in %.1f s", who, r.items(), r.seconds()));
-            } catch (ExecutionException | TimeoutException e) {
-                failure = "mission upload failed: " + FlightSteps.reason(e);
-                return;
-            }
-            ready.countDown();
-            long delay = Math.round(setup.startDelay() * 1e9);
-            if (!steps.await(() -> {
-                synchronized (release) {
-                    return release[0] != 0 && clock.nanoTime() >= release[0] + delay;
-                }
-            }, 0, () -> { })) {
-                return;
-            }
-            long now = clock.nanoTime();
-            uav.tookOff(recorder.seconds(now));
-            recorder.record(now, setup.id(), "takeoff");
-            double altitude = FlightSteps.takeoffAltitude(mission, setup.flightPlan(),
-                    Optional.empty());
-            Optional<String> failed = steps.takeOff(copter, altitude, setup.speed());
-            if (failed.isPresent()) {
-                failure = failed.get();
-                return;
-            }
-            flown = true;
-            if (steps.flyUntilLanded(copter, mission, setup.flightPlan())) {
-                long end = clock.nanoTime();
-                uav.finished(recorder.seconds(end));
-                recorder.record(end, setup.id(), "finished");
-                via.log().accept(who + "landed and disarmed");
-            }
-        }
-
-        /** Reads the ground truth: the in-process copter's, else the telemetry. */
-        Truth truth() {
-            if (sitl.isPresent()) {
-                SitlCopter c = sitl.get();
-                synchronized (c) {
-                    VirtualCopter m = c.model();
-                    return new Truth(m.truePosition(), m.armed() && !m.landed(), m.mode(),
-                            m.lastReachedSeq());
-                }
-            }
-            Optional<Telemetry> t = copter.telemetry();
-            UtmPoint p = t.map(Telemetry::position).orElse(setup.plannedPath().get(0));
-            return new Truth(p, copter.armed() && p.z() > 0.5, copter.mode(),
-                    copter.lastReachedSeq());
-        }
-
-        void sample(double t) {
-            if (uav == null) {
-                return;
-            }
-            if (sitl.isPresent()) {
-                synchronized (sitl.get()) {
-                    uav.sample(t, options.trackEvery());
-                }
-                return;
-            }
-            Optional<Telemetry> tm = copter.telemetry();
-            if (tm.isPresent() && (flown || copter.armed())) {
-                Telemetry x = tm.get();
-                uav.addTrackPoint(new TrackPoint(t, x.position(), x.heading(), x.groundSpeed(),
-                        x.verticalSpeed()));
-            }
-        }
-
-        void join() {
-            if (flightThread == null) {
-                return;
-            }
-            try {
-                flightThread.join(5000);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }
-
-        void closeCopter() {
-            CopterStats s = copter.stats();
-            copter.close();
-            report(String.format(Locale.ROOT, "UAV %d on tcp:127.0.0.1:%d: %d heartbeats, "
-                    + "%d link losses, %d mode retries, %d command resends, %d MAVLink "
-                    + "messages%s", setup.id(), port, s.heartbeats(), s.linkLosses(),
-                    s.modeRetries(), s.commandResends(), s.link().messagesReceived(),
-                    failure == null ? "" : "; failed: " + failure));
-        }
-
     }
 
     private static void sleepWall(long millis) {
