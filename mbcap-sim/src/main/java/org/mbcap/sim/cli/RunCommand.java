@@ -45,12 +45,14 @@ import picocli.CommandLine.Spec;
 /** {@code mbcap-sim run SCENARIO.json}: flies a scenario and writes its outputs. */
 @Command(name = "run", mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
-        header = "Flies a scenario (fast time, or real time) and writes its outputs.",
+        header = "Flies a scenario (fast time, real time, or over MAVLink) and writes its "
+                + "outputs.",
         description = {"Loads SCENARIO.json (see scenarios/README.md), flies it on a virtual "
                 + "clock and writes run.json, metrics.json, events.jsonl, paths, KMZ, NS-2, "
                 + "BonnMotion, GeoJSON, beacon and prediction-error CSVs and report.html to "
                 + "--out. The same scenario and seed give the same results to the bit. "
-                + "Ctrl-C stops the run and still writes every output.", ""},
+                + "Ctrl-C stops the run and still writes every output. --realtime and "
+                + "--via-mavlink fly on the wall clock instead (docs/via-mavlink.md).", ""},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:success", "1:internal error", "2:bad command line",
             "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened, "
@@ -89,8 +91,8 @@ public final class RunCommand implements Callable<Integer> {
             + "clock (three threads per UAV, as on a Raspberry Pi) instead of fast time.")
     private boolean realtime;
 
-    @Option(names = "--udp", description = "With --realtime: beacons over real UDP broadcast "
-            + "on the loopback network instead of the simulated channel.")
+    @Option(names = "--udp", description = "With --realtime or --via-mavlink: beacons over "
+            + "real UDP broadcast on the loopback network instead of the simulated channel.")
     private boolean udp;
 
     @Option(names = "--via-mavlink", description = "Fly in real time the ArduSim way: each "
