@@ -108,13 +108,15 @@ public final class RunCommand implements Callable<Integer> {
     private Double speedup;
 
     @Option(names = "--base-port", paramLabel = "PORT", description = "With --via-mavlink: "
-            + "the first copter's TCP port (default 5760; 0 takes free ports).")
+            + "the first copter's TCP port (default 5760; 0 takes free ports). With "
+            + "--sitl-binary, 5760 + 10*k starts the instances at -I<k>.")
     private Integer basePort;
 
     @Option(names = "--sitl-binary", paramLabel = "PATH", description = "Implies "
             + "--via-mavlink: start one real ArduPilot SITL process (arducopter) per UAV as "
             + "ArduSim does (-S -I<i> --model + --speedup S --defaults FILE --home ...), on TCP "
-            + "5760 + 10*i, instead of the in-process copters.")
+            + "5760 + 10*i, instead of the in-process copters. The binary must exist and be "
+            + "executable.")
     private Path sitlBinary;
 
     @Option(names = "--sitl-defaults", paramLabel = "FILE", description = "With "
@@ -252,9 +254,8 @@ public final class RunCommand implements Callable<Integer> {
         }
         if (sitlBinary != null) {
             SitlProcesses.check(sitlBinary);
-            if (basePort != null && basePort != SitlOptions.SITL_BASE_PORT) {
-                throw new IllegalArgumentException("--base-port: arducopter instances listen "
-                        + "on 5760 + 10*i (-I<i>)");
+            if (basePort != null) {
+                SitlProcesses.firstInstance(basePort);
             }
         } else if (sitlDefaults != null) {
             throw new IllegalArgumentException("--sitl-defaults needs --sitl-binary");

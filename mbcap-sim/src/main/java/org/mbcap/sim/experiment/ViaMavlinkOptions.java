@@ -11,7 +11,8 @@ import java.util.function.Consumer;
  * @param speedup how many times faster than the wall the copters, the MAVLink drivers and the
  *     protocol run, in (0, 100]; 1 is real time
  * @param basePort copter i of the in-process SITL listens on basePort + 10·i (5760, SITL's
- *     layout); 0 takes free ports (tests)
+ *     layout); 0 takes free ports (tests); with {@code sitlBinary}, 5760 + 10·k starts
+ *     the instances at k
  * @param sitlBinary an {@code arducopter} executable to start per UAV instead of the
  *     in-process copters; empty for the in-process ones
  * @param sitlDefaults the parameter file handed to {@code arducopter --defaults}, if any

@@ -144,9 +144,11 @@ public final class ViaMavlinkSimulation {
 
     private Fleet processes(List<HomeLocation> homes) throws IOException {
         SitlProcesses p = SitlProcesses.start(via.sitlBinary().orElseThrow(), homes,
-                via.speedup(), via.sitlDefaults(), via.workDir());
+                via.speedup(), via.sitlDefaults(), via.workDir(),
+                SitlProcesses.firstInstance(via.basePort()));
         for (int i = 0; i < homes.size(); i++) {
-            via.log().accept("SITL instance " + i + " (pid " + p.pids().get(i) + "): "
+            via.log().accept("SITL instance " + (SitlProcesses.firstInstance(via.basePort())
+                    + i) + " (pid " + p.pids().get(i) + "): "
                     + String.join(" ", p.command(i)));
         }
         return new Fleet(new VehicleClock(Clock.system(), via.speedup()), p::port,

@@ -18,7 +18,8 @@ import java.util.concurrent.TimeUnit;
  * starts them: instance i runs in its own folder (SITL keeps its parameters in {@code
  * eeprom.bin} there) as {@code arducopter -S -I<i> --model + --speedup S [--defaults
  * copter.parm] --home lat,lon,alt,heading} and serves MAVLink on TCP 5760 + 10·i (SERIAL0).
- * Each process's output goes to {@code arducopter.log} in its folder. {@link #close()} kills
+ * Each process's output goes to {@code arducopter.log} in its folder. The instances may start
+ * at k instead of 0 (ports from 5760 + 10·k), to run next to another SITL. {@link #close()} kills
  * them all (also from a JVM shutdown hook, so a Ctrl-C leaves none behind).
  */
 public final class SitlProcesses implements AutoCloseable {
@@ -73,29 +74,45 @@ public final class SitlProcesses implements AutoCloseable {
     }
 
     /**
+     * Returns the first instance whose port is {@code basePort}: (basePort - 5760) / 10.
+     *
+     * @throws IllegalArgumentException unless basePort is 5760 + 10·k, k >= 0
+     */
+    public static int firstInstance(int basePort) {
+        int k = (basePort - SitlOptions.SITL_BASE_PORT) / 10;
+        if (basePort < SitlOptions.SITL_BASE_PORT || portOf(k) != basePort) {
+            throw new IllegalArgumentException("--base-port " + basePort + ": arducopter "
+                    + "instance k listens on 5760 + 10*k (-I<k>), so give 5760, 5770, ...");
+        }
+        return k;
+    }
+
+    /**
      * Starts one process per home and waits until every one listens on its port.
      *
      * @param binary the {@code arducopter} executable
      * @param homes where each copter boots
      * @param speedup SITL's {@code --speedup}
      * @param defaults the parameter file for {@code --defaults}, if any
-     * @param workDir the folder under which instance i runs, in {@code sitl-<i>}
+     * @param workDir the folder under which instance k runs, in {@code sitl-<k>}
+     * @param first the first instance: UAV i's copter is instance first + i
      * @throws IOException if a port is taken, a process cannot start, dies or never listens;
      *     every process started so far is killed
      */
     public static SitlProcesses start(Path binary, List<HomeLocation> homes, double speedup,
-            Optional<Path> defaults, Path workDir) throws IOException {
+            Optional<Path> defaults, Path workDir, int first) throws IOException {
         check(binary);
         SitlProcesses s = new SitlProcesses();
         Runtime.getRuntime().addShutdownHook(s.reaper);
         try {
-            for (int i = 0; i < homes.size(); i++) {
+            for (int i = first; i < first + homes.size(); i++) {
                 ensureFree(portOf(i), i);
             }
-            for (int i = 0; i < homes.size(); i++) {
+            for (int i = first; i < first + homes.size(); i++) {
                 Path dir = workDir.resolve("sitl-" + i);
                 Files.createDirectories(dir);
-                List<String> command = commandLine(binary, i, speedup, defaults, homes.get(i));
+                List<String> command = commandLine(binary, i, speedup, defaults,
+                        homes.get(i - first));
                 ProcessBuilder pb = new ProcessBuilder(command).directory(dir.toFile())
                         .redirectErrorStream(true)
                         .redirectOutput(dir.resolve("arducopter.log").toFile());
@@ -104,7 +121,8 @@ public final class SitlProcesses implements AutoCloseable {
                 s.ports.add(portOf(i));
             }
             for (int i = 0; i < homes.size(); i++) {
-                s.awaitPort(i, workDir.resolve("sitl-" + i).resolve("arducopter.log"));
+                s.awaitPort(i, first + i, workDir.resolve("sitl-" + (first + i))
+                        .resolve("arducopter.log"));
             }
             return s;
         } catch (IOException | RuntimeException e) {
@@ -122,12 +140,13 @@ public final class SitlProcesses implements AutoCloseable {
         }
     }
 
-    private void awaitPort(int i, Path log) throws IOException {
+    private void awaitPort(int i, int instance, Path log) throws IOException {
         long deadline = System.nanoTime() + PORT_WAIT_NANOS;
         Process p = processes.get(i);
         while (System.nanoTime() < deadline) {
             if (!p.isAlive()) {
-                throw new IOException("SITL instance " + i + " exited with code " + p.exitValue()
+                throw new IOException("SITL instance " + instance + " exited with code "
+                        + p.exitValue()
                         + " before listening on " + ports.get(i) + ": " + lastLine(log)
                         + " (log " + log + ")");
             }
@@ -138,7 +157,8 @@ public final class SitlProcesses implements AutoCloseable {
                 sleep(200);
             }
         }
-        throw new IOException("SITL instance " + i + " did not listen on " + ports.get(i)
+        throw new IOException("SITL instance " + instance + " did not listen on "
+                + ports.get(i)
                 + " within " + PORT_WAIT_NANOS / 1_000_000_000L + " s (log " + log + ")");
     }
 
@@ -151,12 +171,12 @@ public final class SitlProcesses implements AutoCloseable {
         }
     }
 
-    /** Returns the TCP port of instance {@code i}. */
+    /** Returns the TCP port of UAV {@code i}'s instance. */
     public int port(int i) {
         return ports.get(i);
     }
 
-    /** Returns the command line instance {@code i} was started with. */
+    /** Returns the command line UAV {@code i}'s instance was started with. */
     public List<String> command(int i) {
         return commands.get(i);
     }

@@ -22,9 +22,10 @@ import picocli.CommandLine;
 /**
  * {@code run --sitl-binary}: arducopter is not installed here, so a stand-in script records
  * the command line it got (in its instance folder) and execs {@code mbcap-sim sitl} on the
- * port instance i of a real SITL would take (5760 + 10·i). It proves the launcher's command
- * lines (ArduSim's), the wait for the ports, the flight over MAVLink, and that every process
- * is gone at the end, also when one fails to start. Bad input: one line, exit 2.
+ * port instance k of a real SITL would take (5760 + 10·k). The instances start at 40 ({@code
+ * --base-port 6160}), clear of a SITL on 5760. It proves the launcher's command lines
+ * (ArduSim's), the wait for the ports, the flight over MAVLink, and that every process is
+ * gone at the end, also when one fails to start and on SIGINT. Bad input: one line, exit 2.
  */
 class SitlBinaryTest {
 
@@ -36,6 +37,9 @@ class SitlBinaryTest {
               {"id": 2, "speed": 10, "waypoints": [{"east": 0, "north": 300},
                                                    {"east": -60, "north": 300}]}]}
             """;
+
+    private static final String BASE_PORT = "6160";
+    private static final int FIRST = 40;
 
     private record Outcome(int code, String out, String err) {
     }
@@ -85,21 +89,22 @@ class SitlBinaryTest {
         Path binary = fakeArducopter(dir, -1);
         Path out = dir.resolve("out");
         Outcome o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
-                "--speedup", "10", "--out", out.toString());
+                "--speedup", "10", "--base-port", BASE_PORT, "--out", out.toString());
         assertThat(o.code()).as(o.out() + o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains("--via-mavlink runs in real time sped up 10.0x")
-                .contains("arducopter SITL processes; UAV 1 on tcp:127.0.0.1:5760, UAV 2 on "
-                        + "tcp:127.0.0.1:5770")
+                .contains("arducopter SITL processes; UAV 1 on tcp:127.0.0.1:6160, UAV 2 on "
+                        + "tcp:127.0.0.1:6170")
                 .contains("All UAVs finished").contains("0 soft (< 5 m), 0 hard (< 4 m)");
         Scenario s = ScenarioLoader.load(scenario);
         List<HomeLocation> homes = ViaMavlinkSimulation.homes(s);
         for (int i = 0; i < 2; i++) {
-            Path args = out.resolve("sitl").resolve("sitl-" + i).resolve("args.txt");
+            int k = FIRST + i;
+            Path args = out.resolve("sitl").resolve("sitl-" + k).resolve("args.txt");
             String line = Files.readString(args).strip();
-            String expected = String.join(" ", SitlProcesses.commandLine(binary, i, 10,
+            String expected = String.join(" ", SitlProcesses.commandLine(binary, k, 10,
                     Optional.empty(), homes.get(i)).subList(1, 9));
             assertThat(line.substring(line.indexOf(' ') + 1)).isEqualTo(expected);
-            assertThat(expected).startsWith("-S -I" + i + " --model + --speedup 10 --home ");
+            assertThat(expected).startsWith("-S -I" + k + " --model + --speedup 10 --home ");
             assertThat(alive(pidOf(args))).as("SITL instance %d still running", i).isFalse();
         }
         assertThat(out.resolve("metrics.json")).isNotEmptyFile();
@@ -112,14 +117,14 @@ class SitlBinaryTest {
             throws Exception {
         Path scenario = dir.resolve("two.json");
         Files.writeString(scenario, SCENARIO);
-        Path binary = fakeArducopter(dir, 1);
+        Path binary = fakeArducopter(dir, FIRST + 1);
         Path out = dir.resolve("out");
         Outcome o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
-                "--out", out.toString());
+                "--base-port", BASE_PORT, "--out", out.toString());
         assertThat(o.code()).isEqualTo(ExitCodes.UNAVAILABLE);
-        assertThat(o.err()).contains("SITL instance 1 exited with code 3 before listening on "
-                + "5770: no eeprom");
-        long first = pidOf(out.resolve("sitl").resolve("sitl-0").resolve("args.txt"));
+        assertThat(o.err()).contains("SITL instance 41 exited with code 3 before listening on "
+                + "6170: no eeprom");
+        long first = pidOf(out.resolve("sitl").resolve("sitl-40").resolve("args.txt"));
         assertThat(alive(first)).as("instance 0 killed").isFalse();
     }
 
@@ -139,7 +144,7 @@ class SitlBinaryTest {
                 + "signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], "
                 + "sys.argv[1:])", java, "-cp", System.getProperty("java.class.path"),
                 Main.class.getName(), "run", scenario.toString(), "--sitl-binary",
-                binary.toString(), "--out", out.toString())
+                binary.toString(), "--base-port", BASE_PORT, "--out", out.toString())
                 .redirectErrorStream(true).redirectOutput(log.toFile()).start();
         try {
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(90);
@@ -154,7 +159,7 @@ class SitlBinaryTest {
             p.destroyForcibly();
         }
         assertThat(p.exitValue()).isEqualTo(130);
-        for (int i = 0; i < 2; i++) {
+        for (int i = FIRST; i < FIRST + 2; i++) {
             long pid = pidOf(out.resolve("sitl").resolve("sitl-" + i).resolve("args.txt"));
             assertThat(alive(pid)).as("SITL instance %d still running", i).isFalse();
         }
@@ -180,6 +185,13 @@ class SitlBinaryTest {
         assertThat(notExecutable.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(notExecutable.err().strip()).isEqualTo("mbcap-sim: --sitl-binary " + plain
                 + ": not executable (chmod +x it)");
+
+        Files.setPosixFilePermissions(plain, PosixFilePermissions.fromString("rwxr-xr-x"));
+        Outcome badPort = run("run", scenario.toString(), "--sitl-binary", plain.toString(),
+                "--base-port", "6165");
+        assertThat(badPort.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(badPort.err().strip()).isEqualTo("mbcap-sim: --base-port 6165: arducopter "
+                + "instance k listens on 5760 + 10*k (-I<k>), so give 5760, 5770, ...");
 
         Outcome both = run("run", scenario.toString(), "--via-mavlink", "--realtime");
         assertThat(both.code()).isEqualTo(ExitCodes.USAGE);
