@@ -36,9 +36,10 @@ import picocli.CommandLine.Spec;
         header = "Measures simulation speed for random fleets (Algorithms 1-2).",
         description = {"Flies a random fleet of each size for --seconds of simulated time "
                 + "(MBCAP-e, 800 m fixed-range channel, no recording) and prints simulated "
-                + "seconds per wall second and the peak heap. Before each measured run an "
-                + "untimed run of the same fleet for --warmup seconds lets the JIT compile "
-                + "the paths that size takes, as a long simulation would.", ""})
+                + "seconds per wall second and the peak heap. Before each measured run, untimed "
+                + "runs of the same fleet (60 s simulated each) for --warmup wall seconds let "
+                + "the JIT compile the paths that size takes, as the first seconds of a long "
+                + "simulation would.", ""})
 public final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -53,8 +54,8 @@ public final class BenchCommand implements Callable<Integer> {
             description = "Simulated seconds per size (default: ${DEFAULT-VALUE}).")
     private double seconds;
 
-    @Option(names = "--warmup", paramLabel = "S", defaultValue = "60",
-            description = "Untimed simulated seconds before each size (default: "
+    @Option(names = "--warmup", paramLabel = "S", defaultValue = "10",
+            description = "Untimed wall seconds before each size (default: "
                     + "${DEFAULT-VALUE}; 0: none).")
     private double warmup;
 
@@ -77,14 +78,13 @@ public final class BenchCommand implements Callable<Integer> {
             return ExitCodes.USAGE;
         }
         out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size "
-                + "after %.0f s of warm-up, %d cores%n", p.get().label(), seed, seconds, warmup,
+                + "after %.0f s (wall) of warm-up, %d cores%n", p.get().label(), seed, seconds,
+                warmup,
                 Runtime.getRuntime().availableProcessors());
         out.println("  UAVs   sim s/wall s   wall s   sim s/cpu s   events/s   deliveries"
                 + "   peak heap");
         for (int n : sizes) {
-            if (warmup > 0) {
-                run(scenario(n, warmup, p.get()));
-            }
+            warmUp(n, p.get());
             System.gc();
             resetPeaks();
             long cpuStart = CPU.getCurrentThreadCpuTime();
@@ -102,6 +102,18 @@ public final class BenchCommand implements Callable<Integer> {
     }
 
     private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
+
+    /**
+     * Flies the fleet of size {@code n} untimed until {@link #warmup} wall seconds passed: a
+     * 300 s run of 100 UAVs lasts a second or two, most of it before C2 has compiled the
+     * paths that fleet takes (four runs in a row measured 51x, 88x, 230x and 252x).
+     */
+    private void warmUp(int n, Protocol p) {
+        long until = System.nanoTime() + Math.round(warmup * 1e9);
+        while (warmup > 0 && System.nanoTime() < until) {
+            run(scenario(n, Math.min(seconds, 60), p));
+        }
+    }
 
     private Scenario scenario(int n, double limit, Protocol p) {
         return new Scenario("bench", "bench-" + n, "random fleet of " + n, seed, p,

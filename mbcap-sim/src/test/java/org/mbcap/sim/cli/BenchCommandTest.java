@@ -25,8 +25,9 @@ class BenchCommandTest {
     @Test
     void printsOneRowPerSizeWithRatesAndHeap() {
         String out = run(ExitCodes.OK, "bench", "--uavs", "3,6", "--seconds", "20",
-                "--warmup", "2")[0];
-        assertThat(out).contains("mbcap-e, seed 1, 20 s simulated per size after 2 s of warm-up");
+                "--warmup", "1")[0];
+        assertThat(out).contains(
+                "mbcap-e, seed 1, 20 s simulated per size after 1 s (wall) of warm-up");
         List<String> rows = out.lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB")).toList();
         assertThat(rows).hasSize(2);
         for (int i = 0; i < 2; i++) {
