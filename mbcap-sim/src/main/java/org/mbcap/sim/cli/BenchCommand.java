@@ -87,10 +87,12 @@ public final class BenchCommand implements Callable<Integer> {
             warmUp(n, p.get());
             System.gc();
             resetPeaks();
-            long cpuStart = CPU.getCurrentThreadCpuTime();
-            SimulationResult r = run(scenario(n, seconds, p.get()));
+            Simulation sim = simulation(scenario(n, seconds, p.get()));
             // CPU time of this thread, which flies the whole run: on a shared host the wall
-            // figure falls with the load of others, this one much less.
+            // figure falls with the load of others, this one much less. Both leave out the
+            // building of the fleet.
+            long cpuStart = CPU.getCurrentThreadCpuTime();
+            SimulationResult r = sim.run();
             double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart) / 1e9;
             out.printf(Locale.ROOT, "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB%n",
                     n, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
@@ -111,7 +113,7 @@ public final class BenchCommand implements Callable<Integer> {
     private void warmUp(int n, Protocol p) {
         long until = System.nanoTime() + Math.round(warmup * 1e9);
         while (warmup > 0 && System.nanoTime() < until) {
-            run(scenario(n, Math.min(seconds, 60), p));
+            simulation(scenario(n, Math.min(seconds, 60), p)).run();
         }
     }
 
@@ -122,10 +124,10 @@ public final class BenchCommand implements Callable<Integer> {
                 Optional.of(RandomFleetSpec.paper(n)));
     }
 
-    private static SimulationResult run(Scenario s) {
+    private static Simulation simulation(Scenario s) {
         RunOptions quiet = new RunOptions(0, false, Optional.empty(), Optional.empty(),
                 () -> false);
-        return new Simulation(s, quiet).run();
+        return new Simulation(s, quiet);
     }
 
     private static void resetPeaks() {

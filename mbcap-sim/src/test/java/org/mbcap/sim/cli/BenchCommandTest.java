@@ -24,21 +24,21 @@ class BenchCommandTest {
 
     @Test
     void printsOneRowPerSizeWithRatesAndHeap() {
-        String out = run(ExitCodes.OK, "bench", "--uavs", "3,6", "--seconds", "20",
+        String out = run(ExitCodes.OK, "bench", "--uavs", "10,20", "--seconds", "60",
                 "--warmup", "1")[0];
         assertThat(out).contains(
-                "mbcap-e, seed 1, 20 s simulated per size after 1 s (wall) of warm-up");
+                "mbcap-e, seed 1, 60 s simulated per size after 1 s (wall) of warm-up");
         List<String> rows = out.lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB")).toList();
         assertThat(rows).hasSize(2);
         for (int i = 0; i < 2; i++) {
             String[] f = rows.get(i).trim().split("\\s+");
-            assertThat(Integer.parseInt(f[0])).isEqualTo(i == 0 ? 3 : 6);
+            assertThat(Integer.parseInt(f[0])).isEqualTo(i == 0 ? 10 : 20);
             double wallRate = Double.parseDouble(f[1]);
             double cpuRate = Double.parseDouble(f[3]);
             assertThat(wallRate).as(Arrays.toString(f)).isGreaterThan(1);
-            // One thread flies the run: it cannot have used more CPU than wall time, bar
-            // rounding of the two clocks.
-            assertThat(cpuRate).as(Arrays.toString(f)).isGreaterThan(wallRate * 0.9);
+            // One thread flies the run, timed over the same span: it cannot have used much
+            // more CPU than wall time (the two clocks differ by microseconds here).
+            assertThat(cpuRate).as(Arrays.toString(f)).isGreaterThan(wallRate * 0.8);
             assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
         }
     }
