@@ -11,6 +11,7 @@ import java.time.Instant;
 import java.time.InstantSource;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Future;
@@ -33,6 +34,7 @@ import org.mbcap.net.UdpBroadcastRadio;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.uav.mavlink.CopterEvent;
@@ -104,6 +106,7 @@ public final class Deployment {
         MavlinkCopter copter = null;
         ThreadedRunner runner = null;
         RemoteControl remote = RemoteControl.NONE;
+        Flight flight = null;
         int code = ExitCodes.INTERNAL;
         String outcome = "internal error";
         try {
@@ -127,7 +130,7 @@ public final class Deployment {
             copter.addTelemetryListener(rec::onTelemetry);
             copter.start();
             controller = new DeploymentController(copter);
-            Flight flight = new Flight(copter, recorder);
+            flight = new Flight(copter, recorder);
             try {
                 code = flight.fly(radio);
             } finally {
@@ -152,6 +155,9 @@ public final class Deployment {
             CopterStats stats = copter == null ? null : copter.stats();
             if (copter != null) {
                 copter.close();
+            }
+            if (flight != null && flight.node != null) {
+                recordBeacons(recorder, flight, radio);
             }
             record(recorder, stats, code, outcome);
             try {
@@ -219,6 +225,28 @@ public final class Deployment {
                 .orElse(BeaconSecurity.NONE);
     }
 
+    /**
+     * Writes what the beacon radio did: {@code beacon_stats} (sent, and the Listener's counts)
+     * and one {@code beacons_from} per other sender heard, with a status line.
+     */
+    private void recordBeacons(FlightRecorder recorder, Flight flight, UdpBroadcastRadio radio) {
+        long now = clock.nanoTime();
+        Listener.Stats s = flight.node.listener().stats();
+        recorder.record(now, "beacon_stats", "sent", radio.sentCount(), "datagrams",
+                s.datagrams(), "stored", s.stored(), "own", s.own(), "outdated", s.outdated(),
+                "rejected", s.rejectedTotal());
+        StringBuilder from = new StringBuilder();
+        for (Map.Entry<Long, Long> e : flight.heard.snapshot().entrySet()) {
+            recorder.record(now, "beacons_from", "sender", e.getKey(), "datagrams",
+                    e.getValue());
+            from.append(from.length() == 0 ? "" : ", ").append(e.getValue()).append(" from ")
+                    .append(e.getKey());
+        }
+        status("beacons: " + radio.sentCount() + " sent; heard " + (from.length() == 0
+                ? "nobody" : from) + "; " + s.stored() + " stored, " + s.rejectedTotal()
+                + " rejected");
+    }
+
     private void record(FlightRecorder recorder, CopterStats stats, int code, String outcome) {
         long now = clock.nanoTime();
         if (stats != null) {
@@ -242,6 +270,8 @@ public final class Deployment {
         private final MavlinkCopter copter;
         private final FlightRecorder recorder;
         private ThreadedRunner runner;
+        private UavNode node;
+        private SenderCounts heard;
         private RemoteControl remote = RemoteControl.NONE;
         private String outcome = "stopped";
 
@@ -270,9 +300,10 @@ public final class Deployment {
             if (!upload(MissionItems.forUpload(mission, home))) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }
-            UavNode node = new UavNode(settings.uavId(), settings.params(), copter, radio, plan,
+            node = new UavNode(settings.uavId(), settings.params(), copter, radio, plan,
                     speed, this::onProtocolEvent, beaconSecurity());
-            runner = new ThreadedRunner(node, clock, radio);
+            heard = new SenderCounts(radio, settings.uavId());
+            runner = new ThreadedRunner(node, clock, heard);
             runner.start();
             try {
                 remote = openRemoteControl(copter, node, plan);

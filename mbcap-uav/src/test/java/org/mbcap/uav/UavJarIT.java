@@ -179,6 +179,13 @@ class UavJarIT {
         assertThat(events.stream().map(e -> e.get("event").asText())
                 .filter(e -> e.equals("link_up") || e.equals("link_lost")).toList())
                 .containsExactly("link_up", "link_lost", "link_up");
+        // Alone on the network: it heard its own broadcasts back and nobody else.
+        JsonNode radio = events.stream().filter(e -> e.get("event").asText()
+                .equals("beacon_stats")).findFirst().orElseThrow();
+        assertThat(radio.get("sent").asLong()).isPositive();
+        assertThat(radio.get("own").asLong()).isPositive();
+        assertThat(events).noneMatch(e -> e.get("event").asText().equals("beacons_from"));
+        assertThat(out(dir)).containsPattern("beacons: \\d+ sent; heard nobody");
 
         List<String> path = lines(logs.resolve("path.csv"));
         assertThat(path.get(0)).isEqualTo(FlightRecorder.PATH_HEADER);
