@@ -386,8 +386,11 @@ final class TestNetwork implements AutoCloseable {
         if (!uid.equals("0")) {
             throw new IllegalStateException("not root (uid " + uid + ")" + how);
         }
+        // Root without CAP_SYS_ADMIN (some containers) cannot make namespaces: try one.
+        String probe = "mbns" + ProcessHandle.current().pid() + "-0-0";
         try {
-            ip("netns", "list");
+            ip("netns", "add", probe);
+            ip("netns", "del", probe);
         } catch (IllegalStateException e) {
             throw new IllegalStateException("ip netns does not work: " + e.getMessage() + how);
         }
