@@ -3,6 +3,9 @@ package org.mbcap.sim.e2e;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
+import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -46,6 +49,29 @@ class TestNetworkTest {
         assertThat(started.get(0).waitFor(1, TimeUnit.SECONDS)).as("killed").isTrue();
         assertThat(TestNetwork.namespaceList()).doesNotContainAnyElementsOf(names);
         assertThat(TestNetwork.links()).doesNotContainAnyElementsOf(names);
+    }
+
+    @Test
+    void aJvmStoppedWithoutClosingItStillRemovesItsNetworkOnTheWayOut() throws Exception {
+        Process jvm = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin",
+                "java").toString(), "-cp", System.getProperty("java.class.path"),
+                TestNetworkHookMain.class.getName()).redirectErrorStream(true).start();
+        try (BufferedReader out = new BufferedReader(new InputStreamReader(
+                jvm.getInputStream(), StandardCharsets.UTF_8))) {
+            String line = out.readLine();
+            assertThat(line).as("the child's network").isNotNull();
+            List<String> names = List.of(line.trim().split(" "));
+            assertThat(names).hasSize(3);
+            assertThat(TestNetwork.namespaceList()).contains(names.get(0));
+            assertThat(TestNetwork.links()).contains(names.get(1), names.get(2));
+
+            jvm.destroy();  // SIGTERM, as surefire stops a test JVM that overran
+            assertThat(jvm.waitFor(30, TimeUnit.SECONDS)).as("the child exits").isTrue();
+            assertThat(TestNetwork.namespaceList()).doesNotContain(names.get(0));
+            assertThat(TestNetwork.links()).doesNotContainAnyElementsOf(names);
+        } finally {
+            jvm.destroyForcibly();
+        }
     }
 
     @Test
