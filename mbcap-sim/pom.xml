@@ -94,6 +94,28 @@
           </execution>
         </executions>
       </plugin>
+      <plugin>
+        <!-- Tests that run mbcap-uav's deployment jar (*IT, e.g. the network-namespace
+             end-to-end flight) run after `package`, as mbcap-uav's own do: in a reactor
+             build mbcap-uav has packaged it by then. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <version>${surefire-plugin.version}</version>
+        <configuration>
+          <includes>
+            <include>**/*IT.java</include>
+          </includes>
+          <trimStackTrace>false</trimStackTrace>
+        </configuration>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>

@@ -59,7 +59,7 @@ import org.mbcap.sim.world.CollisionMonitor;
  * positions, not the UAVs' telemetry, decide whether they collided. About two minutes of wall
  * time; needs root (CI runs as root) and fails, never skips, without it.
  */
-class NetnsEndToEndTest {
+class NetnsEndToEndIT {
 
     private static final Path SCENARIO = Path.of("src/test/resources/e2e",
             "face-to-face-and-crossing.json");
