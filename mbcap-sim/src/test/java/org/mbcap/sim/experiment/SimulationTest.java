@@ -43,6 +43,22 @@ class SimulationTest {
         assertThat(m.fleet().beaconMaxBytes()).isLessThanOrEqualTo(448);
     }
 
+    /**
+     * The limit README.md states: one conflict at a time, and no risk check while overtaking
+     * (paper §4.2, reference §3), so a third UAV waiting ahead is seen too late. Pinned so a
+     * change to it is a decision, not an accident.
+     */
+    @Test
+    void threeUavsMeetingAtOnceCollideButResolvePairByPairWhenStaggered() throws Exception {
+        SimulationResult atOnce = fly(example("three-at-once"));
+        assertThat(atOnce.collisions(CollisionMonitor.Severity.HARD)).isGreaterThanOrEqualTo(1);
+        assertThat(atOnce.minSeparation()).isLessThan(4.0);
+        SimulationResult staggered = fly(ScenarioLoader.load(
+                Path.of("src/test/resources/e2e/face-to-face-and-crossing.json")));
+        assertThat(staggered.collisions()).isEmpty();
+        assertThat(staggered.allFinished()).isTrue();
+    }
+
     @Test
     void withoutTheProtocolTheFaceToFacePairCollides() throws Exception {
         SimulationResult r = fly(example("face-to-face").withProtocol(Protocol.NONE));
