@@ -1,9 +1,6 @@
 package org.mbcap.sim.experiment;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.net.DatagramSocket;
-import java.net.InetAddress;
 import java.time.InstantSource;
 import java.util.ArrayList;
 import java.util.List;
@@ -18,7 +15,6 @@ import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.net.DatagramSource;
 import org.mbcap.net.Radio;
-import org.mbcap.net.UdpBroadcastRadio;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
@@ -30,7 +26,6 @@ import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.radio.ChannelStats;
-import org.mbcap.sim.radio.ReceiveQueue;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 
@@ -87,12 +82,10 @@ public final class RealTimeSimulation {
         List<SimUav> uavs = new ArrayList<>();
         List<SynchronizedCopter> copters = new ArrayList<>();
         List<ThreadedRunner> runners = new ArrayList<>();
-        List<AutoCloseable> radios = new ArrayList<>();
         Object channelLock = new Object();
         EventScheduler channelClock = new EventScheduler(0);
         Channel channel = new Channel(scenario.channel(), channelClock, streams);
-        InetAddress loopback = InetAddress.getByName("127.255.255.255");
-        int port = udp ? freePort() : 0;
+        RealTimeRadios radios = new RealTimeRadios(udp, channel, channelLock);
         long[] ids = new long[setups.size()];
         StartGate gate = new StartGate(setups.size(), clock, t0,
                 control.map(ControlSettings::waitStart).orElse(false));
@@ -113,24 +106,9 @@ public final class RealTimeSimulation {
                 continue;
             }
             SimUav[] self = new SimUav[1];
-            Radio radio;
-            DatagramSource source;
-            if (udp) {
-                UdpBroadcastRadio r = UdpBroadcastRadio.open(loopback, port);
-                radios.add(r);
-                radio = r;
-                source = r;
-            } else {
-                ReceiveQueue queue = new ReceiveQueue();
-                radios.add(queue);
-                var endpoint = channel.attach(s.id(), copter::truePosition, queue);
-                radio = (d, o, l) -> {
-                    synchronized (channelLock) {
-                        endpoint.broadcast(d, o, l);
-                    }
-                };
-                source = queue;
-            }
+            RealTimeRadios.Attached attached = radios.attach(s.id(), copter::truePosition);
+            Radio radio = attached.radio();
+            DatagramSource source = attached.source();
             UavNode node = new UavNode(s.id(), params, copter, radio, s.flightPlan(), s.speed(),
                     e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario, streams,
                     s.id()));
@@ -157,7 +135,7 @@ public final class RealTimeSimulation {
         for (ThreadedRunner r : runners) {
             r.close();
         }
-        for (AutoCloseable r : radios) {
+        for (AutoCloseable r : radios.opened()) {
             try {
                 r.close();
             } catch (Exception e) {
@@ -178,10 +156,7 @@ public final class RealTimeSimulation {
         for (int i = 0; i < perUav.length; i++) {
             perUav[i] = monitor.minSeparationOf(i);
         }
-        ChannelStats stats;
-        synchronized (channelLock) {
-            stats = udp ? udpStats(radios, t) : channel.stats();
-        }
+        ChannelStats stats = radios.stats(t);
         double wall = (System.nanoTime() - wallStart) / 1e9;
         return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
                 monitor.minSeparation(), perUav, stats, recorder.markers(), t, wall,
@@ -341,27 +316,6 @@ public final class RealTimeSimulation {
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
-        }
-    }
-
-    private static ChannelStats udpStats(List<AutoCloseable> radios, double seconds) {
-        long sent = 0;
-        long received = 0;
-        for (AutoCloseable r : radios) {
-            UdpBroadcastRadio u = (UdpBroadcastRadio) r;
-            sent += u.sentCount();
-            received += u.receivedCount();
-        }
-        // Every socket also hears its own broadcasts; those are not deliveries.
-        return new ChannelStats(sent, 0, 0, 0, 0, 0, 0, Math.max(0, received - sent), 0,
-                Math.round(seconds * 1e9));
-    }
-
-    private static int freePort() {
-        try (DatagramSocket s = new DatagramSocket(0)) {
-            return s.getLocalPort();
-        } catch (IOException e) {
-            throw new UncheckedIOException("no free UDP port", e);
         }
     }
 }

@@ -1,8 +1,6 @@
 package org.mbcap.sim.experiment;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.net.DatagramSocket;
 import java.net.InetAddress;
 import java.util.ArrayList;
 import java.util.HashMap;
@@ -19,7 +17,6 @@ import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.Mission;
 import org.mbcap.net.DatagramSource;
 import org.mbcap.net.Radio;
-import org.mbcap.net.UdpBroadcastRadio;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
@@ -28,7 +25,6 @@ import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.radio.ChannelStats;
-import org.mbcap.sim.radio.ReceiveQueue;
 import org.mbcap.sim.sitl.GeoFrame;
 import org.mbcap.sim.sitl.HomeLocation;
 import org.mbcap.sim.sitl.SitlCopter;
@@ -171,8 +167,7 @@ public final class ViaMavlinkSimulation {
         Object channelLock = new Object();
         EventScheduler channelClock = new EventScheduler(0);
         Channel channel = new Channel(scenario.channel(), channelClock, streams);
-        InetAddress loopback = InetAddress.getByName("127.255.255.255");
-        int udpPort = udp ? freePort() : 0;
+        RealTimeRadios radios = new RealTimeRadios(udp, channel, channelLock);
         StringBuilder ports = new StringBuilder();
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
@@ -186,7 +181,6 @@ public final class ViaMavlinkSimulation {
         via.log().accept(String.format(Locale.ROOT, "via MAVLink (real time%s): %s; %s",
                 via.speedup() == 1 ? "" : ", " + via.speedup() + "x", fleet.description,
                 ports));
-        List<AutoCloseable> radios = new ArrayList<>();
         List<ThreadedRunner> runners = new ArrayList<>();
         Thread channelThread = null;
         long wallStart = System.nanoTime();
@@ -198,25 +192,10 @@ public final class ViaMavlinkSimulation {
                     f.attach(new SimUav(f.setup(), f.model(), null), null);
                     continue;
                 }
-                Radio radio;
-                DatagramSource source;
-                if (udp) {
-                    UdpBroadcastRadio r = UdpBroadcastRadio.open(loopback, udpPort);
-                    radios.add(r);
-                    radio = r;
-                    source = r;
-                } else {
-                    ReceiveQueue queue = new ReceiveQueue();
-                    radios.add(queue);
-                    var endpoint = channel.attach(f.setup().id(), () -> f.truth().position(),
-                            queue);
-                    radio = (d, o, l) -> {
-                        synchronized (channelLock) {
-                            endpoint.broadcast(d, o, l);
-                        }
-                    };
-                    source = queue;
-                }
+                RealTimeRadios.Attached attached = radios.attach(f.setup().id(),
+                        () -> f.truth().position());
+                Radio radio = attached.radio();
+                DatagramSource source = attached.source();
                 SimUav[] self = new SimUav[1];
                 UavNode node = new UavNode(f.setup().id(), params, f.copter(), radio,
                         f.setup().flightPlan(), f.setup().speed(),
@@ -261,7 +240,7 @@ public final class ViaMavlinkSimulation {
             for (MavlinkFlight f : flights) {
                 f.join();
             }
-            for (AutoCloseable r : radios) {
+            for (AutoCloseable r : radios.opened()) {
                 try {
                     r.close();
                 } catch (Exception e) {
@@ -290,10 +269,7 @@ public final class ViaMavlinkSimulation {
         for (int i = 0; i < perUav.length; i++) {
             perUav[i] = monitor.minSeparationOf(i);
         }
-        ChannelStats stats;
-        synchronized (channelLock) {
-            stats = udp ? udpStats(radios, t) : channel.stats();
-        }
+        ChannelStats stats = radios.stats(t);
         double wall = (System.nanoTime() - wallStart) / 1e9;
         return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
                 monitor.minSeparation(), perUav, stats, recorder.markers(), t, wall,
@@ -427,27 +403,6 @@ public final class ViaMavlinkSimulation {
             Thread.sleep(millis);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-        }
-    }
-
-    private static ChannelStats udpStats(List<AutoCloseable> radios, double seconds) {
-        long sent = 0;
-        long received = 0;
-        for (AutoCloseable r : radios) {
-            UdpBroadcastRadio u = (UdpBroadcastRadio) r;
-            sent += u.sentCount();
-            received += u.receivedCount();
-        }
-        // Every socket also hears its own broadcasts; those are not deliveries.
-        return new ChannelStats(sent, 0, 0, 0, 0, 0, 0, Math.max(0, received - sent), 0,
-                Math.round(seconds * 1e9));
-    }
-
-    private static int freePort() {
-        try (DatagramSocket s = new DatagramSocket(0)) {
-            return s.getLocalPort();
-        } catch (IOException e) {
-            throw new UncheckedIOException("no free UDP port", e);
         }
     }
 }
