@@ -95,6 +95,11 @@ public final class RunCommand implements Callable<Integer> {
             + "real UDP broadcast on the loopback network instead of the simulated channel.")
     private boolean udp;
 
+    @Option(names = "--udp-port", paramLabel = "PORT", description = "With --udp: the UDP "
+            + "port the beacons go to (default: a free one, printed; mbcap-companion beacons "
+            + "--port PORT hears them).")
+    private Integer udpPort;
+
     @Option(names = "--via-mavlink", description = "Fly in real time the ArduSim way: each "
             + "UAV's protocol node drives its copter over MAVLink (MavlinkCopter, as the "
             + "Raspberry Pi jar does) on TCP 5760 + 10*i of an in-process SITL-style copter "
@@ -158,6 +163,10 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: --udp needs --realtime or --via-mavlink");
             return ExitCodes.USAGE;
         }
+        if (udpPort != null && (!udp || udpPort < 1 || udpPort > 65535)) {
+            err.println("mbcap-sim: --udp-port needs --udp and a port in 1-65535: " + udpPort);
+            return ExitCodes.USAGE;
+        }
         Optional<ControlSettings> controlSettings;
         try {
             controlSettings = control.open(realtime, VersionProvider.version());
@@ -180,6 +189,13 @@ public final class RunCommand implements Callable<Integer> {
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
                         .orElse(scenario.uavs().size() + " UAVs"));
         controlSettings.ifPresent(c -> stdout.println(control.describe(c)));
+        int beaconPort = 0;
+        if (udp) {
+            beaconPort = udpPort != null ? udpPort : RealTimeSimulation.freeUdpPort();
+            stdout.printf(Locale.ROOT, "  beacons: real UDP broadcast to 127.255.255.255:%d "
+                    + "(mbcap-companion beacons --port %d hears them)%n", beaconPort,
+                    beaconPort);
+        }
         stdout.flush();
         RunOutputs.writeManifest(scenario, VersionProvider.version(), commandLine, dir);
 
@@ -204,7 +220,7 @@ public final class RunCommand implements Callable<Integer> {
             SimulationResult result;
             if (via.isPresent()) {
                 ViaMavlinkSimulation run = new ViaMavlinkSimulation(scenario, options, udp,
-                        via.get());
+                        beaconPort, via.get());
                 try {
                     result = run.run();
                 } catch (IOException e) {
@@ -214,7 +230,8 @@ public final class RunCommand implements Callable<Integer> {
                 run.linkReports().forEach(l -> stdout.println("  " + l));
             } else {
                 result = realtime
-                        ? new RealTimeSimulation(scenario, options, udp, controlSettings).run()
+                        ? new RealTimeSimulation(scenario, options, udp, beaconPort,
+                                controlSettings).run()
                         : new Simulation(scenario, options).run();
             }
             events.flush();

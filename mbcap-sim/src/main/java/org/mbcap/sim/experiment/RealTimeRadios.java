@@ -34,13 +34,16 @@ final class RealTimeRadios {
     private final int port;
     private final List<AutoCloseable> opened = new ArrayList<>();
 
-    /** Radios over UDP if {@code udp}, else over {@code channel}, guarded by {@code lock}. */
-    RealTimeRadios(boolean udp, Channel channel, Object lock) throws IOException {
+    /**
+     * Radios over UDP on {@code udpPort} (0: a free one) if {@code udp}, else over {@code
+     * channel}, guarded by {@code lock}.
+     */
+    RealTimeRadios(boolean udp, int udpPort, Channel channel, Object lock) throws IOException {
         this.udp = udp;
         this.channel = channel;
         this.channelLock = lock;
         this.loopback = InetAddress.getByName("127.255.255.255");
-        this.port = udp ? freePort() : 0;
+        this.port = udp ? (udpPort != 0 ? udpPort : freePort()) : 0;
     }
 
     /** Opens the radio of UAV {@code id}, which stands at {@code position} on the channel. */
@@ -85,7 +88,8 @@ final class RealTimeRadios {
         }
     }
 
-    private static int freePort() {
+    /** Returns a UDP port free on this host now. */
+    static int freePort() {
         try (DatagramSocket s = new DatagramSocket(0)) {
             return s.getLocalPort();
         } catch (IOException e) {

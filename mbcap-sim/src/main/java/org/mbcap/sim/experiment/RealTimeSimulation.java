@@ -47,6 +47,7 @@ public final class RealTimeSimulation {
     private final Scenario scenario;
     private final RunOptions options;
     private final boolean udp;
+    private final int udpPort;
     private final Optional<ControlSettings> control;
     private final Clock clock = Clock.system();
 
@@ -63,10 +64,26 @@ public final class RealTimeSimulation {
      */
     public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp,
             Optional<ControlSettings> control) {
+        this(scenario, options, udp, 0, control);
+    }
+
+    /**
+     * Prepares a real-time run as above whose UDP beacons (with {@code udp}) go to port {@code
+     * udpPort} of 127.255.255.255, where a tool such as {@code mbcap-companion beacons} can
+     * listen; 0 takes a free port.
+     */
+    public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp, int udpPort,
+            Optional<ControlSettings> control) {
         this.scenario = scenario;
         this.options = options;
         this.udp = udp;
+        this.udpPort = udpPort;
         this.control = control;
+    }
+
+    /** Returns a UDP port free on this host now, for {@code udpPort}. */
+    public static int freeUdpPort() {
+        return RealTimeRadios.freePort();
     }
 
     /** Flies the scenario in real time and returns the result. */
@@ -85,7 +102,7 @@ public final class RealTimeSimulation {
         Object channelLock = new Object();
         EventScheduler channelClock = new EventScheduler(0);
         Channel channel = new Channel(scenario.channel(), channelClock, streams);
-        RealTimeRadios radios = new RealTimeRadios(udp, channel, channelLock);
+        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, channel, channelLock);
         long[] ids = new long[setups.size()];
         StartGate gate = new StartGate(setups.size(), clock, t0,
                 control.map(ControlSettings::waitStart).orElse(false));

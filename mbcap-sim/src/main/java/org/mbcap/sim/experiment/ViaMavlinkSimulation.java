@@ -60,6 +60,7 @@ public final class ViaMavlinkSimulation {
     private final Scenario scenario;
     private final RunOptions options;
     private final boolean udp;
+    private final int udpPort;
     private final ViaMavlinkOptions via;
     private final List<String> linkReports = new ArrayList<>();
     private final MavlinkFlight.RunStop stop = new MavlinkFlight.RunStop();
@@ -67,9 +68,16 @@ public final class ViaMavlinkSimulation {
     /** Prepares the run; {@code udp} sends beacons over real loopback UDP. */
     public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp,
             ViaMavlinkOptions via) {
+        this(scenario, options, udp, 0, via);
+    }
+
+    /** Prepares the run as above, its UDP beacons on {@code udpPort} (0: a free port). */
+    public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp, int udpPort,
+            ViaMavlinkOptions via) {
         this.scenario = scenario;
         this.options = options;
         this.udp = udp;
+        this.udpPort = udpPort;
         this.via = via;
     }
 
@@ -167,7 +175,7 @@ public final class ViaMavlinkSimulation {
         Object channelLock = new Object();
         EventScheduler channelClock = new EventScheduler(0);
         Channel channel = new Channel(scenario.channel(), channelClock, streams);
-        RealTimeRadios radios = new RealTimeRadios(udp, channel, channelLock);
+        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, channel, channelLock);
         StringBuilder ports = new StringBuilder();
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
