@@ -1,34 +1,22 @@
 package org.mbcap.sim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.mbcap.sim.cli.CliRun.run;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import picocli.CommandLine;
 
 /** {@code mbcap-sim bench} in-process, on fleets small enough for the suite. */
 class BenchCommandTest {
 
-    private static String[] run(int expectedCode, String... args) {
-        CommandLine cmd = Main.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cmd.setOut(new PrintWriter(out));
-        cmd.setErr(new PrintWriter(err));
-        assertThat(cmd.execute(args)).as(err.toString()).isEqualTo(expectedCode);
-        return new String[] {out.toString(), err.toString()};
-    }
-
     @Test
     void printsOneRowPerSizeWithRatesAndHeap() {
-        String out = run(ExitCodes.OK, "bench", "--uavs", "10,20", "--seconds", "60",
-                "--warmup", "1")[0];
-        assertThat(out).contains(
+        CliRun o = run("bench", "--uavs", "10,20", "--seconds", "60", "--warmup", "1");
+        assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains(
                 "mbcap-e, seed 1, 60 s simulated per size after 1 s (wall) of warm-up");
-        List<String> rows = out.lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB")).toList();
+        List<String> rows = o.out().lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB")).toList();
         assertThat(rows).hasSize(2);
         for (int i = 0; i < 2; i++) {
             String[] f = rows.get(i).trim().split("\\s+");
@@ -45,7 +33,8 @@ class BenchCommandTest {
 
     @Test
     void refusesANegativeWarmUp() {
-        String err = run(ExitCodes.USAGE, "bench", "--uavs", "3", "--warmup", "-1")[1];
-        assertThat(err).contains("bad --protocol, --seconds, --warmup or --uavs");
+        CliRun o = run("bench", "--uavs", "3", "--warmup", "-1");
+        assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(o.err()).contains("bad --protocol, --seconds, --warmup or --uavs");
     }
 }

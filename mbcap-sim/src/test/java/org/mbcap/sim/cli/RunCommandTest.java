@@ -1,38 +1,24 @@
 package org.mbcap.sim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.mbcap.sim.cli.CliRun.run;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /** The CLI in-process (picocli's setOut/execute), with real files. */
 class RunCommandTest {
 
     private static final ObjectMapper JSON = new ObjectMapper();
 
-    private record Outcome(int code, String out, String err) {
-    }
-
-    private static Outcome run(String... args) {
-        CommandLine cmd = Main.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cmd.setOut(new PrintWriter(out));
-        cmd.setErr(new PrintWriter(err));
-        int code = cmd.execute(args);
-        return new Outcome(code, out.toString(), err.toString());
-    }
 
     @Test
     void theDemoFliesAndWritesEveryOutput(@TempDir Path dir) throws Exception {
-        Outcome o = run("run", "--demo", "--out", dir.toString());
+        CliRun o = run("run", "--demo", "--out", dir.toString());
         assertThat(o.code()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains("seed 1").contains("All UAVs finished")
                 .contains("0 soft (< 5 m), 0 hard (< 4 m)").contains("Moving aside");
@@ -76,7 +62,7 @@ class RunCommandTest {
 
     @Test
     void withoutTheProtocolTheDemoPairCollides(@TempDir Path dir) {
-        Outcome o = run("run", "--demo", "--protocol", "none", "--no-report", "--out",
+        CliRun o = run("run", "--demo", "--protocol", "none", "--no-report", "--out",
                 dir.toString());
         assertThat(o.code()).isZero();
         assertThat(o.out()).contains("protocol none").containsPattern("Collisions: [1-9]");
@@ -87,7 +73,7 @@ class RunCommandTest {
         Path bad = dir.resolve("bad.json");
         Files.writeString(bad, "{\"name\": \"x\", \"uavs\": [{\"id\": 1, \"speed\": 20, "
                 + "\"waypoints\": [{\"east\": 0, \"north\": 0}, {\"east\": 9, \"north\": 0}]}]}");
-        Outcome o = run("run", bad.toString(), "--out", dir.resolve("o").toString());
+        CliRun o = run("run", bad.toString(), "--out", dir.resolve("o").toString());
         assertThat(o.code()).isEqualTo(ExitCodes.BAD_INPUT);
         assertThat(o.err()).contains("bad.json: uavs[0].speed: must be within 0-15 m/s, was 20")
                 .contains("scenarios/README.md");
@@ -96,14 +82,14 @@ class RunCommandTest {
 
     @Test
     void aBadProtocolIsAUsageError(@TempDir Path dir) {
-        Outcome o = run("run", "--demo", "--protocol", "tcas", "--out", dir.toString());
+        CliRun o = run("run", "--demo", "--protocol", "tcas", "--out", dir.toString());
         assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(o.err()).contains("mbcap-e, mbcap-i or none");
     }
 
     @Test
     void brakeTestWritesFigure4(@TempDir Path dir) throws Exception {
-        Outcome o = run("brake-test", "--out", dir.toString());
+        CliRun o = run("brake-test", "--out", dir.toString());
         assertThat(o.code()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains("within 20 % of the fit");
         assertThat(Files.readAllLines(dir.resolve("brake-test.csv")).get(0))
@@ -115,7 +101,7 @@ class RunCommandTest {
     @Test
     void everyCommandHasHelp() {
         for (String c : new String[] {"run", "brake-test", "bench"}) {
-            Outcome o = run(c, "--help");
+            CliRun o = run(c, "--help");
             assertThat(o.code()).as(c).isZero();
             assertThat(o.out()).as(c).contains("Usage: mbcap-sim " + c);
         }

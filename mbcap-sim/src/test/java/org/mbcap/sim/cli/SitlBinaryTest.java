@@ -1,9 +1,8 @@
 package org.mbcap.sim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.mbcap.sim.cli.CliRun.run;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.PosixFilePermissions;
@@ -17,7 +16,6 @@ import org.mbcap.sim.experiment.ScenarioLoader;
 import org.mbcap.sim.experiment.ViaMavlinkSimulation;
 import org.mbcap.sim.sitl.HomeLocation;
 import org.mbcap.sim.sitl.SitlProcesses;
-import picocli.CommandLine;
 
 /**
  * {@code run --sitl-binary}: arducopter is not installed here, so a stand-in script records
@@ -41,18 +39,6 @@ class SitlBinaryTest {
     private static final String BASE_PORT = "6160";
     private static final int FIRST = 40;
 
-    private record Outcome(int code, String out, String err) {
-    }
-
-    private static Outcome run(String... args) {
-        CommandLine cmd = Main.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cmd.setOut(new PrintWriter(out));
-        cmd.setErr(new PrintWriter(err));
-        int code = cmd.execute(args);
-        return new Outcome(code, out.toString(), err.toString());
-    }
 
     /** Writes the stand-in arducopter; {@code failing} instance exits 3 at once. */
     private static Path fakeArducopter(Path dir, int failing) throws Exception {
@@ -88,7 +74,7 @@ class SitlBinaryTest {
         Files.writeString(scenario, SCENARIO);
         Path binary = fakeArducopter(dir, -1);
         Path out = dir.resolve("out");
-        Outcome o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
+        CliRun o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
                 "--speedup", "10", "--base-port", BASE_PORT, "--out", out.toString());
         assertThat(o.code()).as(o.out() + o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains("--via-mavlink runs in real time sped up 10.0x")
@@ -119,7 +105,7 @@ class SitlBinaryTest {
         Files.writeString(scenario, SCENARIO);
         Path binary = fakeArducopter(dir, FIRST + 1);
         Path out = dir.resolve("out");
-        Outcome o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
+        CliRun o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
                 "--base-port", BASE_PORT, "--out", out.toString());
         assertThat(o.code()).isEqualTo(ExitCodes.UNAVAILABLE);
         assertThat(o.err()).contains("SITL instance 41 exited with code 3 before listening on "
@@ -171,7 +157,7 @@ class SitlBinaryTest {
     void aMissingOrNonExecutableBinaryIsOneLineAndExitTwo(@TempDir Path dir) throws Exception {
         Path scenario = dir.resolve("two.json");
         Files.writeString(scenario, SCENARIO);
-        Outcome missing = run("run", scenario.toString(), "--via-mavlink", "--sitl-binary",
+        CliRun missing = run("run", scenario.toString(), "--via-mavlink", "--sitl-binary",
                 dir.resolve("nope").toString(), "--out", dir.resolve("o1").toString());
         assertThat(missing.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(missing.err().strip()).isEqualTo("mbcap-sim: --sitl-binary "
@@ -180,23 +166,23 @@ class SitlBinaryTest {
 
         Path plain = dir.resolve("arducopter");
         Files.writeString(plain, "#!/bin/sh\n");
-        Outcome notExecutable = run("run", scenario.toString(), "--sitl-binary",
+        CliRun notExecutable = run("run", scenario.toString(), "--sitl-binary",
                 plain.toString());
         assertThat(notExecutable.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(notExecutable.err().strip()).isEqualTo("mbcap-sim: --sitl-binary " + plain
                 + ": not executable (chmod +x it)");
 
         Files.setPosixFilePermissions(plain, PosixFilePermissions.fromString("rwxr-xr-x"));
-        Outcome badPort = run("run", scenario.toString(), "--sitl-binary", plain.toString(),
+        CliRun badPort = run("run", scenario.toString(), "--sitl-binary", plain.toString(),
                 "--base-port", "6165");
         assertThat(badPort.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(badPort.err().strip()).isEqualTo("mbcap-sim: --base-port 6165: arducopter "
                 + "instance k listens on 5760 + 10*k (-I<k>), so give 5760, 5770, ...");
 
-        Outcome both = run("run", scenario.toString(), "--via-mavlink", "--realtime");
+        CliRun both = run("run", scenario.toString(), "--via-mavlink", "--realtime");
         assertThat(both.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(both.err()).contains("not both");
-        Outcome speedupAlone = run("run", scenario.toString(), "--speedup", "4");
+        CliRun speedupAlone = run("run", scenario.toString(), "--speedup", "4");
         assertThat(speedupAlone.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(speedupAlone.err()).contains("need --via-mavlink");
     }

@@ -1,34 +1,19 @@
 package org.mbcap.sim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.mbcap.sim.cli.CliRun.run;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.ServerSocket;
 import org.junit.jupiter.api.Test;
-import picocli.CommandLine;
 
 /** {@code mbcap-sim sitl} in-process: it serves and stops, and bad input fails in one line. */
 class SitlCommandTest {
 
-    private record Outcome(int code, String out, String err) {
-    }
-
-    private static Outcome run(String... args) {
-        CommandLine cmd = Main.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cmd.setOut(new PrintWriter(out));
-        cmd.setErr(new PrintWriter(err));
-        int code = cmd.execute(args);
-        return new Outcome(code, out.toString(), err.toString());
-    }
-
     @Test
     void servesEveryCopterOnItsOwnPortAndStopsAfterTheDuration() {
-        Outcome o = run("sitl", "--count", "3", "--home", "-35.0,149.0,584,90", "--spacing",
+        CliRun o = run("sitl", "--count", "3", "--home", "-35.0,149.0,584,90", "--spacing",
                 "20", "--speedup", "5", "--base-port", "0", "--duration", "0.5");
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains("3 virtual copters, speedup 5, MAVLink2")
@@ -40,13 +25,13 @@ class SitlCommandTest {
 
     @Test
     void badOptionsFailInOneLine() {
-        Outcome count = run("sitl", "--count", "0");
+        CliRun count = run("sitl", "--count", "0");
         assertThat(count.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(count.err()).contains("--count must be 1..254: 0");
-        Outcome home = run("sitl", "--home", "-35,abc,584");
+        CliRun home = run("sitl", "--home", "-35,abc,584");
         assertThat(home.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(home.err()).contains("home field 2 is not a number: 'abc'");
-        Outcome speed = run("sitl", "--speedup", "0");
+        CliRun speed = run("sitl", "--speedup", "0");
         assertThat(speed.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(speed.err()).contains("--speedup");
     }
@@ -56,7 +41,7 @@ class SitlCommandTest {
         try (ServerSocket taken = new ServerSocket()) {
             taken.bind(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
             int port = taken.getLocalPort();
-            Outcome o = run("sitl", "--base-port", Integer.toString(port), "--duration", "1");
+            CliRun o = run("sitl", "--base-port", Integer.toString(port), "--duration", "1");
             assertThat(o.code()).isEqualTo(ExitCodes.UNAVAILABLE);
             assertThat(o.err()).contains("cannot listen on 127.0.0.1:" + port + " for copter 1");
         }

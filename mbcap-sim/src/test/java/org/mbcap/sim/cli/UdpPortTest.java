@@ -1,9 +1,8 @@
 package org.mbcap.sim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.mbcap.sim.cli.CliRun.run;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.net.DatagramPacket;
 import java.net.DatagramSocket;
 import java.net.InetSocketAddress;
@@ -18,26 +17,12 @@ import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.sim.experiment.RealTimeSimulation;
-import picocli.CommandLine;
 
 /**
  * {@code run --realtime --udp --udp-port}: the beacons of a real-time run go where the output
  * says, so that another tool (mbcap-companion beacons) can listen; a real socket hears them.
  */
 class UdpPortTest {
-
-    private record Outcome(int code, String out, String err) {
-    }
-
-    private static Outcome run(String... args) {
-        CommandLine cmd = Main.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cmd.setOut(new PrintWriter(out));
-        cmd.setErr(new PrintWriter(err));
-        int code = cmd.execute(args);
-        return new Outcome(code, out.toString(), err.toString());
-    }
 
     @Test
     void aListenerOnThePrintedPortHearsBothUavs(@TempDir Path dir) throws Exception {
@@ -48,7 +33,7 @@ class UdpPortTest {
             listener.setReuseAddress(true);
             listener.bind(new InetSocketAddress(port));
             listener.setSoTimeout(500);
-            CompletableFuture<Outcome> flight = CompletableFuture.supplyAsync(() -> run("run",
+            CompletableFuture<CliRun> flight = CompletableFuture.supplyAsync(() -> run("run",
                     "../scenarios/examples/face-to-face.json", "--realtime", "--udp",
                     "--udp-port", Integer.toString(port), "--time-limit", "4", "--no-report",
                     "--out", dir.toString()));
@@ -65,7 +50,7 @@ class UdpPortTest {
                     heard.add(d.beacon().senderId());
                 }
             }
-            Outcome o = flight.get();
+            CliRun o = flight.get();
             assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
             assertThat(o.out()).contains("beacons: real UDP broadcast to 127.255.255.255:" + port
                     + " (mbcap-companion beacons --port " + port + " hears them)");
@@ -75,10 +60,10 @@ class UdpPortTest {
 
     @Test
     void aUdpPortNeedsUdpAndARealPort() {
-        Outcome alone = run("run", "--demo", "--udp-port", "15000");
+        CliRun alone = run("run", "--demo", "--udp-port", "15000");
         assertThat(alone.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(alone.err()).contains("--udp-port needs --udp");
-        Outcome zero = run("run", "--demo", "--realtime", "--udp", "--udp-port", "0");
+        CliRun zero = run("run", "--demo", "--realtime", "--udp", "--udp-port", "0");
         assertThat(zero.code()).isEqualTo(ExitCodes.USAGE);
     }
 }
