@@ -25,7 +25,6 @@ import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
-import org.mbcap.sim.radio.ChannelStats;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 
@@ -165,19 +164,8 @@ public final class RealTimeSimulation {
             Thread.currentThread().interrupt();
         }
         double t = recorder.seconds(clock.nanoTime());
-        for (SimUav u : uavs) {
-            u.closeStates(t);
-        }
-        monitor.finish(t);
-        double[] perUav = new double[uavs.size()];
-        for (int i = 0; i < perUav.length; i++) {
-            perUav[i] = monitor.minSeparationOf(i);
-        }
-        ChannelStats stats = radios.stats(t);
-        double wall = (System.nanoTime() - wallStart) / 1e9;
-        return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
-                monitor.minSeparation(), perUav, stats, recorder.markers(), t, wall,
-                interrupted, 0);
+        return SimulationResult.close(scenario, uavs, monitor, radios.stats(t),
+                recorder.markers(), t, wallStart, interrupted, 0);
     }
 
     /** Adds the control agent of UAV {@code s} (index {@code i}) when the run has control. */

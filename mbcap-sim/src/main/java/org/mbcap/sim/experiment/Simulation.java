@@ -340,18 +340,8 @@ public final class Simulation {
             int index = i;
             uavs.get(i).node().ifPresent(n -> inbox.drainTo(index, n.listener()));
         }
-        for (SimUav u : uavs) {
-            u.closeStates(t);
-        }
-        monitor.finish(t);
-        double wall = (System.nanoTime() - wallStart) / 1e9;
-        double[] perUav = new double[uavs.size()];
-        for (int i = 0; i < perUav.length; i++) {
-            perUav[i] = monitor.minSeparationOf(i);
-        }
-        return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
-                monitor.minSeparation(), perUav, channel.stats(), recorder.markers(), t, wall,
-                interrupted, scheduler.executed());
+        return SimulationResult.close(scenario, uavs, monitor, channel.stats(),
+                recorder.markers(), t, wallStart, interrupted, scheduler.executed());
     }
 
     private double seconds(long nanos) {

@@ -27,6 +27,28 @@ public record SimulationResult(Scenario scenario, List<SimUav> uavs,
         List<Marker> markers, double simulatedSeconds, double wallSeconds, boolean interrupted,
         long schedulerEvents) {
 
+    /**
+     * Ends a run at simulated second {@code t}: closes every UAV's state timeline and the
+     * monitor's open collisions, and gathers the result (the same close for the fast-time and
+     * both real-time engines).
+     */
+    static SimulationResult close(Scenario scenario, List<SimUav> uavs, CollisionMonitor monitor,
+            ChannelStats channel, List<Marker> markers, double t, long wallStart,
+            boolean interrupted, long schedulerEvents) {
+        for (SimUav u : uavs) {
+            u.closeStates(t);
+        }
+        monitor.finish(t);
+        double[] perUav = new double[uavs.size()];
+        for (int i = 0; i < perUav.length; i++) {
+            perUav[i] = monitor.minSeparationOf(i);
+        }
+        double wall = (System.nanoTime() - wallStart) / 1e9;
+        return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
+                monitor.minSeparation(), perUav, channel, markers, t, wall, interrupted,
+                schedulerEvents);
+    }
+
     /** Returns the smallest distance UAV {@code index} came to another airborne UAV [m]. */
     public double uavMinSeparation(int index) {
         return uavMinSeparations[index];

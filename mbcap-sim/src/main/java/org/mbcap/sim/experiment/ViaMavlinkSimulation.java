@@ -24,7 +24,6 @@ import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
-import org.mbcap.sim.radio.ChannelStats;
 import org.mbcap.sim.sitl.GeoFrame;
 import org.mbcap.sim.sitl.HomeLocation;
 import org.mbcap.sim.sitl.SitlCopter;
@@ -267,21 +266,9 @@ public final class ViaMavlinkSimulation {
             }
         }
         double t = recorder.seconds(clock.nanoTime());
-        List<SimUav> uavs = new ArrayList<>();
-        for (MavlinkFlight f : flights) {
-            f.uav().closeStates(t);
-            uavs.add(f.uav());
-        }
-        monitor.finish(t);
-        double[] perUav = new double[uavs.size()];
-        for (int i = 0; i < perUav.length; i++) {
-            perUav[i] = monitor.minSeparationOf(i);
-        }
-        ChannelStats stats = radios.stats(t);
-        double wall = (System.nanoTime() - wallStart) / 1e9;
-        return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
-                monitor.minSeparation(), perUav, stats, recorder.markers(), t, wall,
-                interrupted, 0);
+        List<SimUav> uavs = flights.stream().map(MavlinkFlight::uav).toList();
+        return SimulationResult.close(scenario, uavs, monitor, radios.stats(t),
+                recorder.markers(), t, wallStart, interrupted, 0);
     }
 
     /** Waits until every UAV is connected with its mission uploaded; true if interrupted. */
