@@ -26,18 +26,8 @@ class InterruptTest {
         Files.writeString(scenario, "{\"name\": \"long\", \"timeLimit\": 36000, "
                 + "\"randomFleet\": {\"uavs\": 200, \"waypoints\": 200}}");
         Path out = dir.resolve("out");
-        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process need = new ProcessBuilder("bash", Path.of("..", "tools", "test-env", "need.sh")
-                .toString(), "python3").inheritIO().start();
-        assertThat(need.waitFor()).as("python3 there or installed by need.sh").isZero();
-        // A JVM keeps SIGINT ignored if it inherits it ignored (a build started in the
-        // background, e.g. under nohup): python restores the default before exec'ing java.
-        Process p = new ProcessBuilder("python3", "-c", "import os, signal, sys; "
-                + "signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], "
-                + "sys.argv[1:])", java, "-cp", System.getProperty("java.class.path"),
-                Main.class.getName(), "run", scenario.toString(), "--out", out.toString())
-                .redirectErrorStream(true).redirectOutput(dir.resolve("log.txt").toFile())
-                .start();
+        Process p = SignallableSim.start(dir.resolve("log.txt"), "run", scenario.toString(),
+                "--out", out.toString());
         try {
             // Wait until the run is under way: the manifest exists and some time has flown.
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);

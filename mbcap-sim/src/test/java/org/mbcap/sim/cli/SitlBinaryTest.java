@@ -121,17 +121,8 @@ class SitlBinaryTest {
         Path binary = fakeArducopter(dir, -1);
         Path out = dir.resolve("out");
         Path log = dir.resolve("log.txt");
-        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process need = new ProcessBuilder("bash", Path.of("..", "tools", "test-env", "need.sh")
-                .toString(), "python3").inheritIO().start();
-        assertThat(need.waitFor()).as("python3 there or installed by need.sh").isZero();
-        // python restores SIGINT's default before exec'ing java (see InterruptTest).
-        Process p = new ProcessBuilder("python3", "-c", "import os, signal, sys; "
-                + "signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], "
-                + "sys.argv[1:])", java, "-cp", System.getProperty("java.class.path"),
-                Main.class.getName(), "run", scenario.toString(), "--sitl-binary",
-                binary.toString(), "--base-port", BASE_PORT, "--out", out.toString())
-                .redirectErrorStream(true).redirectOutput(log.toFile()).start();
+        Process p = SignallableSim.start(log, "run", scenario.toString(), "--sitl-binary",
+                binary.toString(), "--base-port", BASE_PORT, "--out", out.toString());
         try {
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(90);
             while (!Files.readString(log).contains("taking off")
