@@ -138,7 +138,7 @@ public final class Channel {
             scratchIndices = new int[size];
             scratchDistances = new double[size];
         }
-        Endpoint e = new Endpoint(this, count, uavId, position, receiver, streams,
+        Endpoint e = new Endpoint(this, count, uavId, position, streams,
                 scheduler.now(), framesEnded);
         int b = count * STRIDE;
         hot[b + TX_START] = Endpoint.NEVER;

@@ -35,7 +35,6 @@ public final class Endpoint implements Radio {
     final int index;
     final long uavId;
     final Supplier<UtmPoint> position;
-    final Receiver receiver;
     final RandomGenerator backoffRandom;
     final RandomGenerator lossRandom;
     final ArrayDeque<Transmission> queue = new ArrayDeque<>();
@@ -70,12 +69,11 @@ public final class Endpoint implements Radio {
     long lostBufferFull;
 
     Endpoint(Channel channel, int index, long uavId, Supplier<UtmPoint> position,
-            Receiver receiver, RandomStreams streams, long attachedAt, long framesEndedAtAttach) {
+            RandomStreams streams, long attachedAt, long framesEndedAtAttach) {
         this.channel = channel;
         this.index = index;
         this.uavId = uavId;
         this.position = position;
-        this.receiver = receiver;
         this.backoffRandom = streams.stream("radio-backoff", uavId);
         this.lossRandom = streams.stream("radio-loss", uavId);
         this.attachedAt = attachedAt;
