@@ -11,7 +11,9 @@ import org.mbcap.runtime.Clock;
  * <p>The queue is a binary heap over parallel primitive arrays: each slot holds the event's
  * time and one long packing its phase above its insertion number, so ordering two events
  * reads two arrays and never the event objects. Large fleets keep tens of thousands of events
- * pending, and comparisons through objects were a cache miss each.
+ * pending, and comparisons through objects were a cache miss each. The heap holds int
+ * handles into a pool of events rather than the events themselves: a sift moves primitives
+ * only, where moving references paid the collector's write barrier at every level.
  *
  * <p>Single-threaded: schedule and run from one thread.
  */
@@ -48,8 +50,13 @@ public final class EventScheduler implements Clock {
 
     private long[] times = new long[INITIAL_CAPACITY];
     private long[] keys = new long[INITIAL_CAPACITY];
-    private Event[] events = new Event[INITIAL_CAPACITY];
+    private int[] handles = new int[INITIAL_CAPACITY];
     private int size;
+    /** Pending events by handle; free handles are stacked in {@link #free}. */
+    private Event[] pool = new Event[INITIAL_CAPACITY];
+    private int pooled;
+    private int[] free = new int[INITIAL_CAPACITY];
+    private int freeCount;
     private long now;
     private long nextSeq;
     private long executed;
@@ -107,7 +114,7 @@ public final class EventScheduler implements Clock {
                     + now);
         }
         Event e = new Event(phase, task, period);
-        push(time, e);
+        push(time, acquire(e));
         return e;
     }
 
@@ -123,16 +130,20 @@ public final class EventScheduler implements Clock {
                 return;
             }
             long time = times[0];
-            Event e = events[0];
+            int h = handles[0];
+            Event e = pool[h];
             removeTop();
             if (e.cancelled) {
+                release(h);
                 continue;
             }
             now = time;
             executed++;
             e.task.run(now);
             if (e.period > 0 && !e.cancelled) {
-                push(time + e.period, e);
+                push(time + e.period, h);
+            } else {
+                release(h);
             }
         }
     }
@@ -142,14 +153,35 @@ public final class EventScheduler implements Clock {
         stopped = true;
     }
 
-    private void push(long time, Event e) {
+    /** Returns a handle for {@code e}, now pending. */
+    private int acquire(Event e) {
+        int h;
+        if (freeCount > 0) {
+            h = free[--freeCount];
+        } else {
+            if (pooled == pool.length) {
+                pool = Arrays.copyOf(pool, 2 * pooled);
+                free = Arrays.copyOf(free, 2 * pooled);
+            }
+            h = pooled++;
+        }
+        pool[h] = e;
+        return h;
+    }
+
+    private void release(int h) {
+        pool[h] = null;
+        free[freeCount++] = h;
+    }
+
+    private void push(long time, int h) {
         if (size == times.length) {
             int grown = 2 * size;
             times = Arrays.copyOf(times, grown);
             keys = Arrays.copyOf(keys, grown);
-            events = Arrays.copyOf(events, grown);
+            handles = Arrays.copyOf(handles, grown);
         }
-        long key = e.phaseKey | nextSeq++;
+        long key = pool[h].phaseKey | nextSeq++;
         int i = size++;
         // Sift up: move parents that come later down until the new event's place is found.
         while (i > 0) {
@@ -160,15 +192,14 @@ public final class EventScheduler implements Clock {
             move(parent, i);
             i = parent;
         }
-        set(i, time, key, e);
+        set(i, time, key, h);
     }
 
     private void removeTop() {
         int last = --size;
         long time = times[last];
         long key = keys[last];
-        Event e = events[last];
-        events[last] = null;
+        int h = handles[last];
         if (last == 0) {
             return;
         }
@@ -187,7 +218,7 @@ public final class EventScheduler implements Clock {
             move(child, i);
             i = child;
         }
-        set(i, time, key, e);
+        set(i, time, key, h);
     }
 
     private static boolean before(long timeA, long keyA, long timeB, long keyB) {
@@ -197,12 +228,12 @@ public final class EventScheduler implements Clock {
     private void move(int from, int to) {
         times[to] = times[from];
         keys[to] = keys[from];
-        events[to] = events[from];
+        handles[to] = handles[from];
     }
 
-    private void set(int i, long time, long key, Event e) {
+    private void set(int i, long time, long key, int h) {
         times[i] = time;
         keys[i] = key;
-        events[i] = e;
+        handles[i] = h;
     }
 }

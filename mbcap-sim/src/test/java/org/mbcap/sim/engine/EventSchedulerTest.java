@@ -107,6 +107,50 @@ class EventSchedulerTest {
     }
 
     @Test
+    void eventsScheduledWhileRunningReuseFreedSlotsAndKeepTheOrder() {
+        // Tasks schedule and cancel one-shot events as they run, so freed handles come back
+        // into use; each event must run once, in (time, phase, insertion) order.
+        EventScheduler s = new EventScheduler(0);
+        SplittableRandom random = new SplittableRandom(11);
+        Phase[] phases = Phase.values();
+        List<long[]> ran = new ArrayList<>();
+        List<Cancellable> open = new ArrayList<>();
+        long[] inserted = {0};
+        int[] live = {0};
+        EventScheduler.Task[] task = new EventScheduler.Task[1];
+        task[0] = now -> {
+            for (int k = random.nextInt(4); k > 0 && inserted[0] < 20_000; k--) {
+                Phase phase = phases[random.nextInt(phases.length)];
+                long time = now + 1 + random.nextLong(50);
+                long seq = inserted[0]++;
+                long[] record = {time, phase.ordinal(), seq};
+                open.add(s.at(time, phase, t -> {
+                    ran.add(record);
+                    task[0].run(t);
+                }));
+                live[0]++;
+            }
+            if (!open.isEmpty() && random.nextInt(8) == 0) {
+                open.remove(random.nextInt(open.size())).cancel();
+            }
+        };
+        for (int k = 0; k < 50; k++) {
+            task[0].run(0);
+        }
+        s.runUntil(Long.MAX_VALUE / 2);
+        assertThat(ran.size()).isGreaterThan(10_000);
+        for (int k = 1; k < ran.size(); k++) {
+            long[] a = ran.get(k - 1);
+            long[] b = ran.get(k);
+            boolean ordered = a[0] < b[0] || a[0] == b[0] && (a[1] < b[1]
+                    || a[1] == b[1] && a[2] < b[2]);
+            assertThat(ordered).as("event %d after %d", b[2], a[2]).isTrue();
+        }
+        assertThat(ran.stream().map(r -> r[2]).distinct().count()).isEqualTo(ran.size());
+        assertThat(s.pending()).isZero();
+    }
+
+    @Test
     void refusesThePast() {
         EventScheduler s = new EventScheduler(100);
         assertThatThrownBy(() -> s.at(99, Phase.PHYSICS, t -> { }))
