@@ -119,6 +119,20 @@ public final class BeaconCodec {
         buf.putLong(OFF_AGE, ageNanos);
     }
 
+    /**
+     * Reads the age field of an encoded beacon without decoding it [ns]: for a receiver that
+     * must date a resend whose other bytes it has seen (reference §2.2). Returns -1 if the
+     * range is shorter than a header; the value is not checked otherwise.
+     */
+    public static long peekAgeNanos(byte[] data, int offset, int length) {
+        Objects.checkFromIndexSize(offset, length, data.length);
+        if (length < HEADER_BYTES) {
+            return -1;
+        }
+        return ByteBuffer.wrap(data, offset, length).order(ByteOrder.LITTLE_ENDIAN)
+                .getLong(offset + OFF_AGE);
+    }
+
     /** Decodes a whole array; see {@link #decode(byte[], int, int)}. */
     public DecodeResult decode(byte[] data) {
         return decode(data, 0, data.length);

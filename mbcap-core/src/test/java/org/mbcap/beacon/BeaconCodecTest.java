@@ -88,6 +88,20 @@ class BeaconCodecTest {
                 10.0f, 2.5f, 350_000_000L, GOLDEN_BEACON.points()));
     }
 
+    @Test
+    void theAgeIsReadWithoutDecodingAndFollowsAPatch() {
+        byte[] bytes = DOUBLES.encode(GOLDEN_BEACON);
+        assertThat(BeaconCodec.peekAgeNanos(bytes, 0, bytes.length))
+                .isEqualTo(GOLDEN_BEACON.ageNanos());
+        BeaconCodec.patch(bytes, 4, ProtocolState.GO_ON_PLEASE, true, 7, 350_000_000L);
+        assertThat(BeaconCodec.peekAgeNanos(bytes, 0, bytes.length)).isEqualTo(350_000_000L);
+        byte[] framed = new byte[bytes.length + 5];
+        System.arraycopy(bytes, 0, framed, 5, bytes.length);
+        assertThat(BeaconCodec.peekAgeNanos(framed, 5, bytes.length)).isEqualTo(350_000_000L);
+        assertThat(BeaconCodec.peekAgeNanos(bytes, 0, BeaconCodec.HEADER_BYTES - 1))
+                .isEqualTo(-1);
+    }
+
     @ParameterizedTest(name = "{0} points -> {1} bytes (MBCAP-e), {2} bytes (MBCAP-i)")
     @CsvSource({"0, 40, 40", "1, 64, 52", "12, 328, 184", "17, 448, 244", "50, 1240, 640",
         "59, 1456, 748"})

@@ -65,13 +65,25 @@ final class RepeatFilter {
     DecodeResult accept(long fromId, byte[] data, int length, int receiverIndex, long now) {
         if (data != transmission) {
             transmission = data;
-            decoded = codec.decode(data, 0, length);
             sender = sender(fromId);
-            long dataTime = decoded instanceof DecodeResult.Decoded d
-                    ? now - d.beacon().ageNanos() : Long.MIN_VALUE;
-            repeat = sender.last != null && dataTime != Long.MIN_VALUE
-                    && Math.abs(dataTime - sender.lastDataTime) <= SAME_DATA
+            // A resend of a beacon that decoded is dated from its age field alone: it decodes
+            // too (its other bytes did), and only its receivers that missed the previous copy
+            // need it decoded. Most frames are such resends; decoding each was most of a
+            // run's garbage.
+            boolean resend = sender.last != null && sender.lastDataTime != Long.MIN_VALUE
                     && sameButAge(sender.last, sender.lastLength, data, length);
+            long dataTime;
+            if (resend) {
+                decoded = null;
+                long age = BeaconCodec.peekAgeNanos(data, 0, length);
+                dataTime = age >= 0 ? now - age : Long.MIN_VALUE;
+            } else {
+                decoded = codec.decode(data, 0, length);
+                dataTime = decoded instanceof DecodeResult.Decoded d
+                        ? now - d.beacon().ageNanos() : Long.MIN_VALUE;
+            }
+            repeat = resend && dataTime != Long.MIN_VALUE
+                    && Math.abs(dataTime - sender.lastDataTime) <= SAME_DATA;
             sender.lastDataTime = dataTime;
             long[] swap = sender.previous;
             sender.previous = sender.current;
@@ -90,6 +102,9 @@ final class RepeatFilter {
         if (held) {
             skipped++;
             return null;
+        }
+        if (decoded == null) {
+            decoded = codec.decode(data, 0, length);
         }
         return decoded;
     }

@@ -6,8 +6,10 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.DecodeResult;
 import org.mbcap.beacon.PointEncoding;
 import org.mbcap.beacon.ProtocolState;
+import org.mbcap.beacon.RejectReason;
 import org.mbcap.geo.UtmPoint;
 
 /** Only copies that would change nothing at the receiver are spared. */
@@ -30,8 +32,23 @@ class RepeatFilterTest {
         assertThat(f.accept(7, first, first.length, 1, 1000 * MS)).isNotNull();
         byte[] resend = beacon(ProtocolState.NORMAL, 200 * MS);
         assertThat(f.accept(7, resend, resend.length, 0, 1200 * MS)).isNull();
-        assertThat(f.accept(7, resend, resend.length, 2, 1200 * MS)).isNotNull();
+        // The resend is decoded only for the receiver that needs it, and decodes in full.
+        assertThat(f.accept(7, resend, resend.length, 2, 1200 * MS))
+                .isEqualTo(CODEC.decode(resend));
         assertThat(f.skipped()).isEqualTo(1);
+    }
+
+    @Test
+    void aResendWithABrokenAgeReachesEveryReceiverAsRejected() {
+        RepeatFilter f = new RepeatFilter(CODEC);
+        byte[] first = beacon(ProtocolState.NORMAL, 0);
+        f.accept(7, first, first.length, 0, 1000 * MS);
+        byte[] broken = beacon(ProtocolState.NORMAL, 0);
+        BeaconCodec.patch(broken, 0, ProtocolState.NORMAL, false, Beacon.NO_UAV, -5);
+        DecodeResult got = f.accept(7, broken, broken.length, 0, 1200 * MS);
+        assertThat(got).isInstanceOf(DecodeResult.Rejected.class);
+        assertThat(((DecodeResult.Rejected) got).reason()).isEqualTo(RejectReason.NEGATIVE_AGE);
+        assertThat(f.skipped()).isZero();
     }
 
     @Test
