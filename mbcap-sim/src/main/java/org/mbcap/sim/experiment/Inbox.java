@@ -79,8 +79,10 @@ final class Inbox {
                 Copy c = (Copy) held[k];
                 listener.onDecoded(c.decoded(), c.arrivedAt());
             }
-            held[k] = null;
         }
+        // A fresh array next time: G1's write barrier skips stores into young objects, and an
+        // inbox reused for minutes would be old, each append a card for the collector to scan.
+        items[receiver] = null;
         sizes[receiver] = 0;
     }
 }
