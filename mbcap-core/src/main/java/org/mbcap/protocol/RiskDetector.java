@@ -34,6 +34,11 @@ public final class RiskDetector {
      */
     public record Reach(double minX, double maxX, double minY, double maxY) {
 
+        /** Tells whether some point of {@code h} may lie inside: false means none does. */
+        boolean mayMeet(HeardBeacon h) {
+            return h.mayMeet(minX, maxX, minY, maxY);
+        }
+
         /** Tells whether some of the first {@code count} points lie inside. */
         boolean containsAny(List<UtmPoint> points, int count) {
             for (int j = 0; j < count; j++) {
@@ -81,7 +86,7 @@ public final class RiskDetector {
         boolean shortTerm = b.state() == ProtocolState.STAND_STILL
                 || b.state() == ProtocolState.GO_ON_PLEASE;
         int theirCount = shortTerm ? 1 : theirs.size();
-        if (!reach.containsAny(theirs, theirCount)) {
+        if (!reach.mayMeet(other) || !reach.containsAny(theirs, theirCount)) {
             return Optional.empty();
         }
         boolean checkTime = b.state() == ProtocolState.NORMAL

@@ -35,6 +35,48 @@ class BeaconCodecProperties {
         assertThat(FLOATS.encode(((DecodeResult.Decoded) decoded).beacon())).isEqualTo(bytes);
     }
 
+    /** A resend is dated from its age field alone; that field is what the decoder reads. */
+    @Property(tries = 1000)
+    void thePeekedAgeIsTheDecodedAge(@ForAll("beacons") Beacon beacon) {
+        byte[] bytes = DOUBLES.encode(beacon);
+        assertThat(BeaconCodec.peekAgeNanos(bytes, 0, bytes.length))
+                .isEqualTo(beacon.ageNanos());
+    }
+
+    /**
+     * The extent a heard beacon carries is exact as a first test of the risk check: whenever
+     * one of its points lies strictly inside a box, the beacon may meet that box.
+     */
+    @Property(tries = 3000)
+    void aBeaconMeetsEveryBoxThatHoldsOneOfItsPoints(@ForAll("beacons") Beacon beacon,
+            @ForAll("eastings") double x0, @ForAll("northings") double y0,
+            @ForAll("widths") double w, @ForAll("widths") double h) {
+        HeardBeacon heard = HeardBeacon.received(beacon, beacon.ageNanos());
+        boolean inside = beacon.points().stream().anyMatch(p -> p.x() > x0 && p.x() < x0 + w
+                && p.y() > y0 && p.y() < y0 + h);
+        if (inside) {
+            assertThat(heard.mayMeet(x0, x0 + w, y0, y0 + h)).isTrue();
+        }
+        if (beacon.points().isEmpty()) {
+            assertThat(heard.mayMeet(x0, x0 + w, y0, y0 + h)).isFalse();
+        }
+    }
+
+    @Provide
+    Arbitrary<Double> eastings() {
+        return Arbitraries.doubles().between(0, 1e6);
+    }
+
+    @Provide
+    Arbitrary<Double> northings() {
+        return Arbitraries.doubles().between(-1e6, 1e7);
+    }
+
+    @Provide
+    Arbitrary<Double> widths() {
+        return Arbitraries.doubles().between(0, 3e6);
+    }
+
     /** The decoder's whole contract: a beacon or a typed reason, never an exception. */
     @Property(tries = 5000)
     void arbitraryBytesDecodeOrAreRejectedWithAReason(
