@@ -66,8 +66,11 @@ public record BrakeModel(List<Piece> pieces) {
      * negative.
      */
     public double stoppingDistance(double speed) {
+        // Indexed, not for-each: each beacon's prediction asks, and the iterator showed in
+        // profiles of 1000-UAV runs.
         Piece piece = pieces.get(0);
-        for (Piece p : pieces) {
+        for (int i = 1; i < pieces.size(); i++) {
+            Piece p = pieces.get(i);
             if (speed >= p.fromSpeed()) {
                 piece = p;
             }
