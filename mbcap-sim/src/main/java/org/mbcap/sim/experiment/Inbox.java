@@ -48,6 +48,11 @@ final class Inbox {
         append(receiver, rejected);
     }
 
+    /** Appends a frame as the run dated it: a {@link HeardBeacon} or a {@link Copy}. */
+    void add(int receiver, Object dated) {
+        append(receiver, dated);
+    }
+
     /** Appends {@code decoded}, arrived at {@code arrivedAt}, to the inbox of {@code receiver}. */
     void add(int receiver, DecodeResult decoded, long arrivedAt) {
         if (decoded instanceof DecodeResult.Decoded d) {

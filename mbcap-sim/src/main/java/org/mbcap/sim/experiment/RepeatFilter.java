@@ -63,46 +63,92 @@ final class RepeatFilter {
      * {@code data} array (the channel's contract), which is how transmissions are told apart.
      */
     DecodeResult accept(long fromId, byte[] data, int length, int receiverIndex, long now) {
-        if (data != transmission) {
-            transmission = data;
-            sender = sender(fromId);
-            // A resend of a beacon that decoded is dated from its age field alone: it decodes
-            // too (its other bytes did), and only its receivers that missed the previous copy
-            // need it decoded. Most frames are such resends; decoding each was most of a
-            // run's garbage.
-            boolean resend = sender.last != null && sender.lastDataTime != Long.MIN_VALUE
-                    && sameButAge(sender.last, sender.lastLength, data, length);
-            long dataTime;
-            if (resend) {
-                decoded = null;
-                long age = BeaconCodec.peekAgeNanos(data, 0, length);
-                dataTime = age >= 0 ? now - age : Long.MIN_VALUE;
-            } else {
-                decoded = codec.decode(data, 0, length);
-                dataTime = decoded instanceof DecodeResult.Decoded d
-                        ? now - d.beacon().ageNanos() : Long.MIN_VALUE;
-            }
-            repeat = resend && dataTime != Long.MIN_VALUE
-                    && Math.abs(dataTime - sender.lastDataTime) <= SAME_DATA;
-            sender.lastDataTime = dataTime;
-            long[] swap = sender.previous;
-            sender.previous = sender.current;
-            sender.current = swap;
-            Arrays.fill(swap, 0L);
-            sender.last = data;
-            sender.lastLength = length;
-        }
+        begin(fromId, data, length, now);
         boolean held = repeat && get(sender.previous, receiverIndex);
-        int word = receiverIndex >>> 6;
-        if (word >= sender.current.length) {
-            sender.current = Arrays.copyOf(sender.current,
-                    Math.max(word + 1, 2 * sender.current.length));
-        }
-        sender.current[word] |= 1L << receiverIndex;
+        mark(receiverIndex);
         if (held) {
             skipped++;
             return null;
         }
+        return copy(data, length);
+    }
+
+    /**
+     * As {@link #accept} for each of the first {@code count} {@code receivers} of one
+     * transmission, in order: writes those that get a copy into {@code takers} (which must
+     * hold {@code count}) and returns how many; their copy is {@link #lastCopy()}.
+     */
+    int acceptAll(long fromId, byte[] data, int length, int[] receivers, int count, long now,
+            int[] takers) {
+        begin(fromId, data, length, now);
+        long[] previous = sender.previous;
+        int taking = 0;
+        for (int k = 0; k < count; k++) {
+            int r = receivers[k];
+            boolean held = repeat && get(previous, r);
+            mark(r);
+            if (held) {
+                skipped++;
+            } else {
+                takers[taking++] = r;
+            }
+        }
+        if (taking > 0) {
+            copy(data, length);
+        }
+        return taking;
+    }
+
+    /** Returns the decoded copy of the last transmission handed to a receiver. */
+    DecodeResult lastCopy() {
+        return decoded;
+    }
+
+    /** Starts on a transmission not seen before: who sent it, and is it a resend. */
+    private void begin(long fromId, byte[] data, int length, long now) {
+        if (data == transmission) {
+            return;
+        }
+        transmission = data;
+        sender = sender(fromId);
+        // A resend of a beacon that decoded is dated from its age field alone: it decodes
+        // too (its other bytes did), and only its receivers that missed the previous copy
+        // need it decoded. Most frames are such resends; decoding each was most of a run's
+        // garbage.
+        boolean resend = sender.last != null && sender.lastDataTime != Long.MIN_VALUE
+                && sameButAge(sender.last, sender.lastLength, data, length);
+        long dataTime;
+        if (resend) {
+            decoded = null;
+            long age = BeaconCodec.peekAgeNanos(data, 0, length);
+            dataTime = age >= 0 ? now - age : Long.MIN_VALUE;
+        } else {
+            decoded = codec.decode(data, 0, length);
+            dataTime = decoded instanceof DecodeResult.Decoded d
+                    ? now - d.beacon().ageNanos() : Long.MIN_VALUE;
+        }
+        repeat = resend && dataTime != Long.MIN_VALUE
+                && Math.abs(dataTime - sender.lastDataTime) <= SAME_DATA;
+        sender.lastDataTime = dataTime;
+        long[] swap = sender.previous;
+        sender.previous = sender.current;
+        sender.current = swap;
+        Arrays.fill(swap, 0L);
+        sender.last = data;
+        sender.lastLength = length;
+    }
+
+    /** Notes that receiver {@code i} got the current transmission. */
+    private void mark(int i) {
+        int word = i >>> 6;
+        if (word >= sender.current.length) {
+            sender.current = Arrays.copyOf(sender.current,
+                    Math.max(word + 1, 2 * sender.current.length));
+        }
+        sender.current[word] |= 1L << i;
+    }
+
+    private DecodeResult copy(byte[] data, int length) {
         if (decoded == null) {
             decoded = codec.decode(data, 0, length);
         }

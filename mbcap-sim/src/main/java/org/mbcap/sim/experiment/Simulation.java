@@ -66,6 +66,7 @@ public final class Simulation {
     private Inbox.Copy lastRejected;
     private final FaultInjector faults;
     private final boolean faulty;
+    private int[] takers = new int[16];
     private int flying;
     private boolean interrupted;
     private long wallStart;
@@ -89,6 +90,7 @@ public final class Simulation {
         }
         this.faults = new FaultInjector(scenario.faults(), ids, streams);
         this.faulty = !scenario.faults().isNone();
+        boolean anyVerifies = false;
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
             CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
@@ -116,6 +118,7 @@ public final class Simulation {
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
                 Listener verifying = node.listener().verifies() ? node.listener() : null;
+                anyVerifies |= verifying != null;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
                         (from, data, len, now) -> deliver(verifying, index, from, data, len,
                                 now)));
@@ -126,6 +129,10 @@ public final class Simulation {
             byId.put(s.id(), uav);
         }
         scenario.faults().spoofer().ifPresent(this::attachSpoofer);
+        if (!faulty && !anyVerifies && repeats != null) {
+            // Signatures are checked per receiver on arrival, and faults draw per receiver.
+            channel.deliverFramesTo(this::frameEnded);
+        }
         this.monitor = CollisionMonitor.paper(ids);
         monitor.onClose(recorder::onCollision);
         int n = uavs.size();
@@ -245,19 +252,7 @@ public final class Simulation {
             return;
         }
         if (!faulty) {
-            // Every receiver hears the frame at the same instant: date it once for all.
-            if (copy != lastDecoded || now != lastArrival) {
-                lastDecoded = copy;
-                lastArrival = now;
-                lastHeard = copy instanceof DecodeResult.Decoded d
-                        ? HeardBeacon.received(d.beacon(), now) : null;
-                lastRejected = lastHeard == null ? new Inbox.Copy(copy, now) : null;
-            }
-            if (lastHeard != null) {
-                inbox.add(index, lastHeard);
-            } else {
-                inbox.add(index, lastRejected);
-            }
+            inbox.add(index, dated(copy, now));
             return;
         }
         // The receiver stamps arrivals with its own clock, which a clock jump moves.
@@ -267,6 +262,39 @@ public final class Simulation {
         } else {
             scheduler.at(now + delay, Phase.RADIO, t -> inbox.add(index, copy,
                     receivedAt(index, t)));
+        }
+    }
+
+    /**
+     * Returns {@code copy}, arrived {@code now}, as inboxes hold it: every receiver hears the
+     * frame at the same instant, so it is dated once for all.
+     */
+    private Object dated(DecodeResult copy, long now) {
+        if (copy != lastDecoded || now != lastArrival) {
+            lastDecoded = copy;
+            lastArrival = now;
+            lastHeard = copy instanceof DecodeResult.Decoded d
+                    ? HeardBeacon.received(d.beacon(), now) : null;
+            lastRejected = lastHeard == null ? new Inbox.Copy(copy, now) : null;
+        }
+        return lastHeard != null ? lastHeard : lastRejected;
+    }
+
+    /**
+     * The end of a frame, for a run without faults or signatures: the same as {@link
+     * #deliver} to each receiver in turn, in one pass over them.
+     */
+    private void frameEnded(long from, byte[] data, int length, long now, int[] receivers,
+            int count) {
+        if (takers.length < count) {
+            takers = new int[Math.max(count, 2 * takers.length)];
+        }
+        int taking = repeats.acceptAll(from, data, length, receivers, count, now, takers);
+        if (taking > 0) {
+            Object copy = dated(repeats.lastCopy(), now);
+            for (int k = 0; k < taking; k++) {
+                inbox.add(takers[k], copy);
+            }
         }
     }
 

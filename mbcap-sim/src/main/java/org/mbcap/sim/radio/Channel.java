@@ -92,6 +92,8 @@ public final class Channel {
     private long refreshedAt;
     private long lastFrame;
     private long framesEnded;
+    private FrameReceivers frameReceivers;
+    private int[] batch = new int[16];
 
     /** Creates an empty channel whose random streams derive from {@code seed}. */
     public Channel(ChannelConfig config, EventScheduler scheduler, long seed) {
@@ -137,6 +139,7 @@ public final class Channel {
             ys = Arrays.copyOf(ys, size);
             scratchIndices = new int[size];
             scratchDistances = new double[size];
+            batch = new int[size];
         }
         Endpoint e = new Endpoint(this, count, uavId, position, streams,
                 scheduler.now(), framesEnded);
@@ -152,6 +155,16 @@ public final class Channel {
         byId.put(uavId, e);
         stale = true;
         return e;
+    }
+
+    /**
+     * Hands each frame's deliveries to {@code sink} in one call, instead of one call to each
+     * receiving UAV's {@link Receiver}: a fast-time run sorts a frame's 80 receivers into
+     * those that hold it already and those that need it in one pass. The counters and the
+     * rules are the same; null goes back to the receivers.
+     */
+    public void deliverFramesTo(FrameReceivers sink) {
+        this.frameReceivers = sink;
     }
 
     /** Returns the radio of UAV {@code uavId}, if attached. */
@@ -286,6 +299,9 @@ public final class Channel {
         boolean tooBig = length > config.receiveBufferBytes();
         long[] h = hot;
         Receiver[] sinks = receivers;
+        FrameReceivers whole = frameReceivers;
+        int[] got = batch;
+        int gotCount = 0;
         int[] rs = tx.receivers;
         for (int k = 0; k < tx.receiverCount; k++) {
             int ri = rs[k];
@@ -305,8 +321,15 @@ public final class Channel {
                 endpoints[ri].lostBufferFull++;
             } else {
                 h[rb + RECEIVED]++;
-                sinks[ri].receive(s.uavId, data, length, now);
+                if (whole != null) {
+                    got[gotCount++] = ri;
+                } else {
+                    sinks[ri].receive(s.uavId, data, length, now);
+                }
             }
+        }
+        if (gotCount > 0) {
+            whole.received(s.uavId, data, length, now, got, gotCount);
         }
         tx.clear();
         spare.push(tx);

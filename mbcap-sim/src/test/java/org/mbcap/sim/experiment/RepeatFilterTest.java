@@ -2,7 +2,10 @@ package org.mbcap.sim.experiment;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
+import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
@@ -49,6 +52,52 @@ class RepeatFilterTest {
         assertThat(got).isInstanceOf(DecodeResult.Rejected.class);
         assertThat(((DecodeResult.Rejected) got).reason()).isEqualTo(RejectReason.NEGATIVE_AGE);
         assertThat(f.skipped()).isZero();
+    }
+
+    @Test
+    void aWholeFrameAtOnceDecidesAsEachReceiverInTurn() {
+        // Random receivers hear random copies of three senders' beacons, resends and new
+        // predictions mixed: acceptAll must pick exactly the receivers accept picks.
+        SplittableRandom random = new SplittableRandom(5);
+        RepeatFilter one = new RepeatFilter(CODEC);
+        RepeatFilter all = new RepeatFilter(CODEC);
+        int[] receivers = new int[150];
+        int[] takers = new int[150];
+        long now = 1000 * MS;
+        int took = 0;
+        for (int frame = 0; frame < 400; frame++) {
+            now += 40 * MS;
+            long from = 1 + random.nextInt(3);
+            ProtocolState state = random.nextInt(10) == 0 ? ProtocolState.STAND_STILL
+                    : ProtocolState.NORMAL;
+            long age = random.nextInt(5) == 0 ? 0 : (now / MS % 1000) * MS;
+            byte[] data = CODEC.encode(new Beacon(from, 0, state, false, Beacon.NO_UAV, 10f,
+                    0f, age, List.of(new UtmPoint(from, 2, 3))));
+            int count = 0;
+            for (int r = 0; r < receivers.length; r++) {
+                if (random.nextInt(3) > 0) {
+                    receivers[count++] = r;
+                }
+            }
+            List<Integer> expected = new ArrayList<>();
+            DecodeResult copy = null;
+            for (int k = 0; k < count; k++) {
+                DecodeResult c = one.accept(from, data, data.length, receivers[k], now);
+                if (c != null) {
+                    expected.add(receivers[k]);
+                    copy = c;
+                }
+            }
+            int taking = all.acceptAll(from, data, data.length, receivers, count, now, takers);
+            assertThat(Arrays.stream(takers, 0, taking).boxed().toList())
+                    .isEqualTo(expected);
+            if (taking > 0) {
+                assertThat(all.lastCopy()).isEqualTo(copy);
+            }
+            took += taking;
+        }
+        assertThat(all.skipped()).isEqualTo(one.skipped()).isPositive();
+        assertThat(took).isPositive();
     }
 
     @Test

@@ -7,8 +7,10 @@ import static org.mbcap.sim.radio.ChannelFixture.BEACON_AIRTIME;
 import static org.mbcap.sim.radio.ChannelFixture.MICROS;
 import static org.mbcap.sim.radio.ChannelFixture.MILLIS;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.SplittableRandom;
 import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
 import org.mbcap.geo.UtmPoint;
@@ -404,5 +406,43 @@ class ChannelTest {
         assertThat(a.stats().sent()).isZero();
         assertThat(f.channel.endpoint(0)).containsSame(a);
         assertThat(f.channel.endpoint(9)).isEmpty();
+    }
+
+    @Test
+    void framesHandedOverWholeReachTheSameReceiversAsOneByOne() {
+        // A busy patch of 40 UAVs, some out of each other's range: carrier sense, collisions
+        // and half duplex all bite, and the frame sink must see what the receivers saw.
+        ChannelFixture one = new ChannelFixture(DEFAULTS, 3);
+        ChannelFixture whole = new ChannelFixture(DEFAULTS, 3);
+        List<List<Reception>> byIndex = new ArrayList<>();
+        whole.channel.deliverFramesTo((from, data, length, now, receivers, count) -> {
+            for (int k = 0; k < count; k++) {
+                byIndex.get(receivers[k]).add(new Reception(from, now, data, length));
+            }
+        });
+        SplittableRandom random = new SplittableRandom(9);
+        for (long id = 0; id < 40; id++) {
+            double x = random.nextDouble(1500);
+            double y = random.nextDouble(1500);
+            long first = random.nextLong(200 * MILLIS);
+            for (ChannelFixture f : List.of(one, whole)) {
+                f.place(id, x, y);
+                f.beaconsEvery(id, first, 200 * MILLIS, 328);
+            }
+            byIndex.add(new ArrayList<>());
+        }
+        one.runUntil(3_000 * MILLIS);
+        whole.runUntil(3_000 * MILLIS);
+        long delivered = 0;
+        for (int id = 0; id < 40; id++) {
+            assertThat(whole.heardBy(id)).isEmpty();
+            assertThat(byIndex.get(id)).extracting(Reception::from, Reception::at)
+                    .isEqualTo(one.heardBy(id).stream()
+                            .map(r -> tuple(r.from(), r.at())).toList());
+            assertThat(whole.stats(id)).isEqualTo(one.stats(id));
+            delivered += one.heardBy(id).size();
+        }
+        assertThat(delivered).isGreaterThan(1000);
+        assertThat(one.channel.stats().lostToCollision()).isPositive();
     }
 }
