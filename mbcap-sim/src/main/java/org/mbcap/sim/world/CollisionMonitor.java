@@ -127,17 +127,32 @@ public final class CollisionMonitor {
             }
         } else {
             int m = sortByCell(x, y, airborne);
+            // Where the cells of the column to the right begin, from the one below: these
+            // keys only grow from cell to cell in sort order, so one pointer walks forward
+            // where a binary search per neighbour cell was 2 % of a 1000-UAV run.
+            int right = 0;
             for (int a = 0; a < m; ) {
                 long cell = sorted[a] >>> INDEX_BITS;
                 int aEnd = runEnd(a, m);
                 int cx = (int) (cell >>> CELL_BITS) - CELL_OFFSET;
                 int cy = (int) (cell & CELL_MASK) - CELL_OFFSET;
                 cellPairs(t, a, aEnd, a, aEnd, true, x, y, z, airborne, landing);
-                // The neighbours after this cell in sort order: up, and the three to the right.
-                neighbour(t, a, aEnd, cellKey(cx, cy + 1), m, x, y, z, airborne, landing);
-                for (int dy = -1; dy <= 1; dy++) {
-                    neighbour(t, a, aEnd, cellKey(cx + 1, cy + dy), m, x, y, z, airborne,
+                // The neighbours after this cell in sort order: up (the next key, so the next
+                // run if anywhere), and the three to the right.
+                if (aEnd < m && (sorted[aEnd] >>> INDEX_BITS) == cellKey(cx, cy + 1)) {
+                    cellPairs(t, a, aEnd, aEnd, runEnd(aEnd, m), false, x, y, z, airborne,
                             landing);
+                }
+                right = from(right, cellKey(cx + 1, cy - 1), m);
+                int b = right;
+                for (int dy = -1; dy <= 1; dy++) {
+                    long key = cellKey(cx + 1, cy + dy);
+                    b = from(b, key, m);
+                    if (b < m && (sorted[b] >>> INDEX_BITS) == key) {
+                        int bEnd = runEnd(b, m);
+                        cellPairs(t, a, aEnd, b, bEnd, false, x, y, z, airborne, landing);
+                        b = bEnd;
+                    }
                 }
                 a = aEnd;
             }
@@ -145,12 +160,12 @@ public final class CollisionMonitor {
         closeSeparated(t, x, y, z, airborne);
     }
 
-    private void neighbour(double t, int a, int aEnd, long cell, int m, double[] x,
-            double[] y, double[] z, boolean[] airborne, boolean[] landing) {
-        int b = firstOf(cell, m);
-        if (b < m && (sorted[b] >>> INDEX_BITS) == cell) {
-            cellPairs(t, a, aEnd, b, runEnd(b, m), false, x, y, z, airborne, landing);
+    /** Returns the first position from {@code i} whose cell key is at least {@code cell}. */
+    private int from(int i, long cell, int m) {
+        while (i < m && (sorted[i] >>> INDEX_BITS) < cell) {
+            i++;
         }
+        return i;
     }
 
     private void cellPairs(double t, int a, int aEnd, int b, int bEnd, boolean same,
@@ -301,22 +316,6 @@ public final class CollisionMonitor {
             i++;
         }
         return i;
-    }
-
-    /** Returns the first position whose cell key is at least {@code cell}. */
-    private int firstOf(long cell, int m) {
-        long target = cell << INDEX_BITS;
-        int lo = 0;
-        int hi = m;
-        while (lo < hi) {
-            int mid = (lo + hi) >>> 1;
-            if (sorted[mid] < target) {
-                lo = mid + 1;
-            } else {
-                hi = mid;
-            }
-        }
-        return lo;
     }
 
     /** Packs cell (cx, cy) into 44 bits, ordered by cx then cy. */
