@@ -75,18 +75,26 @@ public final class BeaconTable {
      * at one instant dates it once and shares the immutable record among their tables.
      */
     public Offer offer(HeardBeacon heard) {
-        return offer(heard.beacon(), heard.receivedAtNanos(), heard);
+        // Read from the record's copies: the beacon itself may be out of cache by now.
+        return offer(heard.senderId(), heard.hasPoints(), heard.ageNanos(), null,
+                heard.receivedAtNanos(), heard);
     }
 
     private Offer offer(Beacon beacon, long receivedAtNanos, HeardBeacon heard) {
-        if (beacon.senderId() == ownId) {
+        return offer(beacon.senderId(), !beacon.points().isEmpty(), beacon.ageNanos(), beacon,
+                receivedAtNanos, heard);
+    }
+
+    /** Stores {@code heard}, or the beacon dated then, if it is news. */
+    private Offer offer(long id, boolean hasPoints, long ageNanos, Beacon beacon,
+            long receivedAtNanos, HeardBeacon heard) {
+        if (id == ownId) {
             return Offer.OWN;
         }
-        if (beacon.points().isEmpty()) {
+        if (!hasPoints) {
             return Offer.EMPTY;
         }
-        long id = beacon.senderId();
-        long dataTime = receivedAtNanos - beacon.ageNanos();
+        long dataTime = receivedAtNanos - ageNanos;
         HeardBeacon[] s = slots;
         long[] keys = ids;
         int mask = s.length - 1;

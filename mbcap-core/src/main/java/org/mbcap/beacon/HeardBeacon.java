@@ -10,8 +10,9 @@ import org.mbcap.geo.UtmPoint;
  *
  * <p>It also carries the horizontal extent of the beacon's points, computed once: the risk
  * check (paper §4.4) first asks whether that box meets the own prediction's reach, which
- * rules out most neighbours with four comparisons instead of a walk over their points. A
- * class rather than a record only to hold that derived box.
+ * rules out most neighbours with four comparisons instead of a walk over their points. It
+ * keeps copies of the fields a {@link BeaconTable} offer reads, too, so that storing it
+ * touches this object only. A class rather than a record only to hold these.
  */
 public final class HeardBeacon {
 
@@ -22,6 +23,9 @@ public final class HeardBeacon {
     private final double maxX;
     private final double minY;
     private final double maxY;
+    private final long senderId;
+    private final long ageNanos;
+    private final boolean hasPoints;
 
     /**
      * Creates the record of {@code beacon}.
@@ -40,7 +44,10 @@ public final class HeardBeacon {
         double x1 = Double.NEGATIVE_INFINITY;
         double y0 = Double.POSITIVE_INFINITY;
         double y1 = Double.NEGATIVE_INFINITY;
+        this.senderId = beacon.senderId();
+        this.ageNanos = beacon.ageNanos();
         List<UtmPoint> points = beacon.points();
+        this.hasPoints = !points.isEmpty();
         for (int i = 0; i < points.size(); i++) {
             UtmPoint p = points.get(i);
             x0 = Math.min(x0, p.x());
@@ -76,7 +83,17 @@ public final class HeardBeacon {
 
     /** Returns the sender's id. */
     public long senderId() {
-        return beacon.senderId();
+        return senderId;
+    }
+
+    /** The beacon's age field [ns], for the table. */
+    long ageNanos() {
+        return ageNanos;
+    }
+
+    /** Tells whether the beacon carries any point, for the table. */
+    boolean hasPoints() {
+        return hasPoints;
     }
 
     /**
