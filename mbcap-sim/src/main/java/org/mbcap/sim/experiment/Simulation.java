@@ -91,6 +91,7 @@ public final class Simulation {
         this.faults = new FaultInjector(scenario.faults(), ids, streams);
         this.faulty = !scenario.faults().isNone();
         boolean anyVerifies = false;
+        int attached = 0;
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
             CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
@@ -119,6 +120,7 @@ public final class Simulation {
                 self[0] = uav;
                 Listener verifying = node.listener().verifies() ? node.listener() : null;
                 anyVerifies |= verifying != null;
+                attached++;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
                         (from, data, len, now) -> deliver(verifying, index, from, data, len,
                                 now)));
@@ -129,8 +131,9 @@ public final class Simulation {
             byId.put(s.id(), uav);
         }
         scenario.faults().spoofer().ifPresent(this::attachSpoofer);
-        if (!faulty && !anyVerifies && repeats != null) {
+        if (!faulty && !anyVerifies && repeats != null && attached == uavs.size()) {
             // Signatures are checked per receiver on arrival, and faults draw per receiver.
+            // Every UAV attached in order, so a channel index is the UAV's index.
             channel.deliverFramesTo(this::frameEnded);
         }
         this.monitor = CollisionMonitor.paper(ids);
