@@ -12,7 +12,6 @@ import org.mbcap.control.AgentSetup;
 import org.mbcap.control.ControlAgent;
 import org.mbcap.control.ControlEndpoint;
 import org.mbcap.copter.FlightMode;
-import org.mbcap.geo.UtmPoint;
 import org.mbcap.net.DatagramSource;
 import org.mbcap.net.Radio;
 import org.mbcap.protocol.MbcapParams;
@@ -211,11 +210,6 @@ public final class RealTimeSimulation {
         /** Runs until every UAV finished, the time limit, or an interruption (true). */
         boolean runUntilDone(long limitNanos) {
             int n = uavs.size();
-            double[] xs = new double[n];
-            double[] ys = new double[n];
-            double[] zs = new double[n];
-            boolean[] air = new boolean[n];
-            boolean[] landing = new boolean[n];
             long last = clock.nanoTime();
             long nextMonitor = last + MONITOR_PERIOD;
             long nextPoll = last + 1_000_000_000L;
@@ -248,21 +242,18 @@ public final class RealTimeSimulation {
                     nextMonitor += MONITOR_PERIOD;
                     for (int i = 0; i < n; i++) {
                         SynchronizedCopter c = copters.get(i);
-                        UtmPoint p = c.truePosition();
-                        xs[i] = p.x();
-                        ys[i] = p.y();
-                        zs[i] = p.z();
-                        air[i] = c.armed() && !c.landed();
-                        flown[i] |= air[i];
-                        landing[i] = c.mode() == FlightMode.LAND || uavs.get(i).setup()
-                                .flightPlan().isFinished(c.lastReachedSeq());
+                        boolean air = c.armed() && !c.landed();
+                        flown[i] |= air;
+                        monitor.place(i, c.truePosition(), air, c.mode() == FlightMode.LAND
+                                || uavs.get(i).setup().flightPlan()
+                                        .isFinished(c.lastReachedSeq()));
                         SimUav u = uavs.get(i);
                         if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
                             u.finished(recorder.seconds(now));
                             recorder.record(now, u.id(), "finished");
                         }
                     }
-                    monitor.check(recorder.seconds(now), xs, ys, zs, air, landing);
+                    monitor.check(recorder.seconds(now));
                 }
                 if (now >= nextPoll) {
                     nextPoll += 1_000_000_000L;

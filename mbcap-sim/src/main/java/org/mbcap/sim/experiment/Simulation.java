@@ -53,11 +53,6 @@ public final class Simulation {
     private final Channel channel;
     private final CollisionMonitor monitor;
     private final BeaconCodec codec;
-    private final double[] xs;
-    private final double[] ys;
-    private final double[] zs;
-    private final boolean[] airborne;
-    private final boolean[] landing;
     private final RepeatFilter repeats;
     private final Inbox inbox;
     private DecodeResult lastDecoded;
@@ -138,12 +133,6 @@ public final class Simulation {
         }
         this.monitor = CollisionMonitor.paper(ids);
         monitor.onClose(recorder::onCollision);
-        int n = uavs.size();
-        xs = new double[n];
-        ys = new double[n];
-        zs = new double[n];
-        airborne = new boolean[n];
-        landing = new boolean[n];
         schedule(params);
     }
 
@@ -316,22 +305,18 @@ public final class Simulation {
         for (int i = 0; i < uavs.size(); i++) {
             SimUav u = uavs.get(i);
             VirtualCopter c = u.copter();
-            UtmPoint p = c.truePosition();
-            xs[i] = p.x();
-            ys[i] = p.y();
-            zs[i] = p.z();
-            airborne[i] = c.armed() && !c.landed();
             // Landing as the reference's detector counts it (§7.5): in LAND, or past the last
             // waypoint on the way down; the protocol is off then (paper §4.4).
-            landing[i] = c.mode() == FlightMode.LAND
-                    || u.setup().flightPlan().isFinished(c.lastReachedSeq());
+            monitor.place(i, c.truePosition(), c.armed() && !c.landed(),
+                    c.mode() == FlightMode.LAND
+                            || u.setup().flightPlan().isFinished(c.lastReachedSeq()));
             if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
                 u.finished(t);
                 flying--;
                 recorder.record(now, u.id(), "finished");
             }
         }
-        monitor.check(t, xs, ys, zs, airborne, landing);
+        monitor.check(t);
         if (faulty) {
             faults.observe(now, uavs);
         }

@@ -297,11 +297,6 @@ public final class ViaMavlinkSimulation {
     private boolean watch(List<MavlinkFlight> flights, CollisionMonitor monitor,
             RunRecorder recorder, Clock clock, long release) {
         int n = flights.size();
-        double[] xs = new double[n];
-        double[] ys = new double[n];
-        double[] zs = new double[n];
-        boolean[] air = new boolean[n];
-        boolean[] landing = new boolean[n];
         long limit = Math.round(scenario.timeLimit() * 1e9);
         long nextMonitor = clock.nanoTime();
         long nextSample = nextMonitor;
@@ -318,14 +313,11 @@ public final class ViaMavlinkSimulation {
                 nextMonitor += MONITOR_PERIOD;
                 for (int i = 0; i < n; i++) {
                     MavlinkFlight.Truth s = flights.get(i).truth();
-                    xs[i] = s.position().x();
-                    ys[i] = s.position().y();
-                    zs[i] = s.position().z();
-                    air[i] = s.air();
-                    landing[i] = s.mode() == FlightMode.LAND || flights.get(i).setup()
-                            .flightPlan().isFinished(s.lastReachedSeq());
+                    monitor.place(i, s.position(), s.air(), s.mode() == FlightMode.LAND
+                            || flights.get(i).setup().flightPlan()
+                                    .isFinished(s.lastReachedSeq()));
                 }
-                monitor.check(recorder.seconds(now), xs, ys, zs, air, landing);
+                monitor.check(recorder.seconds(now));
             }
             if (now >= nextPoll) {
                 nextPoll += POLL_PERIOD;

@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.function.Consumer;
 import org.mbcap.geo.PlanarGeometry;
+import org.mbcap.geo.UtmPoint;
 
 /**
  * Watches ground truth for collisions between UAVs (reference Decision 7): a collision is an
@@ -58,6 +59,12 @@ public final class CollisionMonitor {
     private final double[] uavMinSeparation;
     private double minSeparation = Double.POSITIVE_INFINITY;
     private long[] sorted = new long[0];
+    // The fleet as place() last put it, for check(t).
+    private final double[] placedX;
+    private final double[] placedY;
+    private final double[] placedZ;
+    private final boolean[] placedAirborne;
+    private final boolean[] placedLanding;
     private Consumer<Event> onClose = e -> { };
 
     private static final class Open {
@@ -94,6 +101,11 @@ public final class CollisionMonitor {
             throw new IllegalArgumentException("need 0 < hard <= soft and vertical > 0");
         }
         this.ids = ids.clone();
+        this.placedX = new double[ids.length];
+        this.placedY = new double[ids.length];
+        this.placedZ = new double[ids.length];
+        this.placedAirborne = new boolean[ids.length];
+        this.placedLanding = new boolean[ids.length];
         this.exactUpTo = exactUpTo;
         this.soft = soft;
         this.hard = hard;
@@ -110,6 +122,23 @@ public final class CollisionMonitor {
     /** Creates a monitor with the paper's thresholds: 5 m soft, 4 m hard, 20 m vertical. */
     public static CollisionMonitor paper(long[] ids) {
         return new CollisionMonitor(ids, 5.0, 4.0, 20.0);
+    }
+
+    /**
+     * Places UAV {@code i} for the next {@link #check(double)}: at its true position {@code p},
+     * counting only if {@code airborne}, and landing if {@code landing}.
+     */
+    public void place(int i, UtmPoint p, boolean airborne, boolean landing) {
+        placedX[i] = p.x();
+        placedY[i] = p.y();
+        placedZ[i] = p.z();
+        placedAirborne[i] = airborne;
+        placedLanding[i] = landing;
+    }
+
+    /** Checks the fleet at time {@code t} [s] where {@link #place} last put each UAV. */
+    public void check(double t) {
+        check(t, placedX, placedY, placedZ, placedAirborne, placedLanding);
     }
 
     /**

@@ -5,7 +5,6 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.copter.FlightMode;
-import org.mbcap.geo.UtmPoint;
 import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.sitl.SitlServer;
 import org.mbcap.sim.sitl.VehicleState;
@@ -59,27 +58,17 @@ final class GroundTruth implements AutoCloseable {
     }
 
     private void sampleOnce() {
-        int n = autoAt.length;
-        double[] x = new double[n];
-        double[] y = new double[n];
-        double[] z = new double[n];
-        boolean[] airborne = new boolean[n];
-        boolean[] landing = new boolean[n];
         double t = seconds();
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < autoAt.length; i++) {
             SitlCopter c = server.copter(i);
-            UtmPoint p = c.truePosition();
             VehicleState s = c.state();
-            x[i] = p.x();
-            y[i] = p.y();
-            z[i] = p.z();
-            airborne[i] = s.armed() && !s.landed();
-            landing[i] = s.mode() == FlightMode.LAND;
-            if (Double.isNaN(autoAt[i]) && s.mode() == FlightMode.AUTO && airborne[i]) {
+            boolean airborne = s.armed() && !s.landed();
+            monitor.place(i, c.truePosition(), airborne, s.mode() == FlightMode.LAND);
+            if (Double.isNaN(autoAt[i]) && s.mode() == FlightMode.AUTO && airborne) {
                 autoAt[i] = t;
             }
         }
-        monitor.check(t, x, y, z, airborne, landing);
+        monitor.check(t);
         samples++;
     }
 

@@ -6,6 +6,7 @@ import java.util.random.RandomGenerator;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
+import org.mbcap.geo.UtmPoint;
 import org.mbcap.sim.engine.RandomStreams;
 
 /** The grid finds the same collisions as pairing every UAV with every other. */
@@ -20,6 +21,8 @@ class CollisionMonitorProperties {
         }
         CollisionMonitor grid = new CollisionMonitor(ids, 5, 4, 20, 0);
         CollisionMonitor exact = new CollisionMonitor(ids, 5, 4, 20, Integer.MAX_VALUE);
+        // Fed one UAV at a time, as the engines do.
+        CollisionMonitor placed = new CollisionMonitor(ids, 5, 4, 20, 0);
         RandomGenerator rng = new RandomStreams(seed).stream("monitor");
         double[] x = new double[n];
         double[] y = new double[n];
@@ -42,8 +45,14 @@ class CollisionMonitorProperties {
             }
             grid.check(step, x, y, z, air, landing);
             exact.check(step, x, y, z, air, landing);
+            for (int i = 0; i < n; i++) {
+                placed.place(i, new UtmPoint(x[i], y[i], z[i]), air[i], landing[i]);
+            }
+            placed.check(step);
         }
         assertThat(grid.events()).isEqualTo(exact.events());
+        assertThat(placed.events()).isEqualTo(exact.events());
+        assertThat(placed.minSeparation()).isEqualTo(grid.minSeparation());
         if (exact.minSeparation() < CollisionMonitor.NEAR) {
             assertThat(grid.minSeparation()).isEqualTo(exact.minSeparation());
         }
