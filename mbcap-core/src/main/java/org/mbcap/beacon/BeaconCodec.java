@@ -3,6 +3,7 @@ package org.mbcap.beacon;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
@@ -131,6 +132,17 @@ public final class BeaconCodec {
         }
         return ByteBuffer.wrap(data, offset, length).order(ByteOrder.LITTLE_ENDIAN)
                 .getLong(offset + OFF_AGE);
+    }
+
+    /**
+     * Tells whether two encoded beacons, each from index 0, are the same but for the age
+     * field: a resend of one prediction (reference §2.2) whose state fields did not change.
+     */
+    public static boolean sameButAge(byte[] a, int lengthA, byte[] b, int lengthB) {
+        return lengthA == lengthB && lengthA >= HEADER_BYTES
+                && Arrays.equals(a, 0, OFF_AGE, b, 0, OFF_AGE)
+                && Arrays.equals(a, OFF_AGE + Long.BYTES, lengthA, b, OFF_AGE + Long.BYTES,
+                        lengthB);
     }
 
     /** Decodes a whole array; see {@link #decode(byte[], int, int)}. */

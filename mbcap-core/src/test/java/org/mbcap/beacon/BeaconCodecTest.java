@@ -89,6 +89,26 @@ class BeaconCodecTest {
     }
 
     @Test
+    void aResendDiffersOnlyInItsAge() {
+        byte[] bytes = DOUBLES.encode(GOLDEN_BEACON);
+        byte[] resend = bytes.clone();
+        BeaconCodec.patch(resend, GOLDEN_BEACON.event(), GOLDEN_BEACON.state(),
+                GOLDEN_BEACON.landing(), GOLDEN_BEACON.idAvoiding(), 999_000_000L);
+        assertThat(BeaconCodec.sameButAge(bytes, bytes.length, resend, resend.length)).isTrue();
+        byte[] otherState = bytes.clone();
+        BeaconCodec.patch(otherState, GOLDEN_BEACON.event(), ProtocolState.NORMAL,
+                GOLDEN_BEACON.landing(), GOLDEN_BEACON.idAvoiding(), GOLDEN_BEACON.ageNanos());
+        assertThat(BeaconCodec.sameButAge(bytes, bytes.length, otherState, otherState.length))
+                .isFalse();
+        byte[] otherPoint = bytes.clone();
+        otherPoint[otherPoint.length - 1] ^= 1;
+        assertThat(BeaconCodec.sameButAge(bytes, bytes.length, otherPoint, otherPoint.length))
+                .isFalse();
+        assertThat(BeaconCodec.sameButAge(bytes, bytes.length, resend, resend.length - 1))
+                .isFalse();
+    }
+
+    @Test
     void theAgeIsReadWithoutDecodingAndFollowsAPatch() {
         byte[] bytes = DOUBLES.encode(GOLDEN_BEACON);
         assertThat(BeaconCodec.peekAgeNanos(bytes, 0, bytes.length))

@@ -38,8 +38,6 @@ final class RepeatFilter {
         }
     }
 
-    private static final int AGE_FROM = 30;
-    private static final int AGE_TO = 38;
     /** Data times of two copies of one prediction differ by channel deferral only [ns]. */
     private static final long SAME_DATA = 20_000_000L;
 
@@ -116,7 +114,7 @@ final class RepeatFilter {
         // need it decoded. Most frames are such resends; decoding each was most of a run's
         // garbage.
         boolean resend = sender.last != null && sender.lastDataTime != Long.MIN_VALUE
-                && sameButAge(sender.last, sender.lastLength, data, length);
+                && BeaconCodec.sameButAge(sender.last, sender.lastLength, data, length);
         long dataTime;
         if (resend) {
             decoded = null;
@@ -191,10 +189,5 @@ final class RepeatFilter {
             }
         }
         return added;
-    }
-
-    private static boolean sameButAge(byte[] a, int la, byte[] b, int lb) {
-        return la == lb && Arrays.equals(a, 0, AGE_FROM, b, 0, AGE_FROM)
-                && Arrays.equals(a, AGE_TO, la, b, AGE_TO, lb);
     }
 }

@@ -22,7 +22,11 @@ class RepeatFilterTest {
     private static final long MS = 1_000_000L;
 
     private static byte[] beacon(ProtocolState state, long ageNanos) {
-        return CODEC.encode(new Beacon(7, 0, state, false, Beacon.NO_UAV, 10f, 0f, ageNanos,
+        return beacon(7, state, ageNanos);
+    }
+
+    private static byte[] beacon(long from, ProtocolState state, long ageNanos) {
+        return CODEC.encode(new Beacon(from, 0, state, false, Beacon.NO_UAV, 10f, 0f, ageNanos,
                 List.of(new UtmPoint(1, 2, 3))));
     }
 
@@ -71,8 +75,7 @@ class RepeatFilterTest {
             ProtocolState state = random.nextInt(10) == 0 ? ProtocolState.STAND_STILL
                     : ProtocolState.NORMAL;
             long age = random.nextInt(5) == 0 ? 0 : (now / MS % 1000) * MS;
-            byte[] data = CODEC.encode(new Beacon(from, 0, state, false, Beacon.NO_UAV, 10f,
-                    0f, age, List.of(new UtmPoint(from, 2, 3))));
+            byte[] data = beacon(from, state, age);
             int count = 0;
             for (int r = 0; r < receivers.length; r++) {
                 if (random.nextInt(3) > 0) {
