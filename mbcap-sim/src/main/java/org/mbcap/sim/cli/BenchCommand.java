@@ -1,7 +1,9 @@
 package org.mbcap.sim.cli;
 
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.lang.ref.Reference;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.lang.management.MemoryPoolMXBean;
@@ -36,10 +38,13 @@ import picocli.CommandLine.Spec;
         header = "Measures simulation speed for random fleets (Algorithms 1-2).",
         description = {"Flies a random fleet of each size for --seconds of simulated time "
                 + "(MBCAP-e, 800 m fixed-range channel, no recording) and prints simulated "
-                + "seconds per wall second and the peak heap. Before each measured run, untimed "
-                + "runs of the same fleet (60 s simulated each) for --warmup wall seconds let "
-                + "the JIT compile the paths that size takes, as the first seconds of a long "
-                + "simulation would.", ""})
+                + "seconds per wall second, the peak heap and the heap still live after the "
+                + "run (what the fleet needs). Before each measured run, untimed runs of the "
+                + "same fleet (60 s simulated each) for --warmup wall seconds let the JIT "
+                + "compile the paths that size takes, as the first seconds of a long "
+                + "simulation would. Each size runs in a fresh JVM, as JMH forks: on the "
+                + "throughput collector (-XX:+UseParallelGC) unless this JVM's options name a "
+                + "collector, which the fresh JVM then keeps.", ""})
 public final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -67,39 +72,93 @@ public final class BenchCommand implements Callable<Integer> {
             description = "Seed (default: ${DEFAULT-VALUE}).")
     private long seed;
 
+    @Option(names = "--fork", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "Run each size in a fresh JVM, on the throughput collector unless "
+                    + "this JVM's options name one (default: true; --no-fork: in this JVM).")
+    private boolean fork;
+
+    /** A forked child prints its rows only, for the parent to pass on. */
+    @Option(names = "--rows-only", hidden = true)
+    private boolean rowsOnly;
+
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
         Optional<Protocol> p = Protocol.parse(protocol);
         if (p.isEmpty() || !(seconds > 0) || !(warmup >= 0)
                 || sizes.stream().anyMatch(n -> n < 1)) {
-            spec.commandLine().getErr().println("mbcap-sim: bad --protocol, --seconds, "
-                    + "--warmup or --uavs");
+            err.println("mbcap-sim: bad --protocol, --seconds, --warmup or --uavs");
             return ExitCodes.USAGE;
         }
-        out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size "
-                + "after %.0f s (wall) of warm-up, %d cores%n", p.get().label(), seed, seconds,
-                warmup,
-                Runtime.getRuntime().availableProcessors());
-        out.println("  UAVs   sim s/wall s   wall s   sim s/cpu s   events/s   deliveries"
-                + "   peak heap");
-        for (int n : sizes) {
-            warmUp(n, p.get());
-            System.gc();
-            resetPeaks();
-            Simulation sim = simulation(scenario(n, seconds, p.get()));
-            // CPU time of this thread, which flies the whole run: on a shared host the wall
-            // figure falls with the load of others, this one much less. Both leave out the
-            // building of the fleet.
-            long cpuStart = CPU.getCurrentThreadCpuTime();
-            SimulationResult r = sim.run();
-            double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart) / 1e9;
-            out.printf(Locale.ROOT, "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB%n",
-                    n, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
-                    r.schedulerEvents() / r.wallSeconds() / 1e6, r.channel().received(),
-                    peakHeapBytes() / 1e6);
+        BenchFork children = fork ? BenchFork.ofThisJvm() : null;
+        if (!rowsOnly) {
+            out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size "
+                    + "after %.0f s (wall) of warm-up, %d cores%n", p.get().label(), seed,
+                    seconds, warmup, Runtime.getRuntime().availableProcessors());
+            out.println(children != null
+                    ? "each size in a fresh JVM: " + String.join(" ", children.jvmArguments())
+                    : "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
+            out.println("  UAVs   sim s/wall s   wall s   sim s/cpu s   events/s   deliveries"
+                    + "   peak heap   live heap   GC");
             out.flush();
         }
+        for (int n : sizes) {
+            int code = children != null ? forked(children, n, out, err) : measure(n, p.get(), out);
+            if (code != ExitCodes.OK) {
+                return code;
+            }
+        }
+        return ExitCodes.OK;
+    }
+
+    private int forked(BenchFork children, int n, PrintWriter out, PrintWriter err) {
+        List<String> args = List.of("--uavs", Integer.toString(n), "--seconds",
+                Double.toString(seconds), "--warmup", Double.toString(warmup), "--protocol",
+                protocol, "--seed", Long.toString(seed), "--no-fork", "--rows-only");
+        try {
+            int code = children.run(args, line -> {
+                out.println(line);
+                out.flush();
+            });
+            if (code != ExitCodes.OK) {
+                err.printf(Locale.ROOT, "mbcap-sim: bench of %d UAVs: its JVM exited with %d "
+                        + "(its errors are above; --no-fork runs it in this JVM)%n", n, code);
+                return ExitCodes.INTERNAL;
+            }
+            return ExitCodes.OK;
+        } catch (IOException e) {
+            err.println("mbcap-sim: cannot start a JVM for the bench (" + e.getMessage()
+                    + "); --no-fork runs it in this JVM");
+            return ExitCodes.UNAVAILABLE;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return ExitCodes.INTERRUPTED;
+        }
+    }
+
+    private int measure(int n, Protocol p, PrintWriter out) {
+        warmUp(n, p);
+        System.gc();
+        resetPeaks();
+        Simulation sim = simulation(scenario(n, seconds, p));
+        // CPU time of this thread, which flies the whole run: on a shared host the wall
+        // figure falls with the load of others, this one much less. Both leave out the
+        // building of the fleet.
+        long cpuStart = CPU.getCurrentThreadCpuTime();
+        SimulationResult r = sim.run();
+        double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart) / 1e9;
+        long peak = peakHeapBytes();
+        // What the fleet needs, as against what the collector let the heap fill to.
+        System.gc();
+        long live = usedHeapBytes();
+        Reference.reachabilityFence(sim);
+        out.printf(Locale.ROOT,
+                "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   %s%n",
+                n, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
+                r.schedulerEvents() / r.wallSeconds() / 1e6, r.channel().received(),
+                peak / 1e6, live / 1e6, BenchFork.collector());
+        out.flush();
         return ExitCodes.OK;
     }
 
@@ -136,6 +195,20 @@ public final class BenchCommand implements Callable<Integer> {
                 pool.resetPeakUsage();
             }
         }
+    }
+
+    /**
+     * Returns the heap in use as the last collection left it: read now, the usage would count
+     * the buffers the collector handed to threads since as full.
+     */
+    private static long usedHeapBytes() {
+        long sum = 0;
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP && pool.getCollectionUsage() != null) {
+                sum += pool.getCollectionUsage().getUsed();
+            }
+        }
+        return sum;
     }
 
     private static long peakHeapBytes() {

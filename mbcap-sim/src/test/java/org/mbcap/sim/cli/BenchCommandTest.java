@@ -3,6 +3,7 @@ package org.mbcap.sim.cli;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.mbcap.sim.cli.CliRun.run;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -12,11 +13,13 @@ class BenchCommandTest {
 
     @Test
     void printsOneRowPerSizeWithRatesAndHeap() {
-        CliRun o = run("bench", "--uavs", "10,20", "--seconds", "60", "--warmup", "1");
+        CliRun o = run("bench", "--uavs", "10,20", "--seconds", "60", "--warmup", "1",
+                "--no-fork");
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains(
-                "mbcap-e, seed 1, 60 s simulated per size after 1 s (wall) of warm-up");
-        List<String> rows = o.out().lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB")).toList();
+                "mbcap-e, seed 1, 60 s simulated per size after 1 s (wall) of warm-up",
+                "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
+        List<String> rows = rows(o);
         assertThat(rows).hasSize(2);
         for (int i = 0; i < 2; i++) {
             String[] f = rows.get(i).trim().split("\\s+");
@@ -28,7 +31,49 @@ class BenchCommandTest {
             // more CPU than wall time (the two clocks differ by microseconds here).
             assertThat(cpuRate).as(Arrays.toString(f)).isGreaterThan(wallRate * 0.8);
             assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
+            assertThat(Double.parseDouble(f[6])).as("peak heap").isPositive();
+            assertThat(Double.parseDouble(f[8])).as("live heap").isPositive();
+            assertThat(f[10]).isEqualTo(BenchFork.collector());
         }
+    }
+
+    @Test
+    void eachSizeRunsInAFreshJvmOnTheThroughputCollector() {
+        // The suite's JVM names no collector, so the child gets the throughput one.
+        assertThat(BenchFork.ofThisJvm().jvmArguments()).contains(BenchFork.THROUGHPUT_COLLECTOR);
+        CliRun o = run("bench", "--uavs", "12", "--seconds", "20", "--warmup", "0");
+        assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains("each size in a fresh JVM: ")
+                .contains(BenchFork.THROUGHPUT_COLLECTOR);
+        List<String> rows = rows(o);
+        assertThat(rows).as(o.out()).hasSize(1);
+        String[] f = rows.get(0).trim().split("\\s+");
+        assertThat(f[0]).isEqualTo("12");
+        assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
+        // Reported by the child from its own collector beans: it did run on Parallel GC.
+        assertThat(f[10]).isEqualTo("Parallel");
+    }
+
+    @Test
+    void aCollectorTheUserChoseIsKeptAndADebuggerIsNotForked() {
+        BenchFork f = BenchFork.of(List.of("-Xmx2g", "-XX:+UseSerialGC",
+                "-agentlib:jdwp=transport=dt_socket,server=y,address=5005"));
+        assertThat(f.jvmArguments()).containsExactly("-Xmx2g", "-XX:+UseSerialGC");
+        assertThat(BenchFork.of(List.of("-Xmx2g")).jvmArguments())
+                .containsExactly("-Xmx2g", BenchFork.THROUGHPUT_COLLECTOR);
+    }
+
+    @Test
+    void aChildThatFailsIsReportedNotHidden() throws Exception {
+        BenchFork broken = BenchFork.of(List.of("-XX:+NoSuchOptionAnywhere"));
+        List<String> lines = new ArrayList<>();
+        int code = broken.run(List.of("--uavs", "3", "--no-fork", "--rows-only"), lines::add);
+        assertThat(code).isNotZero();
+        assertThat(lines).noneMatch(l -> l.matches("\\s+3\\s+.*"));
+    }
+
+    private static List<String> rows(CliRun o) {
+        return o.out().lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB\\s+\\S+")).toList();
     }
 
     @Test
