@@ -20,7 +20,11 @@ import java.util.Optional;
  * matters in fleets where a UAV hears hundreds of beacons a second. Readers see a consistent
  * snapshot of each slot (the beacons are immutable, so publishing them by a plain store is
  * safe). The writer probes and ages slots through private arrays of ids and data times that
- * mirror the slots, so an offer or a purge reads primitives, not one object per slot.
+ * mirror the slots, so an offer or a purge reads primitives, not one object per slot. A purge
+ * marks expired slots removed in place rather than rebuilding the table, which every UAV did
+ * every two seconds as neighbours left range: in a 1000-UAV fleet that was most of the
+ * garbage a run made. Removed slots are reused by offers and dropped when the table is rebuilt
+ * to grow or to shed them.
  */
 public final class BeaconTable {
 
@@ -45,6 +49,12 @@ public final class BeaconTable {
     private static final Comparator<HeardBeacon> HIGHEST_ID_FIRST =
             Comparator.comparingLong(HeardBeacon::senderId).reversed();
     private static final int INITIAL_SLOTS = 16;
+    /**
+     * What a removed slot holds, so that a probe walks on past it: a null there would cut off
+     * the senders stored beyond it. Never handed out.
+     */
+    private static final HeardBeacon REMOVED = new HeardBeacon(new Beacon(Beacon.NO_UAV, 0,
+            ProtocolState.NORMAL, false, Beacon.NO_UAV, 0f, 0f, 0, List.of()), 0, 0);
 
     private final long ownId;
     private final long expiryNanos;
@@ -54,6 +64,8 @@ public final class BeaconTable {
     private long[] ids = new long[INITIAL_SLOTS];
     private long[] dataTimes = new long[INITIAL_SLOTS];
     private volatile int size;
+    /** Slots marked {@link #REMOVED}; they count towards the load as occupied ones do. */
+    private int removed;
 
     /** Creates an empty table for UAV {@code ownId}. */
     public BeaconTable(long ownId, long expiryNanos) {
@@ -99,18 +111,31 @@ public final class BeaconTable {
         long[] keys = ids;
         int mask = s.length - 1;
         int i = (int) mix(id) & mask;
-        while (s[i] != null && keys[i] != id) {
+        int reuse = -1;
+        HeardBeacon at;
+        while ((at = s[i]) != null && (at == REMOVED || keys[i] != id)) {
+            if (at == REMOVED && reuse < 0) {
+                reuse = i;
+            }
             i = (i + 1) & mask;
         }
-        boolean added = s[i] == null;
+        boolean added = at == null;
         if (!added && dataTime < dataTimes[i] - REORDER_TOLERANCE_NANOS) {
             return Offer.OUTDATED;
+        }
+        if (added && reuse >= 0) {
+            i = reuse;
+            removed--;
         }
         keys[i] = id;
         dataTimes[i] = dataTime;
         s[i] = heard != null ? heard : new HeardBeacon(beacon, receivedAtNanos, dataTime);
-        if (added && ++size * 2 > s.length) {
-            rehash(s.length * 2, Long.MIN_VALUE);
+        if (added) {
+            size++;
+            if ((size + removed) * 2 > s.length) {
+                // Grow if the senders alone fill a quarter; else shed the removed slots.
+                rehash(size * 4 > s.length ? s.length * 2 : s.length);
+            }
         }
         return Offer.STORED;
     }
@@ -120,10 +145,11 @@ public final class BeaconTable {
         HeardBeacon[] s = slots;
         int mask = s.length - 1;
         int i = (int) mix(senderId) & mask;
-        while (s[i] != null && s[i].senderId() != senderId) {
+        HeardBeacon at;
+        while ((at = s[i]) != null && (at == REMOVED || at.senderId() != senderId)) {
             i = (i + 1) & mask;
         }
-        return Optional.ofNullable(s[i]);
+        return Optional.ofNullable(at);
     }
 
     /** Returns the beacons not yet expired at {@code nowNanos}, highest sender id first. */
@@ -140,7 +166,7 @@ public final class BeaconTable {
      */
     public void collectFresh(long nowNanos, List<HeardBeacon> into) {
         for (HeardBeacon h : slots) {
-            if (h != null && nowNanos - h.dataTimeNanos() <= expiryNanos) {
+            if (h != null && h != REMOVED && nowNanos - h.dataTimeNanos() <= expiryNanos) {
                 into.add(h);
             }
         }
@@ -150,7 +176,7 @@ public final class BeaconTable {
     public List<HeardBeacon> all() {
         List<HeardBeacon> out = new ArrayList<>(size);
         for (HeardBeacon h : slots) {
-            if (h != null) {
+            if (h != null && h != REMOVED) {
                 out.add(h);
             }
         }
@@ -163,14 +189,14 @@ public final class BeaconTable {
         HeardBeacon[] s = slots;
         int expired = 0;
         for (int i = 0; i < s.length; i++) {
-            if (s[i] != null && nowNanos - dataTimes[i] > expiryNanos) {
+            HeardBeacon h = s[i];
+            if (h != null && h != REMOVED && nowNanos - dataTimes[i] > expiryNanos) {
+                s[i] = REMOVED;
                 expired++;
             }
         }
-        if (expired > 0) {
-            rehash(s.length, nowNanos - expiryNanos);
-            size -= expired;
-        }
+        removed += expired;
+        size -= expired;
         return expired;
     }
 
@@ -180,17 +206,17 @@ public final class BeaconTable {
     }
 
     /**
-     * Replaces the slots by a table of {@code length} holding the beacons with data time at or
-     * after {@code keepFrom}, in the order of the old slots, then publishes it.
+     * Replaces the slots by a table of {@code length} holding the stored beacons, in the order
+     * of the old slots and without the removed ones, then publishes it.
      */
-    private void rehash(int length, long keepFrom) {
+    private void rehash(int length) {
         HeardBeacon[] from = slots;
         HeardBeacon[] to = new HeardBeacon[length];
         long[] toIds = new long[length];
         long[] toTimes = new long[length];
         int mask = length - 1;
         for (int k = 0; k < from.length; k++) {
-            if (from[k] != null && dataTimes[k] >= keepFrom) {
+            if (from[k] != null && from[k] != REMOVED) {
                 int i = (int) mix(ids[k]) & mask;
                 while (to[i] != null) {
                     i = (i + 1) & mask;
@@ -202,6 +228,7 @@ public final class BeaconTable {
         }
         ids = toIds;
         dataTimes = toTimes;
+        removed = 0;
         slots = to;
     }
 

@@ -72,4 +72,45 @@ class BeaconTableProperties {
         fresh.sort(Comparator.reverseOrder());
         assertThat(table.fresh(now)).extracting(HeardBeacon::senderId).isEqualTo(fresh);
     }
+
+    /**
+     * Purges mark slots removed in place and offers reuse them: with senders coming and going,
+     * every lookup still finds exactly the senders the model holds, after every step.
+     */
+    @Property(tries = 300)
+    void removedSlotsNeitherHideNorBringBackSenders(
+            @ForAll @Size(min = 1, max = 400) List<@IntRange(min = 0, max = 40) Integer> senders,
+            @ForAll @Size(min = 1, max = 400) List<@IntRange(min = 0, max = 4000) Integer> gaps,
+            @ForAll @Size(min = 1, max = 400) List<Boolean> purges) {
+        BeaconTable table = new BeaconTable(-7, 10 * SECOND);
+        Map<Long, Long> model = new HashMap<>();
+        long now = 0;
+        for (int k = 0; k < senders.size(); k++) {
+            long id = senders.get(k) * 0x9E37L;
+            now += gaps.get(k % gaps.size()) * 1_000_000L;
+            Beacon b = new Beacon(id, 0, ProtocolState.NORMAL, false, Beacon.NO_UAV, 5f, 5f, 0,
+                    List.of(new UtmPoint(k, 0, 0)));
+            assertThat(table.offer(b, now)).isEqualTo(BeaconTable.Offer.STORED);
+            model.put(id, now);
+            if (purges.get(k % purges.size())) {
+                long t = now;
+                int before = model.size();
+                model.values().removeIf(d -> t - d > 10 * SECOND);
+                assertThat(table.purge(now)).isEqualTo(before - model.size());
+            }
+            assertThat(table.size()).isEqualTo(model.size());
+            for (long s = 0; s <= 40; s++) {
+                long sid = s * 0x9E37L;
+                Long want = model.get(sid);
+                if (want == null) {
+                    assertThat(table.latest(sid)).as("sender %d", s).isEmpty();
+                } else {
+                    assertThat(table.latest(sid)).as("sender %d", s).hasValueSatisfying(
+                            h -> assertThat(h.dataTimeNanos()).isEqualTo(want));
+                }
+            }
+            assertThat(table.all()).extracting(HeardBeacon::senderId)
+                    .containsExactlyInAnyOrderElementsOf(model.keySet());
+        }
+    }
 }
