@@ -118,8 +118,8 @@ public final class Beaconing {
         int datagram = signer == null ? length : signer.sign(buffer);
         try {
             radio.broadcast(buffer, 0, datagram);
-            sent.incrementAndGet();
-            bytesSent.addAndGet(datagram);
+            bump(sent, 1);
+            bump(bytesSent, datagram);
             if (datagram < minBytes) {
                 minBytes = datagram;
             }
@@ -127,8 +127,17 @@ public final class Beaconing {
                 maxBytes = datagram;
             }
         } catch (IOException | UncheckedIOException e) {
-            sendErrors.incrementAndGet();  // the next period tries again
+            bump(sendErrors, 1);  // the next period tries again
         }
+    }
+
+    /**
+     * Adds {@code n} to a counter only this task writes: a release store publishes it to
+     * readers of {@link #stats} without the locked add of incrementAndGet, five times a
+     * second for every UAV of a fleet.
+     */
+    private static void bump(AtomicLong counter, long n) {
+        counter.setRelease(counter.getPlain() + n);
     }
 
     private void rebuild(MotionState m, ProtocolStatus s, boolean landing, long now) {
@@ -136,7 +145,7 @@ public final class Beaconing {
         builtIn = s.state();
         sendsSinceBuild = 0;
         captureNanos = m.timeNanos();
-        rebuilt.incrementAndGet();
+        bump(rebuilt, 1);
         if (points.isEmpty()) {
             length = 0;
             ownPrediction = Optional.empty();
