@@ -8,12 +8,14 @@ import org.mbcap.runtime.Clock;
  * runners"): events run in order of time, then {@link Phase}, then insertion, so a run with a
  * given seed is reproducible to the bit. The clock jumps from event to event.
  *
- * <p>The queue is a binary heap over parallel primitive arrays: each slot holds the event's
+ * <p>The queue is a four-ary heap over parallel primitive arrays: each slot holds the event's
  * time and one long packing its phase above its insertion number, so ordering two events
  * reads two arrays and never the event objects. Large fleets keep tens of thousands of events
  * pending, and comparisons through objects were a cache miss each. The heap holds int
  * handles into a pool of events rather than the events themselves: a sift moves primitives
- * only, where moving references paid the collector's write barrier at every level.
+ * only, where moving references paid the collector's write barrier at every level. Four
+ * children a node halve the levels a removal sifts through, and lie side by side in the arrays:
+ * at 16,000 pending events that is seven levels of a line each instead of fourteen.
  *
  * <p>Single-threaded: schedule and run from one thread.
  */
@@ -185,7 +187,7 @@ public final class EventScheduler implements Clock {
         int i = size++;
         // Sift up: move parents that come later down until the new event's place is found.
         while (i > 0) {
-            int parent = (i - 1) >>> 1;
+            int parent = (i - 1) >>> 2;
             if (!before(time, key, times[parent], keys[parent])) {
                 break;
             }
@@ -203,14 +205,19 @@ public final class EventScheduler implements Clock {
         if (last == 0) {
             return;
         }
-        // Sift the last event down from the root.
+        // Sift the last event down from the root, each time to the earliest of the children.
         int i = 0;
-        int half = last >>> 1;
-        while (i < half) {
-            int child = 2 * i + 1;
-            int right = child + 1;
-            if (right < last && before(times[right], keys[right], times[child], keys[child])) {
-                child = right;
+        while (true) {
+            int first = 4 * i + 1;
+            if (first >= last) {
+                break;
+            }
+            int child = first;
+            int end = Math.min(first + 4, last);
+            for (int c = first + 1; c < end; c++) {
+                if (before(times[c], keys[c], times[child], keys[child])) {
+                    child = c;
+                }
             }
             if (!before(times[child], keys[child], time, key)) {
                 break;
