@@ -347,14 +347,18 @@ public final class Channel {
         if (x.neighbourEpoch == epoch) {
             return;
         }
-        int n = grid.query(x.index, scratchIndices, scratchDistances);
+        boolean withDistances = linkLoss.draws();
+        int n = grid.query(x.index, scratchIndices, scratchDistances, withDistances);
         if (x.neighbours.length < n) {
             int size = Math.max(n, x.neighbours.length + x.neighbours.length / 2);
             x.neighbours = new int[size];
             x.distances = new double[size];
         }
         System.arraycopy(scratchIndices, 0, x.neighbours, 0, n);
-        System.arraycopy(scratchDistances, 0, x.distances, 0, n);
+        if (withDistances) {
+            // Only the 5 GHz loss draw reads them.
+            System.arraycopy(scratchDistances, 0, x.distances, 0, n);
+        }
         x.neighbourCount = n;
         x.neighbourEpoch = epoch;
     }

@@ -19,6 +19,8 @@ final class NeighbourGrid {
     private static final int MIN_CELL_LIMIT = 4096;
 
     private final double range;
+    /** The largest squared distance whose square root is within range: the exact test. */
+    private final double inRange2;
     private double[] xs = new double[0];
     private double[] ys = new double[0];
     private int n;
@@ -40,6 +42,23 @@ final class NeighbourGrid {
             throw new IllegalArgumentException("range must be > 0 m: " + range);
         }
         this.range = range;
+        this.inRange2 = Double.isInfinite(range) ? range : largestSquareWithin(range);
+    }
+
+    /**
+     * Returns the largest t with {@code Math.sqrt(t) <= range}: the square root is monotone
+     * and correctly rounded, so {@code d2 <= t} is exactly {@code Math.sqrt(d2) <= range}
+     * without taking it.
+     */
+    static double largestSquareWithin(double range) {
+        double t = range * range;
+        while (Math.sqrt(t) > range) {
+            t = Math.nextDown(t);
+        }
+        while (Math.sqrt(Math.nextUp(t)) <= range) {
+            t = Math.nextUp(t);
+        }
+        return t;
     }
 
     /** Indexes the first {@code count} positions; the arrays are read, not kept beyond use. */
@@ -103,12 +122,13 @@ final class NeighbourGrid {
     }
 
     /**
-     * Writes the indices of the UAVs within the range of UAV {@code i} (itself excluded) and
-     * their distances [m] into {@code out} and {@code dist}, which must hold {@code n}
-     * entries (they serve as scratch too); returns how many. The order is deterministic.
-     * Distances are horizontal; with an infinite range they are not computed and read 0.
+     * Writes the indices of the UAVs within the range of UAV {@code i} (itself excluded) and,
+     * if {@code withDistances}, their distances [m] into {@code out} and {@code dist}, which
+     * must hold {@code n} entries (they serve as scratch too); returns how many. The order is
+     * deterministic. Distances are horizontal; with an infinite range they are not computed
+     * and read 0. Without them the same UAVs are found, only no square root is taken.
      */
-    int query(int i, int[] out, double[] dist) {
+    int query(int i, int[] out, double[] dist, boolean withDistances) {
         int found = 0;
         if (Double.isInfinite(range)) {
             for (int j = 0; j < n; j++) {
@@ -145,10 +165,13 @@ final class NeighbourGrid {
         int hits = 0;
         for (int c = 0; c < found; c++) {
             int j = members[out[c]];
-            double d = Math.sqrt(dist[c]);
-            if (j != i && d <= range) {
+            double d2 = dist[c];
+            if (j != i && d2 <= inRange2) {
                 out[hits] = j;
-                dist[hits++] = d;
+                if (withDistances) {
+                    dist[hits] = Math.sqrt(d2);
+                }
+                hits++;
             }
         }
         return hits;

@@ -3,6 +3,7 @@ package org.mbcap.sim.radio;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import net.jqwik.api.ForAll;
@@ -38,8 +39,9 @@ class NeighbourGridProperties {
         grid.rebuild(xs, ys, n);
         int[] out = new int[n];
         double[] dist = new double[n];
+        int[] bare = new int[n];
         for (int i = 0; i < n; i++) {
-            int found = grid.query(i, out, dist);
+            int found = grid.query(i, out, dist, true);
             List<Integer> got = new ArrayList<>();
             for (int k = 0; k < found; k++) {
                 got.add(out[k]);
@@ -47,6 +49,43 @@ class NeighbourGridProperties {
                         + sq(ys[out[k]] - ys[i])));
             }
             assertThat(got).containsExactlyInAnyOrderElementsOf(bruteForce(i, xs, ys, range));
+            // Without distances: the same UAVs in the same order.
+            assertThat(grid.query(i, bare, new double[n], false)).isEqualTo(found);
+            assertThat(Arrays.copyOf(bare, found)).isEqualTo(Arrays.copyOf(out, found));
+        }
+    }
+
+    /** UAVs a few ulps either side of the range: the test without a root agrees with it. */
+    @Property(tries = 300)
+    void theEdgeOfTheRangeIsDecidedAsTheSquareRootDecidesIt(
+            @ForAll @DoubleRange(min = 1, max = 1499) double range,
+            @ForAll @IntRange(min = -4, max = 4) int ulps,
+            @ForAll @DoubleRange(min = 0, max = 1) double turn) {
+        double d = range;
+        for (int k = 0; k < Math.abs(ulps); k++) {
+            d = ulps > 0 ? Math.nextUp(d) : Math.nextDown(d);
+        }
+        double[] xs = {500_000, 500_000 + d * Math.cos(turn)};
+        double[] ys = {4_000_000, 4_000_000 + d * Math.sin(turn)};
+        NeighbourGrid grid = new NeighbourGrid(range);
+        grid.rebuild(xs, ys, 2);
+        boolean within = !bruteForce(0, xs, ys, range).isEmpty();
+        assertThat(grid.query(0, new int[2], new double[2], false)).isEqualTo(within ? 1 : 0);
+        assertThat(grid.query(0, new int[2], new double[2], true)).isEqualTo(within ? 1 : 0);
+    }
+
+    /** Every squared distance near the range's square is in range exactly when its root is. */
+    @Property(tries = 500)
+    void theSquaredTestAgreesWithTheRootOnEveryDoubleNearTheEdge(
+            @ForAll @DoubleRange(min = 1, max = 100_000) double range) {
+        double limit = NeighbourGrid.largestSquareWithin(range);
+        double t = range * range;
+        for (int k = 0; k < 16; k++) {
+            t = Math.nextDown(t);
+        }
+        for (int k = 0; k < 32; k++, t = Math.nextUp(t)) {
+            assertThat(t <= limit).as("%s^2 against %s", range, t)
+                    .isEqualTo(Math.sqrt(t) <= range);
         }
     }
 
@@ -55,7 +94,7 @@ class NeighbourGridProperties {
         NeighbourGrid grid = new NeighbourGrid(Double.POSITIVE_INFINITY);
         grid.rebuild(new double[n], new double[n], n);
         int[] out = new int[n];
-        assertThat(grid.query(0, out, new double[n])).isEqualTo(n - 1);
+        assertThat(grid.query(0, out, new double[n], true)).isEqualTo(n - 1);
         for (int k = 0; k < n - 1; k++) {
             assertThat(out[k]).isEqualTo(k + 1);
         }
