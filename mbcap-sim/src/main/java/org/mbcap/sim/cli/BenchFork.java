@@ -6,6 +6,7 @@ import java.io.InputStreamReader;
 import java.lang.management.GarbageCollectorMXBean;
 import java.lang.management.ManagementFactory;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -18,14 +19,23 @@ import java.util.regex.Pattern;
  * the child runs on the throughput collector (Parallel GC) unless this JVM was told which
  * collector to use. A fast-time run is a batch job on one thread: G1's write barriers and its
  * concurrent refinement threads, which on two cores compete with that thread, cost it a fifth
- * to a third of its speed here (docs/performance.md, "Collector").
+ * to a third of its speed here (docs/performance.md, "Collector"). Where the kernel offers
+ * transparent huge pages the child's heap uses them: a run walks a thousand UAVs' objects
+ * spread over hundreds of megabytes, and 2 MB pages spare it most TLB misses (a tenth of its
+ * speed in alternated runs here).
  */
 final class BenchFork {
 
     /** The collector a child runs on when this JVM's arguments name none. */
     static final String THROUGHPUT_COLLECTOR = "-XX:+UseParallelGC";
 
+    /** Huge pages for the heap, where the kernel lets a process ask for them. */
+    static final String HUGE_PAGES = "-XX:+UseTransparentHugePages";
+
     private static final Pattern CHOOSES_COLLECTOR = Pattern.compile("-XX:\\+Use\\w+GC");
+    private static final Pattern CHOOSES_PAGES =
+            Pattern.compile("-XX:[+-]Use\\w*(Huge|Large)Pages\\w*");
+    private static final Path THP_MODE = Path.of("/sys/kernel/mm/transparent_hugepage/enabled");
     /** A debugger agent would fight the parent for its port. */
     private static final Pattern DEBUG_AGENT = Pattern.compile("-agentlib:jdwp.*|-Xrunjdwp.*");
 
@@ -37,24 +47,42 @@ final class BenchFork {
 
     /** Children of this JVM: its own arguments, plus the throughput collector if none is set. */
     static BenchFork ofThisJvm() {
-        return of(ManagementFactory.getRuntimeMXBean().getInputArguments());
+        return of(ManagementFactory.getRuntimeMXBean().getInputArguments(), hugePagesOffered());
     }
 
-    /** Children started with {@code parentArguments}, as {@link #ofThisJvm} treats them. */
-    static BenchFork of(List<String> parentArguments) {
+    /**
+     * Children started with {@code parentArguments}, as {@link #ofThisJvm} treats them, on a
+     * kernel that offers transparent huge pages or not.
+     */
+    static BenchFork of(List<String> parentArguments, boolean hugePages) {
         List<String> args = new ArrayList<>();
-        boolean chosen = false;
+        boolean collector = false;
+        boolean pages = false;
         for (String a : parentArguments) {
             if (DEBUG_AGENT.matcher(a).matches()) {
                 continue;
             }
-            chosen |= CHOOSES_COLLECTOR.matcher(a).matches();
+            collector |= CHOOSES_COLLECTOR.matcher(a).matches();
+            pages |= CHOOSES_PAGES.matcher(a).matches();
             args.add(a);
         }
-        if (!chosen) {
+        if (!collector) {
             args.add(THROUGHPUT_COLLECTOR);
         }
+        if (!pages && hugePages) {
+            args.add(HUGE_PAGES);
+        }
         return new BenchFork(args);
+    }
+
+    /** Tells whether the kernel lets a process ask for huge pages (mode always or madvise). */
+    static boolean hugePagesOffered() {
+        try {
+            String mode = Files.readString(THP_MODE);
+            return mode.contains("[always]") || mode.contains("[madvise]");
+        } catch (IOException | SecurityException e) {
+            return false;  // not Linux, or not readable: the JVM would only warn
+        }
     }
 
     /** Returns the JVM arguments each child gets. */

@@ -57,15 +57,20 @@ class BenchCommandTest {
     @Test
     void aCollectorTheUserChoseIsKeptAndADebuggerIsNotForked() {
         BenchFork f = BenchFork.of(List.of("-Xmx2g", "-XX:+UseSerialGC",
-                "-agentlib:jdwp=transport=dt_socket,server=y,address=5005"));
+                "-agentlib:jdwp=transport=dt_socket,server=y,address=5005"), false);
         assertThat(f.jvmArguments()).containsExactly("-Xmx2g", "-XX:+UseSerialGC");
-        assertThat(BenchFork.of(List.of("-Xmx2g")).jvmArguments())
+        assertThat(BenchFork.of(List.of("-Xmx2g"), false).jvmArguments())
                 .containsExactly("-Xmx2g", BenchFork.THROUGHPUT_COLLECTOR);
+        assertThat(BenchFork.of(List.of("-Xmx2g"), true).jvmArguments())
+                .containsExactly("-Xmx2g", BenchFork.THROUGHPUT_COLLECTOR, BenchFork.HUGE_PAGES);
+        assertThat(BenchFork.of(List.of("-XX:-UseTransparentHugePages"), true).jvmArguments())
+                .containsExactly("-XX:-UseTransparentHugePages",
+                        BenchFork.THROUGHPUT_COLLECTOR);
     }
 
     @Test
     void aChildThatFailsIsReportedNotHidden() throws Exception {
-        BenchFork broken = BenchFork.of(List.of("-XX:+NoSuchOptionAnywhere"));
+        BenchFork broken = BenchFork.of(List.of("-XX:+NoSuchOptionAnywhere"), false);
         List<String> lines = new ArrayList<>();
         int code = broken.run(List.of("--uavs", "3", "--no-fork", "--rows-only"), lines::add);
         assertThat(code).isNotZero();
