@@ -42,9 +42,10 @@ import picocli.CommandLine.Spec;
                 + "run (what the fleet needs). Before each measured run, untimed runs of the "
                 + "same fleet (60 s simulated each) for --warmup wall seconds let the JIT "
                 + "compile the paths that size takes, as the first seconds of a long "
-                + "simulation would. Each size runs in a fresh JVM, as JMH forks: on the "
-                + "throughput collector (-XX:+UseParallelGC) unless this JVM's options name a "
-                + "collector, which the fresh JVM then keeps.", ""})
+                + "simulation would. Each size runs in a fresh JVM, as JMH forks, with this "
+                + "JVM's options plus, unless they name them, the throughput collector "
+                + "(-XX:+UseParallelGC) and, where the kernel offers them, transparent huge "
+                + "pages (docs/performance.md).", ""})
 public final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -73,8 +74,9 @@ public final class BenchCommand implements Callable<Integer> {
     private long seed;
 
     @Option(names = "--fork", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "Run each size in a fresh JVM, on the throughput collector unless "
-                    + "this JVM's options name one (default: true; --no-fork: in this JVM).")
+            description = "Run each size in a fresh JVM, on the throughput collector and huge "
+                    + "pages unless this JVM's options name them (default: true; --no-fork: "
+                    + "in this JVM).")
     private boolean fork;
 
     /** A forked child prints its rows only, for the parent to pass on. */
