@@ -133,8 +133,9 @@ public final class BeaconTable {
         if (added) {
             size++;
             if ((size + removed) * 2 > s.length) {
-                // Grow if the senders alone fill a quarter; else shed the removed slots.
-                rehash(size * 4 > s.length ? s.length * 2 : s.length);
+                // Grow if the senders alone fill three eighths; else shed the removed slots,
+                // keeping the table as small as one that never removed anything.
+                rehash(size * 8 > s.length * 3 ? s.length * 2 : s.length);
             }
         }
         return Offer.STORED;
