@@ -189,6 +189,9 @@ public final class RunCommand implements Callable<Integer> {
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
                         .orElse(scenario.uavs().size() + " UAVs"));
         controlSettings.ifPresent(c -> stdout.println(control.describe(c)));
+        CollectorTip.forRun(scenario.randomFleet().map(f -> f.uavs())
+                .orElse(scenario.uavs().size()), !realtime && via.isEmpty(),
+                BenchFork.collector(), BenchFork.hugePagesOffered()).ifPresent(err::println);
         int beaconPort = 0;
         if (udp) {
             beaconPort = udpPort != null ? udpPort : RealTimeSimulation.freeUdpPort();
