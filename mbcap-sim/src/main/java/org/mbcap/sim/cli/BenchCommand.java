@@ -12,6 +12,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.OptionalDouble;
 import java.util.concurrent.Callable;
 import org.mbcap.sim.copter.GpsErrorModel;
 import org.mbcap.sim.copter.Wind;
@@ -38,9 +39,11 @@ import picocli.CommandLine.Spec;
         header = "Measures simulation speed for random fleets (Algorithms 1-2).",
         description = {"Flies a random fleet of each size for --seconds of simulated time "
                 + "(MBCAP-e, 800 m fixed-range channel, no recording) and prints simulated "
-                + "seconds per wall second, the peak heap and the heap still live after the "
-                + "run (what the fleet needs). Before each measured run, untimed runs of the "
-                + "same fleet (60 s simulated each) for --warmup wall seconds let the JIT "
+                + "seconds per wall second, the peak heap, the heap still live after the "
+                + "run (what the fleet needs) and the share of the machine's CPU time the "
+                + "hypervisor gave to others meanwhile (steal, Linux). Before each measured "
+                + "run, untimed runs of the same fleet (60 s simulated each) for --warmup wall "
+                + "seconds let the JIT "
                 + "compile the paths that size takes, as the first seconds of a long "
                 + "simulation would. Each size runs in a fresh JVM, as JMH forks, with this "
                 + "JVM's options plus, unless they name them, the throughput collector "
@@ -102,7 +105,7 @@ public final class BenchCommand implements Callable<Integer> {
                     ? "each size in a fresh JVM: " + String.join(" ", children.jvmArguments())
                     : "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
             out.println("  UAVs   sim s/wall s   wall s   sim s/cpu s   events/s   deliveries"
-                    + "   peak heap   live heap   GC");
+                    + "   peak heap   live heap   GC         steal");
             out.flush();
         }
         for (int n : sizes) {
@@ -148,7 +151,9 @@ public final class BenchCommand implements Callable<Integer> {
         // figure falls with the load of others, this one much less. Both leave out the
         // building of the fleet.
         long cpuStart = CPU.getCurrentThreadCpuTime();
+        Optional<String> stealFrom = HostSteal.sample();
         SimulationResult r = sim.run();
+        OptionalDouble steal = HostSteal.share(stealFrom, HostSteal.sample());
         double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart) / 1e9;
         long peak = peakHeapBytes();
         // What the fleet needs, as against what the collector let the heap fill to.
@@ -156,10 +161,13 @@ public final class BenchCommand implements Callable<Integer> {
         long live = usedHeapBytes();
         Reference.reachabilityFence(sim);
         out.printf(Locale.ROOT,
-                "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   %s%n",
+                "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   %-8s   "
+                        + "%5s%n",
                 n, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
                 r.schedulerEvents() / r.wallSeconds() / 1e6, r.channel().received(),
-                peak / 1e6, live / 1e6, BenchFork.collector());
+                peak / 1e6, live / 1e6, BenchFork.collector(), steal.isPresent()
+                        ? String.format(Locale.ROOT, "%.0f%%", 100 * steal.getAsDouble())
+                        : "-");
         out.flush();
         return ExitCodes.OK;
     }

@@ -34,6 +34,7 @@ class BenchCommandTest {
             assertThat(Double.parseDouble(f[6])).as("peak heap").isPositive();
             assertThat(Double.parseDouble(f[8])).as("live heap").isPositive();
             assertThat(f[10]).isEqualTo(BenchFork.collector());
+            assertThat(f[11]).as("steal").matches("\\d+%");
         }
     }
 
@@ -52,6 +53,7 @@ class BenchCommandTest {
         assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
         // Reported by the child from its own collector beans: it did run on Parallel GC.
         assertThat(f[10]).isEqualTo("Parallel");
+        assertThat(f[11]).as("steal").matches("\\d+%");
     }
 
     @Test
@@ -78,7 +80,8 @@ class BenchCommandTest {
     }
 
     private static List<String> rows(CliRun o) {
-        return o.out().lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB\\s+\\S+")).toList();
+        return o.out().lines().filter(l -> l.matches("\\s+\\d+\\s+.*MB\\s+\\S+\\s+\\S+"))
+                .toList();
     }
 
     @Test
