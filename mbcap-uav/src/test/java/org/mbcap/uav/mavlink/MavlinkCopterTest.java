@@ -229,6 +229,9 @@ class MavlinkCopterTest {
         double after = (System.nanoTime() - silentAt) / 1e9;
         // The last heartbeat came up to 1 s before the silence; lost 3 s after it.
         assertThat(after).isBetween(2.0, 4.2);
+        // The flag drops first; listeners hear of it just after, on the link's thread.
+        TestVehicle.await(1, () -> events.stream().anyMatch(e ->
+                e instanceof CopterEvent.LinkChanged l && !l.up()));
         assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && !l.up()
                 && l.reason().startsWith("no heartbeat for 3."));
         assertThat(copter.brake()).isFalse();
@@ -240,8 +243,9 @@ class MavlinkCopterTest {
         long requestsWhileDown = copter.stats().streamRequests();
         vehicle.silent(false);
         assertThat(TestVehicle.await(3, copter::linkUp)).isTrue();
-        assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && l.up()
-                && l.timeNanos() > silentAt);
+        assertThat(TestVehicle.await(1, () -> events.stream().anyMatch(e ->
+                e instanceof CopterEvent.LinkChanged l && l.up() && l.timeNanos() > silentAt)))
+                .as("link up again, heard by the listeners").isTrue();
         assertThat(copter.brake()).isTrue();
         assertThat(copter.stats().linkLosses()).isEqualTo(1);
         assertThat(copter.stats().streamRequests()).isEqualTo(requestsWhileDown + 1);

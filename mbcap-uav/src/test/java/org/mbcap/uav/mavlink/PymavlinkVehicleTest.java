@@ -173,7 +173,9 @@ class PymavlinkVehicleTest {
         pty.close();
         vehicle.close();
         assertThat(TestVehicle.await(6, () -> !copter.linkUp())).isTrue();
-        assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && !l.up());
+        // The flag drops first; listeners hear of it just after, on the link's thread.
+        assertThat(TestVehicle.await(1, () -> events.stream().anyMatch(e ->
+                e instanceof CopterEvent.LinkChanged l && !l.up()))).isTrue();
         assertThat(TestVehicle.await(6, () -> copter.lastLinkError().contains(
                 "no such serial device"))).as(copter.lastLinkError()).isTrue();
 
@@ -199,6 +201,8 @@ class PymavlinkVehicleTest {
         double lostAfter = (System.nanoTime() - silentAt) / 1e9;
         // The last heartbeat came up to 1 s before the silence; lost 3 s after it.
         assertThat(lostAfter).isBetween(1.9, 4.3);
+        TestVehicle.await(1, () -> events.stream().anyMatch(e ->
+                e instanceof CopterEvent.LinkChanged l && !l.up()));
         assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && !l.up()
                 && l.reason().startsWith("no heartbeat for 3."));
         // While the link is lost the protocol's commands are refused, not queued.
