@@ -38,17 +38,7 @@ final class Inbox {
         sizes = new int[receivers];
     }
 
-    /** Appends a well-formed frame, dated, to the inbox of {@code receiver}. */
-    void add(int receiver, HeardBeacon heard) {
-        append(receiver, heard);
-    }
-
-    /** Appends a rejected frame to the inbox of {@code receiver}. */
-    void add(int receiver, Copy rejected) {
-        append(receiver, rejected);
-    }
-
-    /** Appends a frame as the run dated it: a {@link HeardBeacon} or a {@link Copy}. */
+    /** Appends a frame as the run dated it, a {@link HeardBeacon} or a {@link Copy}. */
     void add(int receiver, Object dated) {
         append(receiver, dated);
     }
