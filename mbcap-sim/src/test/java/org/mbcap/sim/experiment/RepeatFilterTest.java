@@ -47,9 +47,7 @@ class RepeatFilterTest {
 
     @Test
     void aResendWithABrokenAgeReachesEveryReceiverAsRejected() {
-        RepeatFilter f = new RepeatFilter(CODEC);
-        byte[] first = beacon(ProtocolState.NORMAL, 0);
-        f.accept(7, first, first.length, 0, 1000 * MS);
+        RepeatFilter f = heardFirst(ProtocolState.NORMAL);
         byte[] broken = beacon(ProtocolState.NORMAL, 0);
         BeaconCodec.patch(broken, 0, ProtocolState.NORMAL, false, Beacon.NO_UAV, -5);
         DecodeResult got = f.accept(7, broken, broken.length, 0, 1200 * MS);
@@ -105,9 +103,7 @@ class RepeatFilterTest {
 
     @Test
     void aChangedStateIsDelivered() {
-        RepeatFilter f = new RepeatFilter(CODEC);
-        byte[] first = beacon(ProtocolState.NORMAL, 0);
-        f.accept(7, first, first.length, 0, 1000 * MS);
+        RepeatFilter f = heardFirst(ProtocolState.NORMAL);
         byte[] patched = beacon(ProtocolState.STAND_STILL, 200 * MS);
         assertThat(f.accept(7, patched, patched.length, 0, 1200 * MS)).isNotNull();
     }
@@ -115,11 +111,17 @@ class RepeatFilterTest {
     @Test
     void aNewPredictionWithTheSameContentIsDelivered() {
         // A hovering UAV rebuilds the same points a second later: its data is younger.
-        RepeatFilter f = new RepeatFilter(CODEC);
-        byte[] first = beacon(ProtocolState.GO_ON_PLEASE, 0);
-        f.accept(7, first, first.length, 0, 1000 * MS);
+        RepeatFilter f = heardFirst(ProtocolState.GO_ON_PLEASE);
         byte[] rebuilt = beacon(ProtocolState.GO_ON_PLEASE, 0);
         assertThat(f.accept(7, rebuilt, rebuilt.length, 0, 2000 * MS)).isNotNull();
         assertThat(f.skipped()).isZero();
+    }
+
+    /** A filter whose receiver 0 got UAV 7's first beacon, in {@code state}, at 1000 ms. */
+    private static RepeatFilter heardFirst(ProtocolState state) {
+        RepeatFilter f = new RepeatFilter(CODEC);
+        byte[] first = beacon(state, 0);
+        assertThat(f.accept(7, first, first.length, 0, 1000 * MS)).isNotNull();
+        return f;
     }
 }
