@@ -17,6 +17,14 @@ import org.mbcap.runtime.Clock;
  * children a node halve the levels a removal sifts through, and lie side by side in the arrays:
  * at 16,000 pending events that is seven levels of a line each instead of fourteen.
  *
+ * <p>Repeating events wait in {@link Lane}s, one per period, not in the heap: an event that
+ * reruns {@code period} after each run at {@code t} joins its lane at {@code t + period}, and
+ * since runs come in order, every lane is already in (time, phase, insertion) order. The heap
+ * holds the head of each lane beside the one-shot events, so a run's thousands of telemetry,
+ * beaconing and detector tasks cost a ring-buffer append and a sift through a heap of a few
+ * dozen entries, where they had sifted through all of them. The order, insertion numbers
+ * included, is the one a single heap gives.
+ *
  * <p>Single-threaded: schedule and run from one thread.
  */
 public final class EventScheduler implements Clock {
@@ -32,17 +40,64 @@ public final class EventScheduler implements Clock {
         final long phaseKey;
         final Task task;
         final long period;
+        /** The lane the event reruns through, or null for a one-shot event. */
+        final Lane lane;
         boolean cancelled;
 
-        Event(Phase phase, Task task, long period) {
+        Event(Phase phase, Task task, long period, Lane lane) {
             this.phaseKey = (long) phase.ordinal() << SEQ_BITS;
             this.task = task;
             this.period = period;
+            this.lane = lane;
         }
 
         @Override
         public void cancel() {
             cancelled = true;
+        }
+    }
+
+    /**
+     * The repeating events of one period waiting for their next run, as a ring buffer in run
+     * order; while it holds any, the heap holds its head under handle {@code -1 - index}.
+     */
+    private static final class Lane {
+        final int index;
+        long[] times = new long[16];
+        long[] keys = new long[16];
+        int[] handles = new int[16];
+        int head;
+        int count;
+
+        Lane(int index) {
+            this.index = index;
+        }
+
+        void append(long time, long key, int h) {
+            if (count == times.length) {
+                times = unwrap(times, new long[2 * count]);
+                keys = unwrap(keys, new long[2 * count]);
+                int[] grown = new int[2 * count];
+                System.arraycopy(handles, head, grown, 0, count - head);
+                System.arraycopy(handles, 0, grown, count - head, head);
+                handles = grown;
+                head = 0;
+            }
+            int at = (head + count++) & (times.length - 1);
+            times[at] = time;
+            keys[at] = key;
+            handles[at] = h;
+        }
+
+        private long[] unwrap(long[] from, long[] to) {
+            System.arraycopy(from, head, to, 0, count - head);
+            System.arraycopy(from, 0, to, count - head, head);
+            return to;
+        }
+
+        void removeHead() {
+            head = (head + 1) & (times.length - 1);
+            count--;
         }
     }
 
@@ -59,6 +114,10 @@ public final class EventScheduler implements Clock {
     private int pooled;
     private int[] free = new int[INITIAL_CAPACITY];
     private int freeCount;
+    private Lane[] lanes = new Lane[0];
+    private long[] lanePeriods = new long[0];
+    /** Events waiting in lanes behind their heads (the heads are counted in the heap). */
+    private int queued;
     private long now;
     private long nextSeq;
     private long executed;
@@ -86,7 +145,7 @@ public final class EventScheduler implements Clock {
 
     /** Returns how many events wait (cancelled ones included until they come up). */
     public int pending() {
-        return size;
+        return size + queued;
     }
 
     /** Schedules {@code task} once at {@code time} (not before now) in {@code phase}. */
@@ -115,9 +174,24 @@ public final class EventScheduler implements Clock {
             throw new IllegalArgumentException("cannot schedule in the past: " + time + " < "
                     + now);
         }
-        Event e = new Event(phase, task, period);
-        push(time, acquire(e));
+        Event e = new Event(phase, task, period, period > 0 ? lane(period) : null);
+        push(time, e.phaseKey | nextSeq++, acquire(e));
         return e;
+    }
+
+    /** Returns the lane of the events repeating every {@code period} ns, added if new. */
+    private Lane lane(long period) {
+        for (int i = 0; i < lanes.length; i++) {
+            if (lanePeriods[i] == period) {
+                return lanes[i];
+            }
+        }
+        int i = lanes.length;
+        lanes = Arrays.copyOf(lanes, i + 1);
+        lanePeriods = Arrays.copyOf(lanePeriods, i + 1);
+        lanes[i] = new Lane(i);
+        lanePeriods[i] = period;
+        return lanes[i];
     }
 
     /**
@@ -133,8 +207,21 @@ public final class EventScheduler implements Clock {
             }
             long time = times[0];
             int h = handles[0];
+            if (h < 0) {
+                // A lane's head: run it, and let the lane's next event take its place.
+                Lane lane = lanes[-1 - h];
+                h = lane.handles[lane.head];
+                lane.removeHead();
+                if (lane.count > 0) {
+                    queued--;
+                    replaceTop(lane.times[lane.head], lane.keys[lane.head], -1 - lane.index);
+                } else {
+                    removeTop();
+                }
+            } else {
+                removeTop();
+            }
             Event e = pool[h];
-            removeTop();
             if (e.cancelled) {
                 release(h);
                 continue;
@@ -143,10 +230,23 @@ public final class EventScheduler implements Clock {
             executed++;
             e.task.run(now);
             if (e.period > 0 && !e.cancelled) {
-                push(time + e.period, h);
+                rerun(e.lane, time + e.period, e.phaseKey | nextSeq++, h);
             } else {
                 release(h);
             }
+        }
+    }
+
+    /**
+     * Queues repeating event {@code h} in its lane: it ran last of all the lane's events, so
+     * it goes to the back, behind the lane's head in the heap if there is one.
+     */
+    private void rerun(Lane lane, long time, long key, int h) {
+        lane.append(time, key, h);
+        if (lane.count == 1) {
+            push(time, key, -1 - lane.index);
+        } else {
+            queued++;
         }
     }
 
@@ -176,14 +276,14 @@ public final class EventScheduler implements Clock {
         free[freeCount++] = h;
     }
 
-    private void push(long time, int h) {
+    /** Adds heap entry {@code h} (an event, or a lane's head if negative) at (time, key). */
+    private void push(long time, long key, int h) {
         if (size == times.length) {
             int grown = 2 * size;
             times = Arrays.copyOf(times, grown);
             keys = Arrays.copyOf(keys, grown);
             handles = Arrays.copyOf(handles, grown);
         }
-        long key = pool[h].phaseKey | nextSeq++;
         int i = size++;
         // Sift up: move parents that come later down until the new event's place is found.
         while (i > 0) {
@@ -199,13 +299,19 @@ public final class EventScheduler implements Clock {
 
     private void removeTop() {
         int last = --size;
-        long time = times[last];
-        long key = keys[last];
-        int h = handles[last];
-        if (last == 0) {
-            return;
+        if (last > 0) {
+            siftDown(times[last], keys[last], handles[last], last);
         }
-        // Sift the last event down from the root, each time to the earliest of the children.
+    }
+
+    /** Replaces the earliest entry by {@code h} at (time, key), which is not before it. */
+    private void replaceTop(long time, long key, int h) {
+        siftDown(time, key, h, size);
+    }
+
+    /** Places entry {@code h} from the root down, among the first {@code last} slots. */
+    private void siftDown(long time, long key, int h, int last) {
+        // Each time to the earliest of the children.
         int i = 0;
         while (true) {
             int first = 4 * i + 1;

@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.PriorityQueue;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 
@@ -148,6 +149,106 @@ class EventSchedulerTest {
         }
         assertThat(ran.stream().map(r -> r[2]).distinct().count()).isEqualTo(ran.size());
         assertThat(s.pending()).isZero();
+    }
+
+    /**
+     * Repeating events of a few periods, one-shots scheduled from tasks, ties and cancellations:
+     * the scheduler (repeats in lanes) must run them in exactly the order of one sorted queue
+     * in which every run and rerun takes the next insertion number, the model below.
+     */
+    @Test
+    void repeatingEventsInLanesRunInTheOrderOfOneSortedQueue() {
+        EventScheduler real = new EventScheduler(0);
+        SortedQueueModel model = new SortedQueueModel();
+        List<String> realRuns = new ArrayList<>();
+        List<String> modelRuns = new ArrayList<>();
+        seed(real::at, real::every, realRuns, real::now);
+        seed(model::at, model::every, modelRuns, () -> model.now);
+        real.runUntil(600);
+        model.runUntil(600);
+        assertThat(realRuns.size()).isGreaterThan(20_000);
+        assertThat(realRuns).isEqualTo(modelRuns);
+        assertThat(real.pending()).isEqualTo(model.queue.size());
+    }
+
+    interface At {
+        Cancellable at(long time, Phase phase, EventScheduler.Task task);
+    }
+
+    interface Every {
+        Cancellable every(long first, long period, Phase phase, EventScheduler.Task task);
+    }
+
+    /**
+     * Schedules the same workload on either scheduler: every choice comes from a hash of the
+     * event and its run, never from a stream the two would consume in different orders.
+     */
+    private static void seed(At at, Every every, List<String> runs,
+            java.util.function.LongSupplier now) {
+        Phase[] phases = Phase.values();
+        long[] periods = {3, 5, 5, 10, 7};
+        List<Cancellable> repeating = new ArrayList<>();
+        for (int k = 0; k < 300; k++) {
+            long id = k;
+            long h = RandomStreams.mix(id);
+            long period = periods[(int) Math.floorMod(h, (long) periods.length)];
+            Phase phase = phases[(int) Math.floorMod(h >>> 8, (long) phases.length)];
+            long first = Math.floorMod(h >>> 16, 12L);
+            int[] runCount = {0};
+            repeating.add(every.every(first, period, phase, t -> {
+                int n = runCount[0]++;
+                runs.add("r" + id + "@" + t);
+                long g = RandomStreams.mix(id * 1_000_003L + n);
+                if (Math.floorMod(g, 4L) == 0) {
+                    // A one-shot, often tied with the repeats of its time and phase.
+                    long delay = Math.floorMod(g >>> 4, 6L);
+                    Phase p = phases[(int) Math.floorMod(g >>> 12, (long) phases.length)];
+                    at.at(now.getAsLong() + delay, p, u -> runs.add("o" + id + "/" + n + "@" + u));
+                }
+                if (Math.floorMod(g >>> 20, 997L) == 0) {
+                    repeating.get((int) Math.floorMod(g >>> 30, (long) repeating.size())).cancel();
+                }
+            }));
+        }
+    }
+
+    /** The order the scheduler promises, kept the plain way: one priority queue of all. */
+    private static final class SortedQueueModel {
+        record Item(long time, int phase, long seq, long period, EventScheduler.Task task,
+                boolean[] cancelled) {
+        }
+
+        final PriorityQueue<Item> queue = new PriorityQueue<>(Comparator
+                .comparingLong(Item::time).thenComparingInt(Item::phase)
+                .thenComparingLong(Item::seq));
+        long seq;
+        long now;
+
+        Cancellable at(long time, Phase phase, EventScheduler.Task task) {
+            return every(time, 0, phase, task);
+        }
+
+        Cancellable every(long first, long period, Phase phase, EventScheduler.Task task) {
+            boolean[] cancelled = {false};
+            queue.add(new Item(first, phase.ordinal(), seq++, period, task, cancelled));
+            return () -> cancelled[0] = true;
+        }
+
+        void runUntil(long end) {
+            while (!queue.isEmpty() && queue.peek().time() <= end) {
+                Item e = queue.poll();
+                if (e.cancelled()[0]) {
+                    continue;
+                }
+                now = e.time();
+                e.task().run(now);
+                if (e.period() > 0 && !e.cancelled()[0]) {
+                    queue.add(new Item(e.time() + e.period(), e.phase(), seq++, e.period(),
+                            e.task(), e.cancelled()));
+                }
+            }
+            now = Math.max(now, end);
+        }
     }
 
     @Test
