@@ -38,6 +38,8 @@ final class RepeatFilter {
         }
     }
 
+    /** The bit set of a transmission that is no resend: no receiver holds it yet. */
+    private static final long[] NONE = new long[0];
     /** Data times of two copies of one prediction differ by channel deferral only [ns]. */
     private static final long SAME_DATA = 20_000_000L;
 
@@ -79,13 +81,20 @@ final class RepeatFilter {
     int acceptAll(long fromId, byte[] data, int length, int[] receivers, int count, long now,
             int[] takers) {
         begin(fromId, data, length, now);
-        long[] previous = sender.previous;
+        // The bit sets in locals: this loop runs for every receiver of every frame.
+        long[] previous = repeat ? sender.previous : NONE;
+        long[] current = sender.current;
         int taking = 0;
         for (int k = 0; k < count; k++) {
             int r = receivers[k];
-            boolean held = repeat && get(previous, r);
-            mark(r);
-            if (held) {
+            int word = r >>> 6;
+            long bit = 1L << r;
+            if (word >= current.length) {
+                current = Arrays.copyOf(current, Math.max(word + 1, 2 * current.length));
+                sender.current = current;
+            }
+            current[word] |= bit;
+            if (word < previous.length && (previous[word] & bit) != 0) {
                 skipped++;
             } else {
                 takers[taking++] = r;
