@@ -59,6 +59,9 @@ public final class CollisionMonitor {
     private final double[] uavMinSeparation;
     private double minSeparation = Double.POSITIVE_INFINITY;
     private long[] sorted = new long[0];
+    /** The UAVs in the order of the last sort, airborne ones first. */
+    private int[] order = new int[0];
+    private int[] nextOrder = new int[0];
     // The fleet as place() last put it, for check(t).
     private final double[] placedX;
     private final double[] placedY;
@@ -321,21 +324,68 @@ public final class CollisionMonitor {
     /**
      * Sorts the airborne UAVs by grid cell into {@code sorted}, each entry the cell key above
      * the UAV's index; returns how many there are. Sorting primitives costs less than hashing
-     * cells, and a cell's neighbours are found by binary search.
+     * cells. The keys are laid out in the previous check's order, in which a UAV leaves its
+     * cell only now and then, and an insertion sort puts the few out of place back (a full
+     * sort was 1.5 % of a 1000-UAV run); the order is the unique one of the keys either way.
      */
     private int sortByCell(double[] x, double[] y, boolean[] airborne) {
-        if (sorted.length < ids.length) {
-            sorted = new long[ids.length];
+        int n = ids.length;
+        if (sorted.length < n) {
+            sorted = new long[n];
+            order = new int[n];
+            nextOrder = new int[n];
+            for (int i = 0; i < n; i++) {
+                order[i] = i;
+            }
         }
         int m = 0;
-        for (int i = 0; i < ids.length; i++) {
+        for (int k = 0; k < n; k++) {
+            int i = order[k];
             if (airborne[i]) {
                 long cell = cellKey((int) Math.floor(x[i] / NEAR), (int) Math.floor(y[i] / NEAR));
                 sorted[m++] = (cell << INDEX_BITS) | i;
             }
         }
-        Arrays.sort(sorted, 0, m);
+        if (!insertionSort(sorted, m, 8L * m + 64)) {
+            Arrays.sort(sorted, 0, m);
+        }
+        // The next order: this one's airborne UAVs, then the others as they were.
+        int k = m;
+        for (int j = 0; j < n; j++) {
+            int i = order[j];
+            if (!airborne[i]) {
+                nextOrder[k++] = i;
+            }
+        }
+        for (int j = 0; j < m; j++) {
+            nextOrder[j] = (int) (sorted[j] & INDEX_MASK);
+        }
+        int[] swap = order;
+        order = nextOrder;
+        nextOrder = swap;
         return m;
+    }
+
+    /**
+     * Sorts the first {@code m} keys by insertion, giving up (false, keys partly sorted) once
+     * it has moved more than {@code budget}: a shuffled array is left to a real sort.
+     */
+    static boolean insertionSort(long[] a, int m, long budget) {
+        long moved = 0;
+        for (int i = 1; i < m; i++) {
+            long key = a[i];
+            int j = i - 1;
+            while (j >= 0 && a[j] > key) {
+                a[j + 1] = a[j];
+                j--;
+            }
+            a[j + 1] = key;
+            moved += i - 1 - j;
+            if (moved > budget) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private int runEnd(int from, int m) {
