@@ -31,8 +31,9 @@ import org.mbcap.sim.engine.Phase;
  * at once), so it fills only if a frame is larger than the buffer; its counter is kept.
  *
  * <p>Positions are read through the suppliers given to {@link #attach}, at most once every
- * {@link ChannelConfig#positionRefreshNanos()} (or on {@link #refreshPositions()}), into a
- * {@link NeighbourGrid}: a frame costs about its neighbours, not the fleet.
+ * {@link ChannelConfig#positionRefreshNanos()} (or on {@link #refreshPositions()}), into
+ * {@link NeighbourLists}: a frame costs about its neighbours, not the fleet, and reaches them
+ * in index order.
  *
  * <p>Wiring, one channel per run and one endpoint per UAV:
  * <pre>{@code
@@ -74,7 +75,7 @@ public final class Channel {
     private final RandomStreams streams;
     private final CarrierSense carrierSense;
     private final LinkLoss linkLoss;
-    private final NeighbourGrid grid;
+    private final NeighbourLists grid;
     private final boolean positionsMatter;
     private final long createdAt;
     private final Map<Long, Endpoint> byId = new HashMap<>();
@@ -107,7 +108,7 @@ public final class Channel {
         this.streams = Objects.requireNonNull(streams, "streams");
         this.carrierSense = new CarrierSense(config, scheduler);
         this.linkLoss = new LinkLoss(config, streams.stream("radio-link", 0).nextLong());
-        this.grid = new NeighbourGrid(config.audibleRange());
+        this.grid = new NeighbourLists(config.audibleRange());
         this.positionsMatter = config.rangeModel() != RangeModel.UNRESTRICTED;
         this.createdAt = scheduler.now();
     }
