@@ -39,6 +39,8 @@ final class NeighbourLists {
     private int[] sizes = new int[0];
     private int[] wideOut = new int[0];
     private double[] wideDist = new double[0];
+    /** Scratch: one bit per UAV, all clear between builds. */
+    private long[] members = new long[0];
 
     /** Creates empty lists for neighbours within {@code range} metres (may be infinite). */
     NeighbourLists(double range) {
@@ -93,6 +95,7 @@ final class NeighbourLists {
             sizes = new int[size];
             wideOut = new int[size];
             wideDist = new double[size];
+            members = new long[(size + 63) >>> 6];
         }
         System.arraycopy(xs, 0, x0, 0, count);
         System.arraycopy(ys, 0, y0, 0, count);
@@ -146,8 +149,22 @@ final class NeighbourLists {
         if (lists[i] == null || lists[i].length < found) {
             lists[i] = new int[Math.max(found, 16) + found / 2];
         }
-        System.arraycopy(wideOut, 0, lists[i], 0, found);
-        Arrays.sort(lists[i], 0, found);
+        // Into index order through a bit per UAV: the grid lists them cell by cell, and a
+        // sort of each list was 1 % of a 1000-UAV run.
+        long[] bits = members;
+        for (int k = 0; k < found; k++) {
+            bits[wideOut[k] >>> 6] |= 1L << wideOut[k];
+        }
+        int[] list = lists[i];
+        int size = 0;
+        for (int w = 0; size < found; w++) {
+            long word = bits[w];
+            bits[w] = 0;
+            while (word != 0) {
+                list[size++] = w << 6 | Long.numberOfTrailingZeros(word);
+                word &= word - 1;
+            }
+        }
         sizes[i] = found;
         builtIn[i] = epoch;
     }
