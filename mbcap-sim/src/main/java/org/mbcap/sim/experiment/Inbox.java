@@ -31,11 +31,14 @@ final class Inbox {
 
     private final Object[][] items;
     private final int[] sizes;
+    /** How many each inbox held when last drained. */
+    private final int[] lastSizes;
 
     /** Creates empty inboxes for receivers {@code 0 .. receivers - 1}. */
     Inbox(int receivers) {
         items = new Object[receivers][];
         sizes = new int[receivers];
+        lastSizes = new int[receivers];
     }
 
     /** Appends a frame as the run dated it, a {@link HeardBeacon} or a {@link Copy}. */
@@ -56,7 +59,8 @@ final class Inbox {
         Object[] held = items[receiver];
         int size = sizes[receiver];
         if (held == null || size == held.length) {
-            held = held == null ? new Object[INITIAL] : Arrays.copyOf(held, size * 2);
+            held = held == null ? new Object[lastSizes[receiver] + INITIAL]
+                    : Arrays.copyOf(held, size * 2);
             items[receiver] = held;
         }
         held[size] = copy;
@@ -77,7 +81,9 @@ final class Inbox {
         }
         // A fresh array next time: G1's write barrier skips stores into young objects, and an
         // inbox reused for minutes would be old, each append a card for the collector to scan.
+        // Sized for as many as last time, so a period's appends rarely grow it.
         items[receiver] = null;
+        lastSizes[receiver] = size;
         sizes[receiver] = 0;
     }
 }
