@@ -77,6 +77,11 @@ public final class RiskDetector {
 
     /** As {@link #firstConflict(OwnPrediction, HeardBeacon)}, with the own reach given. */
     public Optional<UtmPoint> firstConflict(OwnPrediction own, Reach reach, HeardBeacon other) {
+        // The heard beacon's own extent first: most beacons a UAV holds lie far from its
+        // reach, and this answers for them without reading the beacon or its points.
+        if (!reach.mayMeet(other)) {
+            return Optional.empty();
+        }
         List<UtmPoint> mine = own.points();
         Beacon b = other.beacon();
         List<UtmPoint> theirs = b.points();
@@ -86,7 +91,7 @@ public final class RiskDetector {
         boolean shortTerm = b.state() == ProtocolState.STAND_STILL
                 || b.state() == ProtocolState.GO_ON_PLEASE;
         int theirCount = shortTerm ? 1 : theirs.size();
-        if (!reach.mayMeet(other) || !reach.containsAny(theirs, theirCount)) {
+        if (!reach.containsAny(theirs, theirCount)) {
             return Optional.empty();
         }
         boolean checkTime = b.state() == ProtocolState.NORMAL
