@@ -13,11 +13,13 @@ class BenchCommandTest {
 
     @Test
     void printsOneRowPerSizeWithRatesAndHeap() {
-        CliRun o = run("bench", "--uavs", "10,20", "--seconds", "60", "--warmup", "1",
+        // Long enough to take some tenths of a second: /proc/stat counts in 10 ms ticks, and
+        // a run shorter than one shows no steal figure at all ("-").
+        CliRun o = run("bench", "--uavs", "10,20", "--seconds", "3000", "--warmup", "1",
                 "--no-fork");
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains(
-                "mbcap-e, seed 1, 60 s simulated per size after 1 s (wall) of warm-up",
+                "mbcap-e, seed 1, 3000 s simulated per size after 1 s (wall) of warm-up",
                 "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
         List<String> rows = rows(o);
         assertThat(rows).hasSize(2);
