@@ -52,6 +52,8 @@ final class RepeatFilter {
     private Sender sender;
     private boolean repeat;
     private long skipped;
+    /** One receiver, for {@link #accept}: in, and out as the taker. */
+    private final int[] one = new int[1];
 
     RepeatFilter(BeaconCodec codec) {
         this.codec = codec;
@@ -63,14 +65,8 @@ final class RepeatFilter {
      * {@code data} array (the channel's contract), which is how transmissions are told apart.
      */
     DecodeResult accept(long fromId, byte[] data, int length, int receiverIndex, long now) {
-        begin(fromId, data, length, now);
-        boolean held = repeat && get(sender.previous, receiverIndex);
-        mark(receiverIndex);
-        if (held) {
-            skipped++;
-            return null;
-        }
-        return copy(data, length);
+        one[0] = receiverIndex;
+        return acceptAll(fromId, data, length, one, 1, now, one) > 0 ? decoded : null;
     }
 
     /**
@@ -100,8 +96,8 @@ final class RepeatFilter {
                 takers[taking++] = r;
             }
         }
-        if (taking > 0) {
-            copy(data, length);
+        if (taking > 0 && decoded == null) {
+            decoded = codec.decode(data, 0, length);
         }
         return taking;
     }
@@ -145,31 +141,9 @@ final class RepeatFilter {
         sender.lastLength = length;
     }
 
-    /** Notes that receiver {@code i} got the current transmission. */
-    private void mark(int i) {
-        int word = i >>> 6;
-        if (word >= sender.current.length) {
-            sender.current = Arrays.copyOf(sender.current,
-                    Math.max(word + 1, 2 * sender.current.length));
-        }
-        sender.current[word] |= 1L << i;
-    }
-
-    private DecodeResult copy(byte[] data, int length) {
-        if (decoded == null) {
-            decoded = codec.decode(data, 0, length);
-        }
-        return decoded;
-    }
-
     /** Returns the copies skipped so far. */
     long skipped() {
         return skipped;
-    }
-
-    private static boolean get(long[] bits, int i) {
-        int word = i >>> 6;
-        return word < bits.length && (bits[word] & 1L << i) != 0;
     }
 
     /** Returns the sender with id {@code id}, added if new. */
