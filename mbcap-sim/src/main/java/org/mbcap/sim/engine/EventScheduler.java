@@ -39,15 +39,13 @@ public final class EventScheduler implements Clock {
     private static final class Event implements Cancellable {
         final long phaseKey;
         final Task task;
-        final long period;
-        /** The lane the event reruns through, or null for a one-shot event. */
+        /** The lane of the event's period, which it reruns through; null for a one-shot. */
         final Lane lane;
         boolean cancelled;
 
-        Event(Phase phase, Task task, long period, Lane lane) {
+        Event(Phase phase, Task task, Lane lane) {
             this.phaseKey = (long) phase.ordinal() << SEQ_BITS;
             this.task = task;
-            this.period = period;
             this.lane = lane;
         }
 
@@ -63,24 +61,23 @@ public final class EventScheduler implements Clock {
      */
     private static final class Lane {
         final int index;
+        final long period;
         long[] times = new long[16];
         long[] keys = new long[16];
         int[] handles = new int[16];
         int head;
         int count;
 
-        Lane(int index) {
+        Lane(int index, long period) {
             this.index = index;
+            this.period = period;
         }
 
         void append(long time, long key, int h) {
             if (count == times.length) {
                 times = unwrap(times, new long[2 * count]);
                 keys = unwrap(keys, new long[2 * count]);
-                int[] grown = new int[2 * count];
-                System.arraycopy(handles, head, grown, 0, count - head);
-                System.arraycopy(handles, 0, grown, count - head, head);
-                handles = grown;
+                handles = unwrap(handles, new int[2 * count]);
                 head = 0;
             }
             int at = (head + count++) & (times.length - 1);
@@ -89,7 +86,8 @@ public final class EventScheduler implements Clock {
             handles[at] = h;
         }
 
-        private long[] unwrap(long[] from, long[] to) {
+        /** Copies the full ring {@code from} into {@code to}, an array of its type, head first. */
+        private <A> A unwrap(A from, A to) {
             System.arraycopy(from, head, to, 0, count - head);
             System.arraycopy(from, 0, to, count - head, head);
             return to;
@@ -115,7 +113,6 @@ public final class EventScheduler implements Clock {
     private int[] free = new int[INITIAL_CAPACITY];
     private int freeCount;
     private Lane[] lanes = new Lane[0];
-    private long[] lanePeriods = new long[0];
     /** Events waiting in lanes behind their heads (the heads are counted in the heap). */
     private int queued;
     private long now;
@@ -174,23 +171,21 @@ public final class EventScheduler implements Clock {
             throw new IllegalArgumentException("cannot schedule in the past: " + time + " < "
                     + now);
         }
-        Event e = new Event(phase, task, period, period > 0 ? lane(period) : null);
+        Event e = new Event(phase, task, period > 0 ? lane(period) : null);
         push(time, e.phaseKey | nextSeq++, acquire(e));
         return e;
     }
 
     /** Returns the lane of the events repeating every {@code period} ns, added if new. */
     private Lane lane(long period) {
-        for (int i = 0; i < lanes.length; i++) {
-            if (lanePeriods[i] == period) {
-                return lanes[i];
+        for (Lane lane : lanes) {
+            if (lane.period == period) {
+                return lane;
             }
         }
         int i = lanes.length;
         lanes = Arrays.copyOf(lanes, i + 1);
-        lanePeriods = Arrays.copyOf(lanePeriods, i + 1);
-        lanes[i] = new Lane(i);
-        lanePeriods[i] = period;
+        lanes[i] = new Lane(i, period);
         return lanes[i];
     }
 
@@ -229,8 +224,8 @@ public final class EventScheduler implements Clock {
             now = time;
             executed++;
             e.task.run(now);
-            if (e.period > 0 && !e.cancelled) {
-                rerun(e.lane, time + e.period, e.phaseKey | nextSeq++, h);
+            if (e.lane != null && !e.cancelled) {
+                rerun(e.lane, time + e.lane.period, e.phaseKey | nextSeq++, h);
             } else {
                 release(h);
             }
