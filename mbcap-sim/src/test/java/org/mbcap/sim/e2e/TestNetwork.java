@@ -298,8 +298,10 @@ final class TestNetwork implements AutoCloseable {
             ip("link", "del", link);
         } catch (IllegalStateException e) {
             // A veth goes by itself once its namespace is gone, which the kernel finishes
-            // asynchronously: "Cannot find device" then means done.
-            if (!e.getMessage().contains("Cannot find device")) {
+            // asynchronously: "Cannot find device" (gone before ip looked it up) or "No such
+            // device" (gone between the lookup and the delete) then means done.
+            String m = e.getMessage();
+            if (!m.contains("Cannot find device") && !m.contains("No such device")) {
                 failures.add(link + ": " + e.getMessage());
             }
         } catch (IOException | RuntimeException e) {
