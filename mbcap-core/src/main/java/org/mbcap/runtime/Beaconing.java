@@ -2,9 +2,10 @@ package org.mbcap.runtime;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Supplier;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
@@ -39,6 +40,11 @@ public final class Beaconing {
             long bytesSent) {
     }
 
+    private static final VarHandle SENT = counter("sent");
+    private static final VarHandle REBUILT = counter("rebuilt");
+    private static final VarHandle SEND_ERRORS = counter("sendErrors");
+    private static final VarHandle BYTES_SENT = counter("bytesSent");
+
     private final long id;
     private final MbcapParams params;
     private final FlightPlan plan;
@@ -57,10 +63,13 @@ public final class Beaconing {
     private int sendsSinceBuild;
     private volatile Optional<OwnPrediction> ownPrediction = Optional.empty();
 
-    private final AtomicLong sent = new AtomicLong();
-    private final AtomicLong rebuilt = new AtomicLong();
-    private final AtomicLong sendErrors = new AtomicLong();
-    private final AtomicLong bytesSent = new AtomicLong();
+    // One writer (class contract): plain fields beside the buffer's reference, written with
+    // release stores and read with acquire loads, as Listener's counters. Four AtomicLongs
+    // were four more objects to fetch at every send of a thousand UAVs, each out of cache.
+    private long sent;
+    private long rebuilt;
+    private long sendErrors;
+    private long bytesSent;
     private volatile int minBytes = Integer.MAX_VALUE;
     private volatile int maxBytes;
 
@@ -118,8 +127,8 @@ public final class Beaconing {
         int datagram = signer == null ? length : signer.sign(buffer);
         try {
             radio.broadcast(buffer, 0, datagram);
-            bump(sent, 1);
-            bump(bytesSent, datagram);
+            SENT.setRelease(this, sent + 1);
+            BYTES_SENT.setRelease(this, bytesSent + datagram);
             if (datagram < minBytes) {
                 minBytes = datagram;
             }
@@ -127,17 +136,16 @@ public final class Beaconing {
                 maxBytes = datagram;
             }
         } catch (IOException | UncheckedIOException e) {
-            bump(sendErrors, 1);  // the next period tries again
+            SEND_ERRORS.setRelease(this, sendErrors + 1);  // the next period tries again
         }
     }
 
-    /**
-     * Adds {@code n} to a counter only this task writes: a release store publishes it to
-     * readers of {@link #stats} without the locked add of incrementAndGet, five times a
-     * second for every UAV of a fleet.
-     */
-    private static void bump(AtomicLong counter, long n) {
-        counter.setRelease(counter.getPlain() + n);
+    private static VarHandle counter(String name) {
+        try {
+            return MethodHandles.lookup().findVarHandle(Beaconing.class, name, long.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
     }
 
     private void rebuild(MotionState m, ProtocolStatus s, boolean landing, long now) {
@@ -145,7 +153,7 @@ public final class Beaconing {
         builtIn = s.state();
         sendsSinceBuild = 0;
         captureNanos = m.timeNanos();
-        bump(rebuilt, 1);
+        REBUILT.setRelease(this, rebuilt + 1);
         if (points.isEmpty()) {
             length = 0;
             ownPrediction = Optional.empty();
@@ -169,7 +177,8 @@ public final class Beaconing {
     /** Returns the counters. */
     public Stats stats() {
         int min = minBytes;
-        return new Stats(sent.get(), rebuilt.get(), sendErrors.get(),
-                min == Integer.MAX_VALUE ? 0 : min, maxBytes, bytesSent.get());
+        return new Stats((long) SENT.getAcquire(this), (long) REBUILT.getAcquire(this),
+                (long) SEND_ERRORS.getAcquire(this), min == Integer.MAX_VALUE ? 0 : min,
+                maxBytes, (long) BYTES_SENT.getAcquire(this));
     }
 }
