@@ -65,17 +65,24 @@ final class ModeChanger {
 
     /**
      * Asks for {@code mode}; returns false if nothing could be sent. {@code current} is the
-     * mode the last heartbeat reported: asking for it again succeeds at once.
+     * mode the last heartbeat reported: asking for it again succeeds at once, unless another
+     * request is still unconfirmed.
      */
     boolean request(VehicleId vehicle, FlightMode mode, FlightMode current, long now,
             CompletableFuture<FlightMode> result, List<Outcome> done) {
-        if (wanted != null) {
-            done.add(new Outcome(wanted, false, "replaced by " + mode, future));
+        FlightMode pending = wanted;
+        if (pending != null) {
+            done.add(new Outcome(pending, false, "replaced by " + mode, future));
         }
         wanted = mode;
         future = result;
         attempts = 0;
-        if (current == mode) {
+        // With a request unconfirmed the last heartbeat is stale: the vehicle may have taken
+        // that mode since (a BRAKE, then AUTO back before the heartbeat showed BRAKE, left the
+        // copter braked for good). Send it then, as the reference sends each mode change and
+        // waits for its heartbeat (reference §7.2); asking again for the mode it is in is
+        // harmless (ArduCopter's set_mode accepts it and changes nothing).
+        if (current == mode && pending == null) {
             done.add(new Outcome(mode, true, "already in " + mode, result));
             clear();
             return true;

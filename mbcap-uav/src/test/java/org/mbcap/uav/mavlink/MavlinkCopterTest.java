@@ -117,6 +117,27 @@ class MavlinkCopterTest {
         assertThat(copter.mode()).isEqualTo(FlightMode.STABILIZE);
     }
 
+    /**
+     * Brake, then resume before the heartbeat shows BRAKE (the detector's "last waypoint came
+     * while braking", NetnsEndToEndIT): the vehicle takes BRAKE, so AUTO must still be sent.
+     */
+    @Test
+    void resumingBeforeTheHeartbeatShowsTheBrakeStillSendsAuto() throws Exception {
+        connect(MavlinkCopterConfig.DEFAULTS);
+        assertThat(copter.changeMode(FlightMode.AUTO).get(5, TimeUnit.SECONDS))
+                .isEqualTo(FlightMode.AUTO);
+        long heartbeats = copter.stats().heartbeats();
+        assertThat(copter.brake()).isTrue();
+        assertThat(copter.resumeMission()).isTrue();  // the last heartbeat still says AUTO
+        // The second heartbeat from now was sent after the vehicle handled both requests.
+        assertThat(TestVehicle.await(3, () -> copter.stats().heartbeats() >= heartbeats + 2))
+                .isTrue();
+        assertThat(vehicle.commands(176)).extracting(c -> (int) c.param2())
+                .containsExactly(3, 17, 3);
+        assertThat(vehicle.customMode()).as("the vehicle's mode").isEqualTo(3);
+        assertThat(copter.mode()).isEqualTo(FlightMode.AUTO);
+    }
+
     @Test
     void uploadAnswersMissionRequestAndTheDownloadMatches() throws Exception {
         connect(MavlinkCopterConfig.DEFAULTS);
