@@ -240,9 +240,12 @@ public final class CollisionDetector {
         }
         if (stopping && plan.isFinished(ms.telemetry().lastReachedSeq())) {
             // The last waypoint came while braking: land as the mission says, do not hover in
-            // Stand still while the beacon tells the others this UAV is landing.
-            stopping = false;
-            command(now, "resume", copter::resumeMission);
+            // Stand still while the beacon tells the others this UAV is landing. Braking ends
+            // only once the resume is handed over: in Normal with the plan finished nothing
+            // else would ever ask again, and the UAV would hover in BRAKE.
+            if (command(now, "resume", copter::resumeMission)) {
+                stopping = false;
+            }
         } else if (stopping) {
             if (ms.speed() <= params.stabilizationSpeed() || now - stopIssuedAt >= stopNanos) {
                 stopping = false;
