@@ -70,6 +70,30 @@ class ModesTest {
         assertThat(f.copter.reachedSeqs()).containsExactly(1, 2, 3, 4);
     }
 
+    /**
+     * A brake during the final LAND item (the collision detector's stop can come after the
+     * last waypoint, before it knows), then AUTO: the landing is flown again from where the
+     * copter stopped, to touch-down and disarm, as ArduCopter restarts the current command.
+     */
+    @Test
+    void resumeAfterBrakeDuringTheFinalLandLandsAndDisarms() {
+        Flight f = cruising();
+        f.runUntil(() -> f.copter.lastReachedSeq() == 3 && f.copter.currentSeq() == 4, 200);
+        f.run(2);
+        double descending = f.copter.truePosition().z();
+        assertThat(f.copter.brake()).isTrue();
+        f.run(5);
+        assertThat(f.copter.mode()).isEqualTo(FlightMode.BRAKE);
+        double held = f.copter.truePosition().z();
+        assertThat(held).isLessThan(descending).isGreaterThan(Flight.HOME.z() + 1);
+        f.run(5);
+        assertThat(f.copter.truePosition().z()).isCloseTo(held, within(0.1));
+        assertThat(f.copter.resumeMission()).isTrue();
+        f.runUntil(f.copter::finished, 120);
+        assertThat(f.copter.reachedSeqs()).containsExactly(1, 2, 3, 4);
+        assertThat(f.copter.truePosition().distance2d(Flight.at(800, 400))).isLessThan(1.0);
+    }
+
     @Test
     void resumeAfterMovingAsideFliesBackTowardTheCurrentWaypoint() {
         Flight f = cruising();
