@@ -42,9 +42,9 @@ import picocli.CommandLine.Spec;
                 + "seconds per wall second, the peak heap, the heap still live after the "
                 + "run (what the fleet needs) and the share of the machine's CPU time the "
                 + "hypervisor gave to others meanwhile (steal, Linux). Before each measured "
-                + "run, untimed runs of the same fleet (60 s simulated each) for --warmup wall "
-                + "seconds let the JIT "
-                + "compile the paths that size takes, as the first seconds of a long "
+                + "run, untimed runs of other fleets of that size (other seeds, as long as the "
+                + "measured run) for --warmup wall seconds, at least one whole run, let the "
+                + "JIT compile the paths that size takes, as the first minutes of a long "
                 + "simulation would. Each size runs in a fresh JVM, as JMH forks, with this "
                 + "JVM's options plus, unless they name them, the throughput collector "
                 + "(-XX:+UseParallelGC) and, where the kernel offers them, transparent huge "
@@ -99,8 +99,9 @@ public final class BenchCommand implements Callable<Integer> {
         BenchFork children = fork ? BenchFork.ofThisJvm() : null;
         if (!rowsOnly) {
             out.printf(Locale.ROOT, "mbcap-sim bench: %s, seed %d, %.0f s simulated per size "
-                    + "after %.0f s (wall) of warm-up, %d cores%n", p.get().label(), seed,
-                    seconds, warmup, Runtime.getRuntime().availableProcessors());
+                    + "after at least %.0f s (wall) of warm-up on other seeds, %d cores%n",
+                    p.get().label(), seed, seconds, warmup,
+                    Runtime.getRuntime().availableProcessors());
             out.println(children != null
                     ? "each size in a fresh JVM: " + String.join(" ", children.jvmArguments())
                     : "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
@@ -146,7 +147,7 @@ public final class BenchCommand implements Callable<Integer> {
         warmUp(n, p);
         System.gc();
         resetPeaks();
-        Simulation sim = simulation(scenario(n, seconds, p));
+        Simulation sim = simulation(scenario(n, seconds, p, seed));
         // CPU time of this thread, which flies the whole run: on a shared host the wall
         // figure falls with the load of others, this one much less. Both leave out the
         // building of the fleet.
@@ -175,19 +176,25 @@ public final class BenchCommand implements Callable<Integer> {
     private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
 
     /**
-     * Flies the fleet of size {@code n} untimed until {@link #warmup} wall seconds passed: a
-     * 300 s run of 100 UAVs lasts a second or two, most of it before C2 has compiled the
-     * paths that fleet takes (four runs in a row measured 51x, 88x, 230x and 252x).
+     * Flies fleets of size {@code n} untimed, each for the measured run's whole length, until
+     * {@link #warmup} wall seconds passed (a run under way is finished): a 300 s run of 100
+     * UAVs lasts a second or two, most of it before C2 has compiled the paths that fleet takes
+     * (four runs in a row measured 51x, 88x, 230x and 252x). Whole runs, because a fleet meets
+     * more and longer conflicts as its minutes go by: warmed on its first minute only, the
+     * 1000-UAV run still deoptimised and recompiled the detector's step while measured, and
+     * measured 14.0x and 16.4x where the same run flown again gave 18.9x and 20.2x. Each run
+     * is another seed's fleet of the same size, so what is measured is a fleet the JIT has not
+     * seen, only its kind.
      */
     private void warmUp(int n, Protocol p) {
         long until = System.nanoTime() + Math.round(warmup * 1e9);
-        while (warmup > 0 && System.nanoTime() < until) {
-            simulation(scenario(n, Math.min(seconds, 60), p)).run();
+        for (long k = 1; warmup > 0 && System.nanoTime() < until; k++) {
+            simulation(scenario(n, seconds, p, seed + k)).run();
         }
     }
 
-    private Scenario scenario(int n, double limit, Protocol p) {
-        return new Scenario("bench", "bench-" + n, "random fleet of " + n, seed, p,
+    private Scenario scenario(int n, double limit, Protocol p, long fleetSeed) {
+        return new Scenario("bench", "bench-" + n, "random fleet of " + n, fleetSeed, p,
                 JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, limit, 0.05,
                 ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, Map.of(), List.of(),
                 Optional.of(RandomFleetSpec.paper(n)));

@@ -19,7 +19,8 @@ class BenchCommandTest {
                 "--no-fork");
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains(
-                "mbcap-e, seed 1, 3000 s simulated per size after 1 s (wall) of warm-up",
+                "mbcap-e, seed 1, 3000 s simulated per size after at least 1 s (wall) of "
+                        + "warm-up on other seeds",
                 "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
         List<String> rows = rows(o);
         assertThat(rows).hasSize(2);
