@@ -9,13 +9,10 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import java.util.OptionalDouble;
-import java.util.function.Consumer;
 import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconTable;
 import org.mbcap.beacon.ProtocolState;
-import org.mbcap.copter.Copter;
-import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
@@ -29,77 +26,6 @@ class CollisionDetectorStopTest {
 
     /** Flies east along y = 0 from x = 0 to its last waypoint at x = 55. */
     private static final FlightPlan PLAN = plan(at(0, 0), at(55, 0));
-
-    /** Records the commands; refuses the first {@code refusedResumes} resumes. */
-    private static final class RecordingCopter implements Copter {
-        final List<String> commands = new ArrayList<>();
-        int refusedResumes;
-
-        @Override
-        public Optional<Telemetry> telemetry() {
-            return Optional.empty();
-        }
-
-        @Override
-        public void addTelemetryListener(Consumer<Telemetry> listener) {
-        }
-
-        @Override
-        public boolean brake() {
-            commands.add("brake");
-            return true;
-        }
-
-        @Override
-        public boolean goTo(UtmPoint target) {
-            commands.add("goto");
-            return true;
-        }
-
-        @Override
-        public boolean resumeMission() {
-            if (refusedResumes > 0) {
-                refusedResumes--;
-                commands.add("resume refused");
-                return false;
-            }
-            commands.add("resume");
-            return true;
-        }
-
-        @Override
-        public boolean land() {
-            commands.add("land");
-            return true;
-        }
-
-        @Override
-        public boolean returnToLaunch() {
-            commands.add("rtl");
-            return true;
-        }
-
-        @Override
-        public boolean loiter() {
-            commands.add("loiter");
-            return true;
-        }
-
-        @Override
-        public boolean arm() {
-            return true;
-        }
-
-        @Override
-        public boolean startMission() {
-            return true;
-        }
-
-        @Override
-        public boolean setSpeed(double speed) {
-            return true;
-        }
-    }
 
     private final RecordingCopter copter = new RecordingCopter();
     private final MotionTracker motion = new MotionTracker();
@@ -129,9 +55,8 @@ class CollisionDetectorStopTest {
     }
 
     private void sample(long t, double speed, int lastReached) {
-        motion.update(new Telemetry(t, at(0, 0), speed, 0, Math.PI / 2,
-                speed > 1 ? FlightMode.AUTO : FlightMode.BRAKE, true, lastReached,
-                OptionalDouble.empty()));
+        motion.update(new Telemetry(t, at(0, 0), speed, 0, Math.PI / 2, copter.mode, true,
+                lastReached, OptionalDouble.empty()));
         detector.onTelemetry(t);
     }
 
