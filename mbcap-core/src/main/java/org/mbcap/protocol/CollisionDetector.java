@@ -41,6 +41,8 @@ import org.mbcap.mission.FlightPlan;
  * #onTelemetry(long)} observes its effect; the stop after a risk (Normal -> Stand still)
  * completes when the UAV has slowed to {@code stabilizationSpeed}, the move aside when it is
  * within {@code safeSpotTolerance} of the safe spot and stopped. Timings are the paper's.
+ * A resume the copter has not taken after {@code stopTimeout} is asked again ({@link
+ * #watchResume}).
  *
  * <p>The fleet companion can {@link #override} it (hold, land, RTL, recover) and {@link
  * #resumeFromHold} it; see {@link ProtocolActivity}.
@@ -100,6 +102,8 @@ public final class CollisionDetector {
     private long stopFor = Beacon.NO_UAV;
     /** When the UAV first came within tolerance of the safe spot, or -1. */
     private long arrivedAt = -1;
+    /** When the last resume was handed over, while no step has seen it taken; or -1. */
+    private long resumedAt = -1;
 
     /** Paused or stopped by the fleet companion: then neither step nor telemetry acts. */
     private ProtocolActivity activity = ProtocolActivity.ACTIVE;
@@ -199,8 +203,7 @@ public final class CollisionDetector {
             stopIssuedAt = now;
         } else {
             ok = switch (state) {
-                case NORMAL, OVERTAKING -> command(now, "companion resume",
-                        copter::resumeMission);
+                case NORMAL, OVERTAKING -> resume(now, "companion resume");
                 case MOVING_ASIDE -> safeSpot == null
                         ? command(now, "companion resume", copter::brake)
                         : command(now, "companion resume", () -> copter.goTo(safeSpot));
@@ -243,7 +246,7 @@ public final class CollisionDetector {
             // Stand still while the beacon tells the others this UAV is landing. Braking ends
             // only once the resume is handed over: in Normal with the plan finished nothing
             // else would ever ask again, and the UAV would hover in BRAKE.
-            if (command(now, "resume", copter::resumeMission)) {
+            if (resume(now, "resume")) {
                 stopping = false;
             }
         } else if (stopping) {
@@ -290,6 +293,7 @@ public final class CollisionDetector {
         if (state == ProtocolState.EMERGENCY_LAND || stopping) {
             return;
         }
+        watchResume(now, ms);
         ProtocolState s = state;
         if (globalTimeout(now, s) || otherStartedLanding(now, s) || ownMissionEnded(now, s,
                 ms)) {
@@ -310,6 +314,32 @@ public final class CollisionDetector {
         publish();
     }
 
+    /**
+     * Asks again for a resume the copter has not taken. In Normal and Overtaking the protocol
+     * wants the mission flown (reference §3.1), but a resume lost on the link, or given up
+     * unconfirmed by the copter, leaves it in the BRAKE or GUIDED hold it was resumed from,
+     * and no transition would ever ask again: it would hover until its battery dies. The
+     * watch starts at each resume handed over (not at any BRAKE or GUIDED: a deployed UAV
+     * takes off in GUIDED) and ends at the first other mode a step sees (AUTO: taken; LAND,
+     * RTL, LOITER: someone else flies it). It asks at most once per stopTimeout, the longest
+     * this machine waits for a stop to show (reference §7.2 waits 5 s for a mode's
+     * heartbeat), so a MAVLink copter's own tries, a second apart, are over first. The other
+     * states hold on purpose, and a companion hold or a braking stop returns from step before
+     * this.
+     */
+    private void watchResume(long now, MotionState ms) {
+        if (resumedAt < 0) {
+            return;
+        }
+        FlightMode mode = ms.telemetry().mode();
+        if (mode != FlightMode.BRAKE && mode != FlightMode.GUIDED) {
+            resumedAt = -1;
+        } else if ((state == ProtocolState.NORMAL || state == ProtocolState.OVERTAKING)
+                && now - resumedAt >= stopNanos) {
+            resume(now, "resume again: still in " + mode + " after the last resume");
+        }
+    }
+
     // ---- Step 1: global timeout, and step 1b: the other UAV started landing ----------------
 
     private boolean globalTimeout(long now, ProtocolState s) {
@@ -318,7 +348,7 @@ public final class CollisionDetector {
         }
         if (avoiding == null && s != ProtocolState.OVERTAKING) {
             // (a) The other fell silent: no risk left, resume (Fig. 2 j).
-            if (command(now, "resume", copter::resumeMission)) {
+            if (resume(now, "resume")) {
                 impactLocation.clear();
                 finishSituation(now, "global timeout, other UAV silent", true);
             }
@@ -345,7 +375,7 @@ public final class CollisionDetector {
         if (avoiding == null || !avoiding.beacon().landing() || s == ProtocolState.NORMAL) {
             return false;
         }
-        if (s == ProtocolState.OVERTAKING || command(now, "resume", copter::resumeMission)) {
+        if (s == ProtocolState.OVERTAKING || resume(now, "resume")) {
             finishSituation(now, "other UAV is landing", false);
         }
         publish();
@@ -362,7 +392,7 @@ public final class CollisionDetector {
         if (s == ProtocolState.NORMAL || !plan.isFinished(ms.telemetry().lastReachedSeq())) {
             return false;
         }
-        if (command(now, "resume", copter::resumeMission)) {
+        if (resume(now, "resume")) {
             finishSituation(now, "own mission finished: landing", false);
         }
         publish();
@@ -488,7 +518,7 @@ public final class CollisionDetector {
             case GO_ON_PLEASE -> {
                 if (hasBeenOvertaken) {
                     hasBeenOvertaken = false;
-                    if (command(now, "resume", copter::resumeMission)) {
+                    if (resume(now, "resume")) {
                         finishSituation(now, "overtaken", false);
                     }
                 }
@@ -506,7 +536,7 @@ public final class CollisionDetector {
         }
         long otherId = other.senderId();
         if (other.landing()) {
-            if (command(now, "resume", copter::resumeMission)) {
+            if (resume(now, "resume")) {
                 finishSituation(now, "other UAV is landing", false);
             }
             return;
@@ -521,7 +551,7 @@ public final class CollisionDetector {
             return;
         }
         if (myId > otherId && other.state() == ProtocolState.GO_ON_PLEASE) {
-            if (command(now, "resume", copter::resumeMission)) {
+            if (resume(now, "resume")) {
                 changeState(now, ProtocolState.OVERTAKING, otherId,
                         "going on permission granted");
             }
@@ -594,6 +624,15 @@ public final class CollisionDetector {
         stateTime = now;
         listener.onEvent(new ProtocolEvent.StateChanged(now, myId, from, to, otherId, reason));
         publish();
+    }
+
+    /** Resumes the mission; if handed over, {@link #watchResume} checks that it is taken. */
+    private boolean resume(long now, String name) {
+        if (!command(now, name, copter::resumeMission)) {
+            return false;
+        }
+        resumedAt = now;
+        return true;
     }
 
     private boolean command(long now, String name, BooleanSupplier action) {

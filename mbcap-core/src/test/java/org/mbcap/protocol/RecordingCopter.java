@@ -12,11 +12,13 @@ import org.mbcap.geo.UtmPoint;
 /**
  * A copter that only records the commands it gets and takes each mode at once, for tests
  * that drive {@link CollisionDetector} sample by sample, so the timing is exact. It refuses
- * the first {@code refusedResumes} resumes.
+ * the first {@code refusedResumes} resumes, then accepts but loses the next {@code
+ * lostResumes}: a request lost on the link, or given up unconfirmed, so the mode stays.
  */
 final class RecordingCopter implements Copter {
     final List<String> commands = new ArrayList<>();
     int refusedResumes;
+    int lostResumes;
     FlightMode mode = FlightMode.AUTO;
 
     @Override
@@ -50,7 +52,11 @@ final class RecordingCopter implements Copter {
             return false;
         }
         commands.add("resume");
-        mode = FlightMode.AUTO;
+        if (lostResumes > 0) {
+            lostResumes--;
+        } else {
+            mode = FlightMode.AUTO;
+        }
         return true;
     }
 
