@@ -60,6 +60,24 @@ class CollisionDetectorScenarioTest {
         assertThat(f.minSeparation()).isBetween(7.0, 10.0);
     }
 
+    /**
+     * The low-priority UAV waits at its safe spot in GUIDED until overtaken, and its resume
+     * is lost on the link: it asks again, so it flies on and lands instead of hovering there.
+     */
+    @Test
+    void aResumeLostAtTheSafeSpotIsAskedAgainSoTheUavFinishesItsMission() {
+        TestFleet f = faceToFace();
+        f.uav(1).copter().loseResumes(1);
+        assertThat(f.runUntil(f::allLanded, 600)).isTrue();
+        assertThat(f.transitions(1)).isEqualTo(MOVES_ASIDE);
+        assertThat(f.events().stream()
+                .filter(e -> e instanceof ProtocolEvent.CommandIssued c && c.uavId() == 1)
+                .map(e -> ((ProtocolEvent.CommandIssued) e).command()))
+                .containsExactly("brake", "goto", "resume",
+                        "resume again: still in GUIDED after the last resume");
+        assertThat(f.uav(2).copter().commands()).containsExactly("brake", "resume");
+    }
+
     @Test
     void aUavWhoseFlightControllerLinkIsLostCommandsNothingUntilItReturns() {
         TestFleet f = faceToFace();

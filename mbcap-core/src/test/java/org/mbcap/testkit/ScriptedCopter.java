@@ -44,6 +44,7 @@ public final class ScriptedCopter implements Copter {
     private Telemetry last;
     private boolean refuseGoTo;
     private boolean linkUp = true;
+    private int lostResumes;
     private final List<String> commands = new ArrayList<>();
 
     /** Creates a copter hovering at the plan's take-off point, about to fly it at a speed. */
@@ -60,6 +61,14 @@ public final class ScriptedCopter implements Copter {
     /** Makes every later goTo fail, as a flight controller that refuses GUIDED would. */
     public void refuseGoTo() {
         this.refuseGoTo = true;
+    }
+
+    /**
+     * Loses the next {@code n} resumes: accepted, but the mode stays, as a request lost on the
+     * link or given up unconfirmed by a MAVLink copter would be.
+     */
+    public void loseResumes(int n) {
+        this.lostResumes = n;
     }
 
     /** Sets what {@link #linkUp()} says, as a MAVLink copter whose heartbeat stopped would. */
@@ -222,6 +231,10 @@ public final class ScriptedCopter implements Copter {
     @Override
     public boolean resumeMission() {
         commands.add("resume");
+        if (lostResumes > 0) {
+            lostResumes--;
+            return true;
+        }
         mode = FlightMode.AUTO;
         return true;
     }
