@@ -42,7 +42,7 @@ import org.mbcap.mission.FlightPlan;
  * completes when the UAV has slowed to {@code stabilizationSpeed}, the move aside when it is
  * within {@code safeSpotTolerance} of the safe spot and stopped. Timings are the paper's.
  * A resume the copter has not taken after {@code stopTimeout} is asked again ({@link
- * #watchResume}).
+ * #watchResume}), and so is the emergency landing ({@link #watchLanding}).
  *
  * <p>The fleet companion can {@link #override} it (hold, land, RTL, recover) and {@link
  * #resumeFromHold} it; see {@link ProtocolActivity}.
@@ -104,6 +104,8 @@ public final class CollisionDetector {
     private long arrivedAt = -1;
     /** When the last resume was handed over, while no step has seen it taken; or -1. */
     private long resumedAt = -1;
+    /** When the emergency landing was last asked for, while no step has seen LAND; or -1. */
+    private long landAskedAt = -1;
 
     /** Paused or stopped by the fleet companion: then neither step nor telemetry acts. */
     private ProtocolActivity activity = ProtocolActivity.ACTIVE;
@@ -207,7 +209,7 @@ public final class CollisionDetector {
                 case MOVING_ASIDE -> safeSpot == null
                         ? command(now, "companion resume", copter::brake)
                         : command(now, "companion resume", () -> copter.goTo(safeSpot));
-                case EMERGENCY_LAND -> command(now, "companion resume", copter::land);
+                case EMERGENCY_LAND -> land(now, "companion resume");
                 case STAND_STILL, GO_ON_PLEASE -> command(now, "companion resume",
                         copter::brake);
             };
@@ -290,7 +292,11 @@ public final class CollisionDetector {
             started = true;
             stateTime = now;
         }
-        if (state == ProtocolState.EMERGENCY_LAND || stopping) {
+        if (state == ProtocolState.EMERGENCY_LAND) {
+            watchLanding(now, ms);
+            return;
+        }
+        if (stopping) {
             return;
         }
         watchResume(now, ms);
@@ -340,6 +346,26 @@ public final class CollisionDetector {
         }
     }
 
+    /**
+     * Asks again for the emergency landing while the copter has not taken it. Emergency land
+     * is final (Fig. 2): a LAND lost on the link or given up unconfirmed, or refused while the
+     * link was down, would leave the UAV hovering in the deadlock it was meant to end, with
+     * nothing ever asking again. Only while the copter is still in a mode the protocol flies
+     * (AUTO, BRAKE, GUIDED): LAND ends the watch, and so does any other mode, which a pilot or
+     * the companion chose. At most once per stopTimeout, as {@link #watchResume}.
+     */
+    private void watchLanding(long now, MotionState ms) {
+        if (landAskedAt < 0) {
+            return;
+        }
+        FlightMode mode = ms.telemetry().mode();
+        if (mode != FlightMode.AUTO && mode != FlightMode.BRAKE && mode != FlightMode.GUIDED) {
+            landAskedAt = -1;
+        } else if (now - landAskedAt >= stopNanos) {
+            land(now, "land again: still in " + mode + " in Emergency land");
+        }
+    }
+
     // ---- Step 1: global timeout, and step 1b: the other UAV started landing ----------------
 
     private boolean globalTimeout(long now, ProtocolState s) {
@@ -357,7 +383,7 @@ public final class CollisionDetector {
             finishSituation(now, "global timeout while overtaking", true);
         } else {
             // (c) A deadlock with the other still in range: land (Fig. 2, Emergency land).
-            command(now, "land", copter::land);
+            land(now, "land");
             long other = avoiding.senderId();
             prevRiskId = other;
             prevSolvedTime = now;
@@ -624,6 +650,16 @@ public final class CollisionDetector {
         stateTime = now;
         listener.onEvent(new ProtocolEvent.StateChanged(now, myId, from, to, otherId, reason));
         publish();
+    }
+
+    /**
+     * Asks for the emergency landing; {@link #watchLanding} checks that it is taken, and asks
+     * again even if the copter refused this time (a link down: step waits for it to return).
+     */
+    private boolean land(long now, String name) {
+        boolean ok = command(now, name, copter::land);
+        landAskedAt = now;
+        return ok;
     }
 
     /** Resumes the mission; if handed over, {@link #watchResume} checks that it is taken. */

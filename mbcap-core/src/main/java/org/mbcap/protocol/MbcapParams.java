@@ -39,7 +39,7 @@ import org.mbcap.beacon.PointEncoding;
  * @param safeSpotTolerance the safe spot counts as reached within this distance [m] (1)
  * @param stabilizationSpeed a UAV counts as stopped at or below this speed [m/s] (0.6)
  * @param stopTimeout longest wait for a stop after braking; also the least time between two
- *     asks for a resume the copter has not taken, still in BRAKE or GUIDED [s] (5)
+ *     asks for a resume or an emergency landing the copter has not taken [s] (5)
  * @param stabilizationTimeout longest wait for a stop at the safe spot [s] (10)
  * @param lookAhead how many points are predicted (Eq. 2 or fixed)
  * @param brakeModel dbrake of Eq. 2

@@ -13,6 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconTable;
 import org.mbcap.beacon.ProtocolState;
+import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
@@ -20,8 +21,9 @@ import org.mbcap.mission.FlightPlan;
 /**
  * A resume the copter accepted but never took (lost on the link, or given up unconfirmed by
  * a MAVLink copter): the detector asks again once per stopTimeout while it wants the mission
- * flown, and never while a hold is meant (the companion's hold, Stand still). Driven sample
- * by sample, telemetry at 4 Hz and a cycle every second, so the timing is exact.
+ * flown, and never while a hold is meant (the companion's hold, Stand still). The same for
+ * the emergency landing, unless a pilot took the copter over. Driven sample by sample,
+ * telemetry at 4 Hz and a cycle every second, so the timing is exact.
  */
 class CollisionDetectorResumeWatchTest {
 
@@ -30,6 +32,9 @@ class CollisionDetectorResumeWatchTest {
     private static final long STOP_TIMEOUT =
             MbcapParams.nanos(MbcapParams.MBCAP_E.stopTimeout());
     private static final String AGAIN = "resume again: still in BRAKE after the last resume";
+    private static final long GLOBAL_TIMEOUT =
+            MbcapParams.nanos(MbcapParams.MBCAP_E.globalTimeout());
+    private static final String LAND_AGAIN = "land again: still in BRAKE in Emergency land";
 
     private final RecordingCopter copter = new RecordingCopter();
     private final MotionTracker motion = new MotionTracker();
@@ -196,5 +201,54 @@ class CollisionDetectorResumeWatchTest {
         assertThat(copter.commands).hasSize(4);
         hoverUntil(61 * SECOND + STOP_TIMEOUT);
         assertThat(issued).containsExactly("brake", "resume", "brake", "resume", AGAIN);
+    }
+
+    /**
+     * Brakes for UAV 9 at 10 s, which keeps flying Normal across this UAV's path without ever
+     * answering: Stand still until the global timeout, then Emergency land (Fig. 2). Returns
+     * when the landing was asked for.
+     */
+    private long deadlockUntilEmergencyLanding() {
+        brakeFor(9, 10 * SECOND);
+        sample(10 * SECOND + SECOND / 4, MbcapParams.MBCAP_E.stabilizationSpeed());
+        assertThat(detector.state()).isEqualTo(ProtocolState.STAND_STILL);
+        long stood = now;
+        hoverUntil(stood + GLOBAL_TIMEOUT + 2 * SECOND);
+        assertThat(detector.state()).isEqualTo(ProtocolState.EMERGENCY_LAND);
+        assertThat(copter.commands).containsExactly("brake", "land");
+        return ((stood + GLOBAL_TIMEOUT) / SECOND + 1) * SECOND;  // the first cycle past it
+    }
+
+    @Test
+    void aLostEmergencyLandingIsAskedAgainOncePerStopTimeout() {
+        copter.lostLands = 2;
+        long landed = deadlockUntilEmergencyLanding();
+        assertThat(issued).containsExactly("brake", "land");
+
+        hoverUntil(landed + STOP_TIMEOUT - 1);  // still hovering in BRAKE, but too early
+        assertThat(copter.commands).containsExactly("brake", "land");
+        hoverUntil(landed + STOP_TIMEOUT);  // lost again
+        assertThat(copter.commands).containsExactly("brake", "land", "land");
+        hoverUntil(landed + 2 * STOP_TIMEOUT - 1);
+        assertThat(copter.commands).hasSize(3);
+        hoverUntil(landed + 2 * STOP_TIMEOUT);  // taken: LAND
+        assertThat(copter.mode).isEqualTo(FlightMode.LAND);
+
+        hoverUntil(landed + 60 * SECOND);  // LAND ends the watch
+        assertThat(issued).containsExactly("brake", "land", LAND_AGAIN, LAND_AGAIN);
+        assertThat(detector.state()).isEqualTo(ProtocolState.EMERGENCY_LAND);
+    }
+
+    /** A pilot who takes the copter over in LOITER after a lost landing is not fought. */
+    @Test
+    void aPilotsModeAfterALostEmergencyLandingIsNotFought() {
+        copter.lostLands = 1;
+        long landed = deadlockUntilEmergencyLanding();
+        hoverUntil(landed + SECOND);
+        copter.mode = FlightMode.LOITER;
+
+        hoverUntil(landed + 60 * SECOND);
+        assertThat(copter.commands).containsExactly("brake", "land");
+        assertThat(copter.mode).isEqualTo(FlightMode.LOITER);
     }
 }

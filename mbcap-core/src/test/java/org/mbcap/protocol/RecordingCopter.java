@@ -13,12 +13,14 @@ import org.mbcap.geo.UtmPoint;
  * A copter that only records the commands it gets and takes each mode at once, for tests
  * that drive {@link CollisionDetector} sample by sample, so the timing is exact. It refuses
  * the first {@code refusedResumes} resumes, then accepts but loses the next {@code
- * lostResumes}: a request lost on the link, or given up unconfirmed, so the mode stays.
+ * lostResumes}: a request lost on the link, or given up unconfirmed, so the mode stays. It
+ * loses the first {@code lostLands} landings the same way.
  */
 final class RecordingCopter implements Copter {
     final List<String> commands = new ArrayList<>();
     int refusedResumes;
     int lostResumes;
+    int lostLands;
     FlightMode mode = FlightMode.AUTO;
 
     @Override
@@ -63,7 +65,11 @@ final class RecordingCopter implements Copter {
     @Override
     public boolean land() {
         commands.add("land");
-        mode = FlightMode.LAND;
+        if (lostLands > 0) {
+            lostLands--;
+        } else {
+            mode = FlightMode.LAND;
+        }
         return true;
     }
 
