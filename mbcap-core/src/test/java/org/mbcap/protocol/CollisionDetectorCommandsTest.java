@@ -19,13 +19,16 @@ import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
 
 /**
- * A resume the copter accepted but never took (lost on the link, or given up unconfirmed by
- * a MAVLink copter): the detector asks again once per stopTimeout while it wants the mission
- * flown, and never while a hold is meant (the companion's hold, Stand still). The same for
- * the emergency landing, unless a pilot took the copter over. Driven sample by sample,
- * telemetry at 4 Hz and a cycle every second, so the timing is exact.
+ * The commands the detector gives the copter and what it does when they are not taken. The
+ * stop after a risk completes into Stand still, or, when the own last waypoint comes while
+ * braking, into the resume that lands the UAV, asked again if refused. A resume the copter
+ * accepted but never took (lost on the link, or given up unconfirmed by a MAVLink copter) is
+ * asked again once per stopTimeout while the detector wants the mission flown, and never
+ * while a hold is meant (the companion's hold, Stand still); the same for the emergency
+ * landing, unless a pilot took the copter over. Driven sample by sample against a copter that
+ * only records commands, telemetry at 4 Hz and a cycle every second, so the timing is exact.
  */
-class CollisionDetectorResumeWatchTest {
+class CollisionDetectorCommandsTest {
 
     /** Flies east along y = 0 from x = 0 to its last waypoint at x = 55. */
     private static final FlightPlan PLAN = plan(at(0, 0), at(55, 0));
@@ -103,10 +106,47 @@ class CollisionDetectorResumeWatchTest {
         assertThat(copter.commands).last().isEqualTo("brake");
     }
 
+    /** Without the last waypoint the stop completes into Stand still once slow enough. */
+    @Test
+    void theStopCompletesIntoStandStillOnceSlowEnough() {
+        brakeFor(9, 10 * SECOND);
+        other = Beacon.NO_UAV;
+        sample(11 * SECOND, 5);
+        assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
+        sample(13 * SECOND, MbcapParams.MBCAP_E.stabilizationSpeed());
+        assertThat(detector.state()).isEqualTo(ProtocolState.STAND_STILL);
+        assertThat(copter.commands).containsExactly("brake");
+    }
+
     /**
-     * The route of {@link CollisionDetectorStopTest}: the last waypoint comes while braking,
-     * the resume is handed over at 10.25 s but lost, and the machine is in Normal with its
-     * plan finished: the copter hovers in BRAKE and no transition would ever ask again.
+     * The risk check ran on a sample from before the last waypoint (telemetry comes at 4 Hz,
+     * MISSION_ITEM_REACHED in between), so it braked; the next sample says the waypoint is
+     * reached. If the copter refuses that resume (a MAVLink link that just dropped), the
+     * detector must ask again: in Normal with its plan finished nothing else ever would, and
+     * the UAV would hover in BRAKE instead of landing.
+     */
+    @Test
+    void aRefusedResumeAfterTheLastWaypointCameWhileBrakingIsRetried() {
+        brakeFor(9, 10 * SECOND);
+        assertThat(copter.commands).containsExactly("brake");
+        other = Beacon.NO_UAV;
+        copter.refusedResumes = 1;
+        lastReached = 2;  // MISSION_ITEM_REACHED 2, the last waypoint
+        sample(10 * SECOND + SECOND / 4, 8);
+        assertThat(copter.commands).containsExactly("brake", "resume refused");
+        sample(10 * SECOND + SECOND / 2, 6);
+        assertThat(copter.commands).containsExactly("brake", "resume refused", "resume");
+
+        // Resumed: the detector stays in Normal, done with the plan, and commands nothing more.
+        hoverUntil(20 * SECOND);
+        assertThat(copter.commands).containsExactly("brake", "resume refused", "resume");
+        assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
+    }
+
+    /**
+     * The route above, but the resume is handed over at 10.25 s and lost: the machine is in
+     * Normal with its plan finished, the copter hovers in BRAKE, and no transition would ever
+     * ask again.
      */
     private void loseTheResumeAfterTheLastWaypoint() {
         brakeFor(9, 10 * SECOND);
