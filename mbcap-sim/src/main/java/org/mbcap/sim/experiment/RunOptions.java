@@ -13,9 +13,25 @@ import org.mbcap.log.JsonlEventLog;
  * @param eventLog where events go, if anywhere
  * @param progress who hears about progress, if anyone
  * @param interrupted polled about every simulated second; true ends the run early
+ * @param threads threads a fast-time run may fly on: 1, or 2 to put the protocol nodes' work
+ *     on a second thread, with the same outputs to the bit (docs/performance.md, "Two
+ *     threads")
  */
 public record RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEventLog> eventLog,
-        Optional<Progress> progress, BooleanSupplier interrupted) {
+        Optional<Progress> progress, BooleanSupplier interrupted, int threads) {
+
+    /** Checks the thread count. */
+    public RunOptions {
+        if (threads < 1 || threads > 2) {
+            throw new IllegalArgumentException("a run flies on 1 or 2 threads: " + threads);
+        }
+    }
+
+    /** As above, on one thread. */
+    public RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEventLog> eventLog,
+            Optional<Progress> progress, BooleanSupplier interrupted) {
+        this(trackEvery, recordBeacons, eventLog, progress, interrupted, 1);
+    }
 
     /** Receives progress reports, about once every two seconds of wall time. */
     @FunctionalInterface
@@ -36,11 +52,16 @@ public record RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEv
 
     /** Returns a copy with the given track recording. */
     public RunOptions withTrackEvery(int every) {
-        return new RunOptions(every, recordBeacons, eventLog, progress, interrupted);
+        return new RunOptions(every, recordBeacons, eventLog, progress, interrupted, threads);
     }
 
     /** Returns a copy recording beacons or not. */
     public RunOptions withRecordBeacons(boolean on) {
-        return new RunOptions(trackEvery, on, eventLog, progress, interrupted);
+        return new RunOptions(trackEvery, on, eventLog, progress, interrupted, threads);
+    }
+
+    /** Returns a copy flying on {@code n} threads (1 or 2). */
+    public RunOptions withThreads(int n) {
+        return new RunOptions(trackEvery, recordBeacons, eventLog, progress, interrupted, n);
     }
 }

@@ -35,9 +35,15 @@ import org.mbcap.sim.world.UavSetup;
  * virtual clock. Physics steps, telemetry at 4 Hz, beacons at 5 Hz, the state machine at 1 Hz
  * (each UAV with its own seeded phase) and the channel's deliveries are events; the collision
  * monitor watches ground truth every 100 ms. The same scenario and seed give the same run to
- * the bit.
+ * the bit, on one thread or on two ({@link RunOptions#threads()}).
  */
 public final class Simulation {
+
+    /**
+     * Fleets from this size fly on two threads by default: below it the hand-over between
+     * them costs more than the second core gives (docs/performance.md, "Two threads").
+     */
+    public static final int TWO_THREADS_FROM = 300;
 
     /** Ground truth is checked for collisions this often [ns]. */
     public static final long MONITOR_PERIOD = 100_000_000L;
@@ -62,6 +68,15 @@ public final class Simulation {
     private final FaultInjector faults;
     private final boolean faulty;
     private int[] takers = new int[16];
+    /** Whether frames reach the inboxes through {@link #frameEnded}, a fleet-wide pass. */
+    private final boolean batched;
+    /** Appends one dated frame to the inboxes of its takers, on the worker. */
+    private final NodeWorker.Fanout inboxFanout = this::addToInboxes;
+    /** Per UAV, the last job posted to the worker that touched its node. */
+    private final long[] lastJob;
+    /** The nodes' second thread while a two-thread run flies, else null. */
+    private NodeWorker worker;
+    private long workerCpuNanos;
     private int flying;
     private boolean interrupted;
     private long wallStart;
@@ -99,6 +114,14 @@ public final class Simulation {
                 SimUav[] self = new SimUav[1];
                 int index = i;
                 ProtocolListener events = e -> {
+                    if (worker != null && !worker.isCurrentThread()) {
+                        // The recorder is the worker's: it records in schedule order.
+                        worker.post(t -> {
+                            recorder.onProtocolEvent(self[0], e);
+                            faults.onProtocolEvent(e);
+                        }, scheduler.now());
+                        return;
+                    }
                     recorder.onProtocolEvent(self[0], e);
                     faults.onProtocolEvent(e);
                 };
@@ -126,11 +149,13 @@ public final class Simulation {
             byId.put(s.id(), uav);
         }
         scenario.faults().spoofer().ifPresent(this::attachSpoofer);
-        if (!faulty && !anyVerifies && repeats != null && attached == uavs.size()) {
-            // Signatures are checked per receiver on arrival, and faults draw per receiver.
-            // Every UAV attached in order, so a channel index is the UAV's index.
+        // Signatures are checked per receiver on arrival, and faults draw per receiver.
+        // Every UAV attached in order, so a channel index is the UAV's index.
+        this.batched = !faulty && !anyVerifies && repeats != null && attached == uavs.size();
+        if (batched) {
             channel.deliverFramesTo(this::frameEnded);
         }
+        this.lastJob = new long[uavs.size()];
         this.monitor = CollisionMonitor.paper(ids);
         monitor.onClose(recorder::onCollision);
         schedule(params);
@@ -139,9 +164,17 @@ public final class Simulation {
     private void schedule(MbcapParams params) {
         long dtNanos = Math.round(scenario.physicsStep() * 1e9);
         double dt = dtNanos / 1e9;
+        int half = uavs.size() / 2;
+        EventScheduler.Task secondHalf = now -> advance(half, uavs.size(), now, dt);
         scheduler.every(dtNanos, dtNanos, Phase.PHYSICS, now -> {
-            for (SimUav u : uavs) {
-                u.copter().advance(now, dt);
+            awaitNodes();
+            if (worker == null) {
+                advance(0, uavs.size(), now, dt);
+            } else {
+                // Each copter's step touches that copter only: half of them on each thread.
+                worker.post(secondHalf, now);
+                advance(0, half, now, dt);
+                worker.awaitAll();
             }
         });
         for (int index = 0; index < uavs.size(); index++) {
@@ -149,33 +182,98 @@ public final class Simulation {
             int k = index;
             RandomGenerator phase = streams.stream("phase", u.id());
             long start = Math.round(u.setup().startDelay() * 1e9);
-            scheduler.at(start, Phase.PHYSICS, now -> takeOff(u, now));
+            scheduler.at(start, Phase.PHYSICS, now -> {
+                awaitNodes();
+                takeOff(u, now);
+            });
             long telemetryPeriod = u.copter().config().telemetryPeriodNanos();
+            EventScheduler.Task telemetry = now -> {
+                u.copter().sample(now);
+                u.sample(seconds(now), options.trackEvery());
+            };
             scheduler.every(start + phase.nextLong(telemetryPeriod), telemetryPeriod,
                     Phase.TELEMETRY, now -> {
-                        u.copter().sample(now);
-                        u.sample(seconds(now), options.trackEvery());
+                        // Writes the node's motion, which its detector step reads, and the
+                        // copter's clock, which the step's commands are dated by.
+                        awaitUav(k);
+                        telemetry.run(now);
                     });
             if (u.node().isPresent()) {
                 UavNode node = u.node().orElseThrow();
                 long beaconPeriod = params.beaconPeriodNanos();
                 scheduler.every(start + phase.nextLong(beaconPeriod), beaconPeriod,
                         Phase.BEACONING, now -> {
+                            // Reads the state its detector step writes, and writes the own
+                            // prediction that the step reads.
+                            awaitUav(k);
                             node.beaconing().step(now);
                             if (options.recordBeacons()) {
                                 u.recordPrediction(this::seconds);
                             }
                         });
                 long checkPeriod = params.riskCheckPeriodNanos();
+                EventScheduler.Task detector = now -> {
+                    inbox.drainTo(k, node.listener());
+                    node.detector().step(faulty ? now + faults.clockOffset(k, now) : now);
+                };
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
-                        Phase.DETECTOR, now -> {
-                            inbox.drainTo(k, node.listener());
-                            node.detector().step(faulty ? now + faults.clockOffset(k, now)
-                                    : now);
-                        });
+                        Phase.DETECTOR, now -> onNode(k, detector, now));
             }
         }
-        scheduler.every(MONITOR_PERIOD, MONITOR_PERIOD, Phase.MONITOR, this::monitor);
+        scheduler.every(MONITOR_PERIOD, MONITOR_PERIOD, Phase.MONITOR, now -> {
+            if (worker == null) {
+                observe(now);
+            } else {
+                worker.post(this::observe, now);
+            }
+            if (now % SECOND == 0) {
+                awaitNodes();
+                everySecond(now);
+            }
+        });
+    }
+
+    /*
+     * On two threads (docs/performance.md, "Two threads") the worker runs, in schedule order:
+     * each detector step with the drain of its inbox, the appends of frames to the inboxes,
+     * the monitor, the recorder's protocol events, and half of each physics step. The
+     * scheduler's thread keeps the channel and the repeat filter, telemetry, beaconing and the
+     * other half of the physics. It waits for the worker before what reads or writes the
+     * worker's state: before a UAV's telemetry sample or beacon, for that UAV's last detector
+     * step (which reads its motion and own prediction, writes its state and queues commands
+     * dated by the copter's clock); before physics (which applies the commands), take-off and
+     * the end-of-second checks, for everything. A command changes nothing a copter shows
+     * until a physics step applies it, and between physics steps the bodies stand still, so
+     * the channel and the monitor may read the fleet on either thread.
+     */
+
+    private void advance(int from, int to, long now, double dt) {
+        for (int i = from; i < to; i++) {
+            uavs.get(i).copter().advance(now, dt);
+        }
+    }
+
+    /** Runs {@code task} of UAV {@code k} now, or posts it to the worker. */
+    private void onNode(int k, EventScheduler.Task task, long now) {
+        if (worker == null) {
+            task.run(now);
+        } else {
+            lastJob[k] = worker.post(task, now);
+        }
+    }
+
+    /** Waits until the worker has run UAV {@code k}'s last detector step, if there is one. */
+    private void awaitUav(int k) {
+        if (worker != null) {
+            worker.awaitDone(lastJob[k]);
+        }
+    }
+
+    /** Waits until the worker has run everything posted, if there is a worker. */
+    private void awaitNodes() {
+        if (worker != null) {
+            worker.awaitAll();
+        }
     }
 
     private void takeOff(SimUav u, long now) {
@@ -282,11 +380,20 @@ public final class Simulation {
             takers = new int[Math.max(count, 2 * takers.length)];
         }
         int taking = repeats.acceptAll(from, data, length, receivers, count, now, takers);
-        if (taking > 0) {
-            Object copy = dated(repeats.lastCopy(), now);
-            for (int k = 0; k < taking; k++) {
-                inbox.add(takers[k], copy);
-            }
+        if (taking == 0) {
+            return;
+        }
+        Object copy = dated(repeats.lastCopy(), now);
+        if (worker != null) {
+            worker.post(inboxFanout, copy, takers, taking);
+        } else {
+            addToInboxes(copy, takers, taking);
+        }
+    }
+
+    private void addToInboxes(Object copy, int[] receivers, int count) {
+        for (int k = 0; k < count; k++) {
+            inbox.add(receivers[k], copy);
         }
     }
 
@@ -300,7 +407,8 @@ public final class Simulation {
         return faults;
     }
 
-    private void monitor(long now) {
+    /** Ground truth at {@code now}: finished UAVs, collisions. */
+    private void observe(long now) {
         double t = seconds(now);
         for (int i = 0; i < uavs.size(); i++) {
             SimUav u = uavs.get(i);
@@ -319,9 +427,6 @@ public final class Simulation {
         monitor.check(t);
         if (faulty) {
             faults.observe(now, uavs);
-        }
-        if (now % SECOND == 0) {
-            everySecond(now);
         }
     }
 
@@ -349,7 +454,22 @@ public final class Simulation {
     public SimulationResult run() {
         wallStart = System.nanoTime();
         lastProgress = wallStart;
-        scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
+        // Faults draw from their streams in events of both kinds, and signed beacons are
+        // checked per receiver on arrival: such runs fly on one thread.
+        boolean twoThreads = options.threads() == 2 && batched;
+        if (twoThreads) {
+            worker = new NodeWorker("mbcap-nodes");
+        }
+        try {
+            scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
+            awaitNodes();
+        } finally {
+            if (twoThreads) {
+                worker.close();
+                workerCpuNanos = worker.cpuNanos();
+                worker = null;
+            }
+        }
         long end = scheduler.now();
         double t = seconds(end);
         for (int i = 0; i < uavs.size(); i++) {
@@ -358,6 +478,23 @@ public final class Simulation {
         }
         return SimulationResult.close(scenario, uavs, monitor, channel.stats(),
                 recorder.markers(), t, wallStart, interrupted, scheduler.executed());
+    }
+
+    /** Returns the threads a fast-time run of {@code scenario} flies on by default. */
+    public static int defaultThreads(Scenario scenario) {
+        return defaultThreads(scenario.randomFleet().map(RandomFleetSpec::uavs)
+                .orElse(scenario.uavs().size()));
+    }
+
+    /** Returns the threads a fast-time run of {@code uavs} UAVs flies on by default. */
+    public static int defaultThreads(int uavs) {
+        return uavs >= TWO_THREADS_FROM && Runtime.getRuntime().availableProcessors() >= 2
+                ? 2 : 1;
+    }
+
+    /** Returns the CPU time of the second thread, after a two-thread run [ns]; else 0. */
+    public long workerCpuNanos() {
+        return workerCpuNanos;
     }
 
     private double seconds(long nanos) {

@@ -52,9 +52,13 @@ class RunCommandTest {
                 .code()).isZero();
         assertThat(run("run", scenario, "--seed", "8", "--no-report", "--out", c.toString())
                 .code()).isZero();
+        Path two = dir.resolve("two");
+        assertThat(run("run", scenario, "--seed", "7", "--no-report", "--threads", "2", "--out",
+                two.toString()).code()).isZero();
         for (String f : new String[] {"metrics.json", "events.jsonl"}) {
             assertThat(Files.readAllBytes(a.resolve(f))).as(f)
-                    .isEqualTo(Files.readAllBytes(b.resolve(f)));
+                    .isEqualTo(Files.readAllBytes(b.resolve(f)))
+                    .isEqualTo(Files.readAllBytes(two.resolve(f)));
         }
         assertThat(Files.readAllBytes(c.resolve("events.jsonl")))
                 .isNotEqualTo(Files.readAllBytes(a.resolve("events.jsonl")));
@@ -78,6 +82,23 @@ class RunCommandTest {
         assertThat(o.err()).contains("bad.json: uavs[0].speed: must be within 0-15 m/s, was 20")
                 .contains("scenarios/README.md");
         assertThat(dir.resolve("o")).doesNotExist();
+    }
+
+    @Test
+    void threadsAreForFastTimeOnlyAndOneOrTwo(@TempDir Path dir) {
+        for (String[] args : new String[][] {{"--threads", "3"}, {"--threads", "2",
+                "--realtime"}}) {
+            CliRun o = run(concat(new String[] {"run", "--demo", "--out", dir.toString()},
+                    args));
+            assertThat(o.code()).as(String.join(" ", args)).isEqualTo(ExitCodes.USAGE);
+            assertThat(o.err()).contains("--threads takes 1 or 2, in fast time only");
+        }
+    }
+
+    private static String[] concat(String[] a, String[] b) {
+        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, all, a.length, b.length);
+        return all;
     }
 
     @Test

@@ -87,18 +87,49 @@ class SimulationTest {
         assertThat(c.events()).isNotEqualTo(a.events());
     }
 
-    private record Run(RunMetrics metrics, String events) {
+    @Test
+    void aRunOnTwoThreadsIsTheSameRunToTheBit() throws Exception {
+        // Dense enough that most UAVs meet: risks, stops, moving aside, overtaking, the monitor
+        // and the recorder all see work, on whichever thread the run gives them.
+        Scenario s = example("random-fleet-25");
+        Scenario dense = new Scenario(s.source(), "rf-dense", "", 5, Protocol.MBCAP_E,
+                s.paramOverrides(), s.origin(), 600, s.physicsStep(), s.channel(), s.wind(),
+                s.gpsError(), s.copterParams(), java.util.List.of(), Optional.of(
+                        new RandomFleetSpec(60, 1500, 100, 250, 500, 0.75, 12, 30, 10)));
+        Run one = runWithEvents(dense, 1);
+        Run two = runWithEvents(dense, 2);
+        assertThat(one.metrics().fleet().risksDetected()).isGreaterThan(20);
+        assertThat(one.events().lines().filter(l -> l.contains("\"state\"")).count())
+                .isGreaterThan(50);
+        assertThat(one.workerCpuNanos()).isZero();
+        assertThat(two.workerCpuNanos()).as("the second thread ran").isPositive();
+        // Line by line first: a difference then names the first event that moved.
+        assertThat(two.events().lines().toList())
+                .containsExactlyElementsOf(one.events().lines().toList());
+        assertThat(two.metrics()).isEqualTo(one.metrics());
+        Run faceToFace = runWithEvents(example("face-to-face"), 2);
+        assertThat(faceToFace.events()).isEqualTo(runWithEvents(example("face-to-face"), 1)
+                .events());
+    }
+
+    private record Run(RunMetrics metrics, String events, long workerCpuNanos) {
     }
 
     private static Run runWithEvents(Scenario s) throws Exception {
+        return runWithEvents(s, 1);
+    }
+
+    private static Run runWithEvents(Scenario s, int threads) throws Exception {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         RunMetrics m;
+        Simulation sim;
         try (JsonlEventLog log = new JsonlEventLog(bytes, 0, JsonlEventLog.Flush.BUFFERED)) {
             RunOptions o = new RunOptions(1, true, Optional.of(log), Optional.empty(),
-                    () -> false);
-            m = RunMetrics.of(new Simulation(s, o).run());
+                    () -> false, threads);
+            sim = new Simulation(s, o);
+            m = RunMetrics.of(sim.run());
         }
-        return new Run(m, bytes.toString(StandardCharsets.UTF_8));
+        return new Run(m, bytes.toString(StandardCharsets.UTF_8), sim.workerCpuNanos());
     }
 
     @Test
