@@ -5,6 +5,7 @@ import java.lang.management.ThreadMXBean;
 import java.util.concurrent.atomic.AtomicLongArray;
 import java.util.concurrent.locks.LockSupport;
 import org.mbcap.sim.engine.EventScheduler;
+import org.mbcap.sim.radio.FrameReceivers;
 
 /**
  * A second thread for a fast-time run (docs/performance.md, "Two threads"): it runs the work
@@ -37,20 +38,15 @@ final class NodeWorker implements AutoCloseable {
     private static final long PARK_NANOS = 200_000;
     private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
 
-    /** Hands one item to several receivers: a frame's copy to the inboxes that take it. */
-    @FunctionalInterface
-    interface Fanout {
-        /** Hands {@code item} to the first {@code count} of {@code receivers}. */
-        void deliver(Object item, int[] receivers, int count);
-    }
-
     // The ring, as parallel arrays rather than slot objects: consecutive jobs' references lie
     // side by side, so the collector's write barrier dirties a card per ~128 jobs, not per job.
-    // A job is a scheduler task at a time, or an item for several receivers.
+    // A job is a scheduler task at a time, or a frame for its receivers.
     private final EventScheduler.Task[] tasks = new EventScheduler.Task[CAPACITY];
     private final long[] times = new long[CAPACITY];
-    private final Fanout[] fanouts = new Fanout[CAPACITY];
-    private final Object[] items = new Object[CAPACITY];
+    private final FrameReceivers[] frameSinks = new FrameReceivers[CAPACITY];
+    private final byte[][] frames = new byte[CAPACITY][];
+    private final long[] senders = new long[CAPACITY];
+    private final int[] lengths = new int[CAPACITY];
     private final int[][] receivers = new int[CAPACITY][];
     private final int[] counts = new int[CAPACITY];
     private final AtomicLongArray counters = new AtomicLongArray(48);
@@ -78,20 +74,26 @@ final class NodeWorker implements AutoCloseable {
         int i = claim();
         tasks[i] = task;
         times[i] = time;
-        fanouts[i] = null;
-        items[i] = null;
+        frameSinks[i] = null;
+        frames[i] = null;
         return publish();
     }
 
     /**
-     * Posts {@code item} for {@code fanout} to hand to a copy of the first {@code count}
-     * receivers. Returns the job number.
+     * Posts the frame {@code data} of {@code length} bytes from {@code fromId}, ended at
+     * {@code now}, for {@code sink} to take at a copy of the first {@code count} of {@code
+     * to} (the caller may reuse its array at once; the frame's own is not copied). Returns
+     * the job number.
      */
-    long post(Fanout fanout, Object item, int[] to, int count) {
+    long post(FrameReceivers sink, long fromId, byte[] data, int length, long now, int[] to,
+            int count) {
         int i = claim();
         tasks[i] = null;
-        fanouts[i] = fanout;
-        items[i] = item;
+        frameSinks[i] = sink;
+        frames[i] = data;
+        senders[i] = fromId;
+        lengths[i] = length;
+        times[i] = now;
         if (receivers[i].length < count) {
             receivers[i] = new int[Math.max(count, 2 * receivers[i].length)];
         }
@@ -219,9 +221,10 @@ final class NodeWorker implements AutoCloseable {
                 idle = 0;
                 while (next < available) {
                     int i = (int) next & MASK;
-                    Fanout f = fanouts[i];
+                    FrameReceivers f = frameSinks[i];
                     if (f != null) {
-                        f.deliver(items[i], receivers[i], counts[i]);
+                        f.received(senders[i], frames[i], lengths[i], times[i], receivers[i],
+                                counts[i]);
                     } else {
                         tasks[i].run(times[i]);
                     }

@@ -26,6 +26,7 @@ import org.mbcap.sim.engine.Phase;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.radio.Endpoint;
+import org.mbcap.sim.radio.FrameReceivers;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 
@@ -70,8 +71,8 @@ public final class Simulation {
     private int[] takers = new int[16];
     /** Whether frames reach the inboxes through {@link #frameEnded}, a fleet-wide pass. */
     private final boolean batched;
-    /** Appends one dated frame to the inboxes of its takers, on the worker. */
-    private final NodeWorker.Fanout inboxFanout = this::addToInboxes;
+    /** A frame's repeat filter, dating and inbox appends, on the worker. */
+    private final FrameReceivers takeFrame = this::takeFrame;
     /** Per UAV, the last job posted to the worker that touched its node. */
     private final long[] lastJob;
     /** The nodes' second thread while a two-thread run flies, else null. */
@@ -234,17 +235,17 @@ public final class Simulation {
     }
 
     /*
-     * On two threads (docs/performance.md, "Two threads") the worker runs, in schedule order:
-     * each detector step with the drain of its inbox, the appends of frames to the inboxes,
-     * the monitor, the recorder's protocol events, and half of each physics step. The
-     * scheduler's thread keeps the channel and the repeat filter, telemetry, beaconing and the
-     * other half of the physics. It waits for the worker before what reads or writes the
-     * worker's state: before a UAV's telemetry sample or beacon, for that UAV's last detector
-     * step (which reads its motion and own prediction, writes its state and queues commands
-     * dated by the copter's clock); before physics (which applies the commands), take-off and
-     * the end-of-second checks, for everything. A command changes nothing a copter shows
-     * until a physics step applies it, and between physics steps the bodies stand still, so
-     * the channel and the monitor may read the fleet on either thread.
+     * On two threads (docs/performance.md, "Two threads") the worker runs, in schedule order: each
+     * detector step with the drain of its inbox, each frame's repeat filter, dating and appends to
+     * the inboxes, the monitor, the recorder's protocol events, and half of each physics step. The
+     * scheduler's thread keeps the event queue, the channel, telemetry, beaconing and the other
+     * half of the physics. It waits for the worker before what reads or writes the worker's state:
+     * before a UAV's telemetry sample or beacon, for that UAV's last detector step (which reads its
+     * motion and own prediction, writes its state and queues commands dated by the copter's clock);
+     * before physics (which applies the commands), take-off and the end-of-second checks, for
+     * everything. A command changes nothing a copter shows until a physics step applies it, and
+     * between physics steps the bodies stand still, so the channel and the monitor may read the
+     * fleet on either thread.
      */
 
     private void advance(int from, int to, long now, double dt) {
@@ -376,6 +377,17 @@ public final class Simulation {
      */
     private void frameEnded(long from, byte[] data, int length, long now, int[] receivers,
             int count) {
+        if (worker != null) {
+            // Nothing on this thread reads the repeat filter, the dating or the inboxes, and
+            // a frame's bytes are its own (the channel copies each datagram it is given).
+            worker.post(takeFrame, from, data, length, now, receivers, count);
+        } else {
+            takeFrame(from, data, length, now, receivers, count);
+        }
+    }
+
+    private void takeFrame(long from, byte[] data, int length, long now, int[] receivers,
+            int count) {
         if (takers.length < count) {
             takers = new int[Math.max(count, 2 * takers.length)];
         }
@@ -384,16 +396,8 @@ public final class Simulation {
             return;
         }
         Object copy = dated(repeats.lastCopy(), now);
-        if (worker != null) {
-            worker.post(inboxFanout, copy, takers, taking);
-        } else {
-            addToInboxes(copy, takers, taking);
-        }
-    }
-
-    private void addToInboxes(Object copy, int[] receivers, int count) {
-        for (int k = 0; k < count; k++) {
-            inbox.add(receivers[k], copy);
+        for (int k = 0; k < taking; k++) {
+            inbox.add(takers[k], copy);
         }
     }
 

@@ -59,16 +59,17 @@ class NodeWorkerTest {
         int[] receivers = {3, 1, 4};
         try (NodeWorker w = new NodeWorker("test-worker")) {
             w.post(now -> sleep(30), 0);
-            w.post((item, rs, n) -> {
+            byte[] frame = {1, 2, 3};
+            w.post((from, data, length, now, rs, n) -> {
                 for (int k = 0; k < n; k++) {
-                    got.add(item + "@" + rs[k]);
+                    got.add(from + ":" + data[0] + "/" + length + "@" + now + ">" + rs[k]);
                 }
-            }, "frame", receivers, 2);
+            }, 7, frame, 3, 55, receivers, 2);
             // The caller reuses its array at once, as the channel does for its next frame.
             receivers[0] = 99;
             w.awaitAll();
         }
-        assertThat(got).containsExactly("frame@3", "frame@1");
+        assertThat(got).containsExactly("7:1/3@55>3", "7:1/3@55>1");
     }
 
     @Test
