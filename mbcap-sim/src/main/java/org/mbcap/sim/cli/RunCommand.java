@@ -242,11 +242,17 @@ public final class RunCommand implements Callable<Integer> {
                     return ExitCodes.UNAVAILABLE;
                 }
                 run.linkReports().forEach(l -> stdout.println("  " + l));
+            } else if (realtime) {
+                result = new RealTimeSimulation(scenario, options, udp, beaconPort,
+                        controlSettings).run();
             } else {
-                result = realtime
-                        ? new RealTimeSimulation(scenario, options, udp, beaconPort,
-                                controlSettings).run()
-                        : new Simulation(scenario, options).run();
+                Simulation sim = new Simulation(scenario, options);
+                if (sim.threads() == 2) {
+                    stdout.println("  fast time on two threads, with the same outputs as on one "
+                            + "(--threads 1)");
+                    stdout.flush();
+                }
+                result = sim.run();
             }
             events.flush();
             RunMetrics metrics = noReport

@@ -460,7 +460,7 @@ public final class Simulation {
         lastProgress = wallStart;
         // Faults draw from their streams in events of both kinds, and signed beacons are
         // checked per receiver on arrival: such runs fly on one thread.
-        boolean twoThreads = options.threads() == 2 && batched;
+        boolean twoThreads = threads() == 2;
         if (twoThreads) {
             worker = new NodeWorker("mbcap-nodes");
         }
@@ -494,6 +494,14 @@ public final class Simulation {
     public static int defaultThreads(int uavs) {
         return uavs >= TWO_THREADS_FROM && Runtime.getRuntime().availableProcessors() >= 2
                 ? 2 : 1;
+    }
+
+    /**
+     * Returns the threads this run flies on: those its options ask for, except that runs with
+     * faults or signed beacons fly on one.
+     */
+    public int threads() {
+        return options.threads() == 2 && batched ? 2 : 1;
     }
 
     /** Returns the CPU time of the second thread, after a two-thread run [ns]; else 0. */

@@ -53,8 +53,12 @@ class RunCommandTest {
         assertThat(run("run", scenario, "--seed", "8", "--no-report", "--out", c.toString())
                 .code()).isZero();
         Path two = dir.resolve("two");
-        assertThat(run("run", scenario, "--seed", "7", "--no-report", "--threads", "2", "--out",
-                two.toString()).code()).isZero();
+        CliRun onTwo = run("run", scenario, "--seed", "7", "--no-report", "--threads", "2",
+                "--out", two.toString());
+        assertThat(onTwo.code()).isZero();
+        assertThat(onTwo.out()).contains("fast time on two threads");
+        assertThat(run("run", scenario, "--seed", "7", "--no-report", "--out", a.toString())
+                .out()).doesNotContain("two threads");
         for (String f : new String[] {"metrics.json", "events.jsonl"}) {
             assertThat(Files.readAllBytes(a.resolve(f))).as(f)
                     .isEqualTo(Files.readAllBytes(b.resolve(f)))
