@@ -174,10 +174,13 @@ public final class BenchCommand implements Callable<Integer> {
         System.gc();
         long live = usedHeapBytes();
         Reference.reachabilityFence(sim);
+        // On two threads, the share of the simulated seconds flown with both in use.
+        String threads = t == 1 ? "1"
+                : String.format(Locale.ROOT, "2:%.0f%%", 100 * sim.shareOnTwoThreads());
         out.printf(Locale.ROOT,
-                "  %4d   %7d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   "
+                "  %4d   %7s   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   "
                         + "%-8s   %5s%n",
-                n, t, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
+                n, threads, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
                 r.schedulerEvents() / r.wallSeconds() / 1e6, r.channel().received(),
                 peak / 1e6, live / 1e6, BenchFork.collector(), steal.isPresent()
                         ? String.format(Locale.ROOT, "%.0f%%", 100 * steal.getAsDouble())

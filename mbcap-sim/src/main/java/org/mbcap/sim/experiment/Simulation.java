@@ -76,7 +76,11 @@ public final class Simulation {
     /** Per UAV, the last job posted to the worker that touched its node. */
     private final long[] lastJob;
     /** The nodes' second thread while a two-thread run flies, else null. */
+    private NodeWorker nodeThread;
+    /** The second thread while it is in use ({@link ThreadChoice}), else null: run inline. */
     private NodeWorker worker;
+    private ThreadChoice choice = new ThreadChoice(false);
+    private long secondStartedAt;
     private long workerCpuNanos;
     private int flying;
     private boolean interrupted;
@@ -435,6 +439,12 @@ public final class Simulation {
     }
 
     private void everySecond(long now) {
+        if (nodeThread != null) {
+            // Every job has run: the work may move between the threads here.
+            long wall = System.nanoTime();
+            worker = choice.second(wall - secondStartedAt) ? nodeThread : null;
+            secondStartedAt = wall;
+        }
         boolean allDone = uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
         if (allDone || options.interrupted().getAsBoolean()) {
             interrupted = !allDone;
@@ -462,16 +472,20 @@ public final class Simulation {
         // checked per receiver on arrival: such runs fly on one thread.
         boolean twoThreads = threads() == 2;
         if (twoThreads) {
-            worker = new NodeWorker("mbcap-nodes");
+            nodeThread = new NodeWorker("mbcap-nodes");
+            worker = nodeThread;
+            choice = new ThreadChoice(true);
+            secondStartedAt = wallStart;
         }
         try {
             scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
             awaitNodes();
         } finally {
             if (twoThreads) {
-                worker.close();
-                workerCpuNanos = worker.cpuNanos();
                 worker = null;
+                nodeThread.close();
+                workerCpuNanos = nodeThread.cpuNanos();
+                nodeThread = null;
             }
         }
         long end = scheduler.now();
@@ -502,6 +516,15 @@ public final class Simulation {
      */
     public int threads() {
         return options.threads() == 2 && batched ? 2 : 1;
+    }
+
+    /**
+     * Returns the share of the simulated seconds flown with the second thread in use, 0 to 1:
+     * a two-thread run moves its work back to one thread while that is faster ({@link
+     * ThreadChoice}).
+     */
+    public double shareOnTwoThreads() {
+        return choice.shareOnTwo();
     }
 
     /** Returns the CPU time of the second thread, after a two-thread run [ns]; else 0. */

@@ -46,7 +46,8 @@ class BenchCommandTest {
             assertThat(f[11]).isEqualTo(BenchFork.collector());
             assertThat(f[12]).as("steal").matches("\\d+%");
             String[] g = twoRows.get(i).trim().split("\\s+");
-            assertThat(g[1]).as("threads").isEqualTo("2");
+            // Two threads, and the share of the simulated seconds flown with both in use.
+            assertThat(g[1]).as("threads").matches("2:\\d+%");
             // The same fleet on two threads: the same run, frame for frame.
             assertThat(g[6]).as("deliveries on two threads").isEqualTo(f[6]);
             // Two threads' CPU over the same wall span: at most about twice the wall time.

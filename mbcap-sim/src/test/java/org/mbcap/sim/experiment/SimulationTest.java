@@ -103,6 +103,9 @@ class SimulationTest {
                 .isGreaterThan(50);
         assertThat(one.workerCpuNanos()).isZero();
         assertThat(two.workerCpuNanos()).as("the second thread ran").isPositive();
+        // The run tries one thread after 30 s (ThreadChoice): the work moved between the
+        // threads mid-run at least once, and the outputs must not show it.
+        assertThat(two.shareOnTwo()).isStrictlyBetween(0.0, 1.0);
         // Line by line first: a difference then names the first event that moved.
         assertThat(two.events().lines().toList())
                 .containsExactlyElementsOf(one.events().lines().toList());
@@ -112,7 +115,8 @@ class SimulationTest {
                 .events());
     }
 
-    private record Run(RunMetrics metrics, String events, long workerCpuNanos) {
+    private record Run(RunMetrics metrics, String events, long workerCpuNanos,
+            double shareOnTwo) {
     }
 
     private static Run runWithEvents(Scenario s) throws Exception {
@@ -129,7 +133,8 @@ class SimulationTest {
             sim = new Simulation(s, o);
             m = RunMetrics.of(sim.run());
         }
-        return new Run(m, bytes.toString(StandardCharsets.UTF_8), sim.workerCpuNanos());
+        return new Run(m, bytes.toString(StandardCharsets.UTF_8), sim.workerCpuNanos(),
+                sim.shareOnTwoThreads());
     }
 
     @Test
