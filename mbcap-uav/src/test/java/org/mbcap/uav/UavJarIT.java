@@ -109,6 +109,8 @@ class UavJarIT {
                     .as("upload seen by pymavlink; jar says: %s", out(dir)).isPresent();
             assertThat(TestVehicle.await(20, () -> out(dir).contains("ready: waiting for the "
                     + "start command"))).as(out(dir)).isTrue();
+            // The peer's line comes through its stdout reader, which may lag the jar's output.
+            assertThat(vehicle.awaitEvent("gcs_heartbeat 255 6", 10)).isPresent();
             assertThat(vehicle.events("gcs_heartbeat 255 6")).hasSize(1);
 
             // Written while it runs, not held in a buffer: the upload and the first samples.

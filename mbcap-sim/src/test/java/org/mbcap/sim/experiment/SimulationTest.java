@@ -91,11 +91,8 @@ class SimulationTest {
     void aRunOnTwoThreadsIsTheSameRunToTheBit() throws Exception {
         // Dense enough that most UAVs meet: risks, stops, moving aside, overtaking, the monitor
         // and the recorder all see work, on whichever thread the run gives them.
-        Scenario s = example("random-fleet-25");
-        Scenario dense = new Scenario(s.source(), "rf-dense", "", 5, Protocol.MBCAP_E,
-                s.paramOverrides(), s.origin(), 600, s.physicsStep(), s.channel(), s.wind(),
-                s.gpsError(), s.copterParams(), java.util.List.of(), Optional.of(
-                        new RandomFleetSpec(60, 1500, 100, 250, 500, 0.75, 12, 30, 10)));
+        Scenario dense = randomFleet("rf-dense", 5, 600,
+                new RandomFleetSpec(60, 1500, 100, 250, 500, 0.75, 12, 30, 10));
         Run one = runWithEvents(dense, 1);
         Run two = runWithEvents(dense, 2);
         assertThat(one.metrics().fleet().risksDetected()).isGreaterThan(20);
@@ -137,14 +134,19 @@ class SimulationTest {
                 sim.shareOnTwoThreads());
     }
 
+    /** The random-fleet example under MBCAP-e with another fleet, seed and time limit. */
+    private static Scenario randomFleet(String name, long seed, double limit,
+            RandomFleetSpec fleet) throws Exception {
+        Scenario s = example("random-fleet-25");
+        return new Scenario(s.source(), name, "", seed, Protocol.MBCAP_E, s.paramOverrides(),
+                s.origin(), limit, s.physicsStep(), s.channel(), s.wind(), s.gpsError(),
+                s.copterParams(), java.util.List.of(), Optional.of(fleet));
+    }
+
     @Test
     void aRandomFleetFliesWithoutProtocolFailures() throws Exception {
-        Scenario s = example("random-fleet-25");
-        Scenario small = new Scenario(s.source(), "rf-small", "", 3, Protocol.MBCAP_E,
-                s.paramOverrides(), s.origin(), 1800, s.physicsStep(), s.channel(), s.wind(),
-                s.gpsError(), s.copterParams(), java.util.List.of(), Optional.of(
-                        new RandomFleetSpec(12, 2000,
-                        100, 250, 500, 0.75, 12, 30, 10)));
+        Scenario small = randomFleet("rf-small", 3, 1800,
+                new RandomFleetSpec(12, 2000, 100, 250, 500, 0.75, 12, 30, 10));
         SimulationResult r = fly(small);
         assertThat(r.uavs()).hasSize(12);
         assertThat(r.allFinished()).isTrue();
