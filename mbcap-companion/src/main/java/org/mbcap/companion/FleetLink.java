@@ -70,8 +70,12 @@ final class FleetLink implements Closeable {
         return socket.localPort();
     }
 
-    /** Signs and broadcasts {@code command} in a new message (new counter, current time). */
-    void send(Command command) throws IOException {
+    /**
+     * Signs and broadcasts {@code command} in a new message (new counter, current time). One
+     * at a time: UAVs drop a counter not above the last they saw, so two callers' messages
+     * must leave in their counters' order.
+     */
+    synchronized void send(Command command) throws IOException {
         byte[] bytes = codec.encode(new Envelope(companionId, counter.next(),
                 System.currentTimeMillis(), command));
         socket.broadcast(bytes, 0, bytes.length);

@@ -61,6 +61,8 @@ public final class ControlAgent {
     private final ControlCodec codec;
     private final ControlInbox inbox;
     private final MessageCounter counter;
+    /** Held while a message takes its counter and goes out, so counters leave in order. */
+    private final Object sending = new Object();
     private final Overrides overrides;
     private final String protocolName;
     private final Map<RequestKey, Ack> answered = new LinkedHashMap<>(16, 0.75f, false) {
@@ -259,13 +261,19 @@ public final class ControlAgent {
     }
 
     private boolean send(ControlMessage m) {
-        byte[] bytes = codec.encode(new Envelope(setup.id(), counter.next(), wall.millis(), m));
-        try {
-            out.broadcast(bytes, 0, bytes.length);
-            return true;
-        } catch (IOException | UncheckedIOException e) {
-            sendErrors.incrementAndGet();  // the next status goes out a second later
-            return false;
+        // The counter is taken and the message sent under one lock: the endpoint's thread
+        // (acks) and the status timer send concurrently, and a receiver drops any counter not
+        // above the last it saw, so an ack numbered before a status but sent after it was lost.
+        synchronized (sending) {
+            byte[] bytes = codec.encode(new Envelope(setup.id(), counter.next(), wall.millis(),
+                    m));
+            try {
+                out.broadcast(bytes, 0, bytes.length);
+                return true;
+            } catch (IOException | UncheckedIOException e) {
+                sendErrors.incrementAndGet();  // the next status goes out a second later
+                return false;
+            }
         }
     }
 }

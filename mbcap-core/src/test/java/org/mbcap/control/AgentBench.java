@@ -43,6 +43,8 @@ final class AgentBench implements AutoCloseable {
     final ControlCodec codec;
     final MessageCounter counter = new MessageCounter(InstantSource.system());
     final List<Envelope> received = new CopyOnWriteArrayList<>();
+    /** What the companion socket let through and dropped, with the reasons. */
+    final ControlInbox companionInbox;
     private final Thread reader;
 
     AgentBench(ControlSecurity uav, ControlSecurity companionSecurity, Experiment experiment,
@@ -61,6 +63,7 @@ final class AgentBench implements AutoCloseable {
         this.codec = new ControlCodec(companionSecurity);
         ControlInbox inbox = new ControlInbox("test companion", codec, Set.of(
                 MessageType.STATUS, MessageType.ACK), InstantSource.system());
+        this.companionInbox = inbox;
         copter.emit(clock.nanoTime());
         this.endpoint = ControlEndpoint.start(uavSocket, List.of(agent), Clock.system());
         this.reader = new Thread(() -> {

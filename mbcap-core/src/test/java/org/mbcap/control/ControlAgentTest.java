@@ -19,6 +19,35 @@ class ControlAgentTest {
     private static final ControlSecurity KEYED = ControlSecurity.signed(Messages.KEY);
 
     @Test
+    void messagesSentFromTwoThreadsAtOnceAllArriveInCounterOrder() throws Exception {
+        // The endpoint's thread sends acks while the timer sends statuses; a counter taken by
+        // one and sent after the other's higher one was dropped as a replay by the companion.
+        try (AgentBench b = new AgentBench(KEYED)) {
+            int each = 300;
+            Thread[] senders = new Thread[2];
+            for (int t = 0; t < senders.length; t++) {
+                senders[t] = new Thread(() -> {
+                    for (int i = 0; i < each; i++) {
+                        b.agent.sendStatus();
+                    }
+                });
+            }
+            for (Thread t : senders) {
+                t.start();
+            }
+            for (Thread t : senders) {
+                t.join();
+            }
+            awaitTrue(() -> b.received.size() >= 2 * each, "every status arrived");
+            assertThat(b.companionInbox.stats().dropped(DropReason.REPLAYED)).isZero();
+            for (int i = 1; i < b.received.size(); i++) {
+                assertThat(b.received.get(i).counter())
+                        .isGreaterThan(b.received.get(i - 1).counter());
+            }
+        }
+    }
+
+    @Test
     void theStatusGoesOutEverySecondWithWhatThePilotNeeds() throws Exception {
         try (AgentBench b = new AgentBench(KEYED)) {
             Envelope first = b.await(e -> e.message() instanceof StatusReport);
