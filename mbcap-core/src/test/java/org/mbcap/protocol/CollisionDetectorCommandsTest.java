@@ -17,6 +17,7 @@ import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
+import org.mbcap.testkit.ScriptedCopter;
 
 /**
  * The commands the detector gives the copter and what it does when they are not taken. The
@@ -39,7 +40,7 @@ class CollisionDetectorCommandsTest {
             MbcapParams.nanos(MbcapParams.MBCAP_E.globalTimeout());
     private static final String LAND_AGAIN = "land again: still in BRAKE in Emergency land";
 
-    private final RecordingCopter copter = new RecordingCopter();
+    private final ScriptedCopter copter = new ScriptedCopter(PLAN, 10);
     private final MotionTracker motion = new MotionTracker();
     private final BeaconTable beacons = new BeaconTable(1,
             MbcapParams.nanos(MbcapParams.MBCAP_E.beaconExpiry()));
@@ -77,7 +78,7 @@ class CollisionDetectorCommandsTest {
 
     private void sample(long t, double speed) {
         now = t;
-        motion.update(new Telemetry(t, at(0, 0), speed, 0, Math.PI / 2, copter.mode, true,
+        motion.update(new Telemetry(t, at(0, 0), speed, 0, Math.PI / 2, copter.mode(), true,
                 lastReached, OptionalDouble.empty()));
         detector.onTelemetry(t);
     }
@@ -103,7 +104,7 @@ class CollisionDetectorCommandsTest {
         hear(id, false);
         detector.step(t);
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
-        assertThat(copter.commands).last().isEqualTo("brake");
+        assertThat(copter.commands()).last().isEqualTo("brake");
     }
 
     /** Without the last waypoint the stop completes into Stand still once slow enough. */
@@ -115,7 +116,7 @@ class CollisionDetectorCommandsTest {
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
         sample(13 * SECOND, MbcapParams.MBCAP_E.stabilizationSpeed());
         assertThat(detector.state()).isEqualTo(ProtocolState.STAND_STILL);
-        assertThat(copter.commands).containsExactly("brake");
+        assertThat(copter.commands()).containsExactly("brake");
     }
 
     /**
@@ -128,18 +129,18 @@ class CollisionDetectorCommandsTest {
     @Test
     void aRefusedResumeAfterTheLastWaypointCameWhileBrakingIsRetried() {
         brakeFor(9, 10 * SECOND);
-        assertThat(copter.commands).containsExactly("brake");
+        assertThat(copter.commands()).containsExactly("brake");
         other = Beacon.NO_UAV;
-        copter.refusedResumes = 1;
+        copter.refuseResumes(1);
         lastReached = 2;  // MISSION_ITEM_REACHED 2, the last waypoint
         sample(10 * SECOND + SECOND / 4, 8);
-        assertThat(copter.commands).containsExactly("brake", "resume refused");
+        assertThat(copter.commands()).containsExactly("brake", "resume refused");
         sample(10 * SECOND + SECOND / 2, 6);
-        assertThat(copter.commands).containsExactly("brake", "resume refused", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume refused", "resume");
 
         // Resumed: the detector stays in Normal, done with the plan, and commands nothing more.
         hoverUntil(20 * SECOND);
-        assertThat(copter.commands).containsExactly("brake", "resume refused", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume refused", "resume");
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
     }
 
@@ -153,29 +154,29 @@ class CollisionDetectorCommandsTest {
         other = Beacon.NO_UAV;
         lastReached = 2;
         sample(10 * SECOND + SECOND / 4, 8);
-        assertThat(copter.commands).containsExactly("brake", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume");
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
     }
 
     @Test
     void aResumeTheCopterDidNotTakeIsAskedAgainOncePerStopTimeout() {
-        copter.lostResumes = 2;
+        copter.loseResumes(2);
         loseTheResumeAfterTheLastWaypoint();
         long resumed = now;
 
         hoverUntil(resumed + STOP_TIMEOUT);  // cycles at 11 to 15 s: too early
-        assertThat(copter.commands).containsExactly("brake", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume");
         hoverUntil(16 * SECOND);  // 5.75 s after the resume: ask again (lost too)
-        assertThat(copter.commands).containsExactly("brake", "resume", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "resume");
         long again = now;
 
         hoverUntil(again + STOP_TIMEOUT - 1);  // asking again is itself rate limited
-        assertThat(copter.commands).containsExactly("brake", "resume", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "resume");
         hoverUntil(again + STOP_TIMEOUT);  // the copter takes this one: AUTO
-        assertThat(copter.commands).containsExactly("brake", "resume", "resume", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "resume", "resume");
 
         hoverUntil(60 * SECOND);  // AUTO ends the watch
-        assertThat(copter.commands).containsExactly("brake", "resume", "resume", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "resume", "resume");
         assertThat(issued).containsExactly("brake", "resume", AGAIN, AGAIN);
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
     }
@@ -187,25 +188,25 @@ class CollisionDetectorCommandsTest {
      */
     @Test
     void aCompanionHoldIsNotFoughtAndTheWatchRestartsAtTheCompanionsResume() {
-        copter.lostResumes = 2;
+        copter.loseResumes(2);
         loseTheResumeAfterTheLastWaypoint();
         hoverUntil(12 * SECOND);
         assertThat(detector.override(now, ProtocolActivity.PAUSED, "hold", copter::brake))
                 .isTrue();
 
         hoverUntil(60 * SECOND);
-        assertThat(copter.commands).containsExactly("brake", "resume", "brake");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "brake");
         assertThat(detector.resumeFromHold(now)).isTrue();
         long resumed = now;
-        assertThat(copter.commands).containsExactly("brake", "resume", "brake", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "brake", "resume");
 
         hoverUntil(resumed + STOP_TIMEOUT - 1);
-        assertThat(copter.commands).hasSize(4);
+        assertThat(copter.commands()).hasSize(4);
         hoverUntil(resumed + STOP_TIMEOUT);
         assertThat(issued).containsExactly("brake", "resume", "companion hold",
                 "companion resume", AGAIN);
         hoverUntil(90 * SECOND);
-        assertThat(copter.commands).hasSize(5);
+        assertThat(copter.commands()).hasSize(5);
     }
 
     /**
@@ -215,7 +216,7 @@ class CollisionDetectorCommandsTest {
      */
     @Test
     void standStillIsNotFoughtAfterALostResume() {
-        copter.lostResumes = 2;
+        copter.loseResumes(2);
         brakeFor(9, 10 * SECOND);
         sample(10 * SECOND + SECOND / 4, MbcapParams.MBCAP_E.stabilizationSpeed());
         assertThat(detector.state()).isEqualTo(ProtocolState.STAND_STILL);
@@ -223,7 +224,7 @@ class CollisionDetectorCommandsTest {
         otherLanding = true;
         hoverUntil(21 * SECOND);
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
-        assertThat(copter.commands).containsExactly("brake", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume");
 
         hoverUntil(22 * SECOND);
         brakeFor(8, 23 * SECOND);
@@ -231,14 +232,14 @@ class CollisionDetectorCommandsTest {
         assertThat(detector.state()).isEqualTo(ProtocolState.STAND_STILL);
         hoverUntil(60 * SECOND);  // UAV 8 does not answer: wait, in BRAKE
         assertThat(detector.state()).isEqualTo(ProtocolState.STAND_STILL);
-        assertThat(copter.commands).containsExactly("brake", "resume", "brake");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "brake");
 
         otherLanding = true;
         hoverUntil(61 * SECOND);
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
-        assertThat(copter.commands).containsExactly("brake", "resume", "brake", "resume");
+        assertThat(copter.commands()).containsExactly("brake", "resume", "brake", "resume");
         hoverUntil(61 * SECOND + STOP_TIMEOUT - 1);
-        assertThat(copter.commands).hasSize(4);
+        assertThat(copter.commands()).hasSize(4);
         hoverUntil(61 * SECOND + STOP_TIMEOUT);
         assertThat(issued).containsExactly("brake", "resume", "brake", "resume", AGAIN);
     }
@@ -255,24 +256,24 @@ class CollisionDetectorCommandsTest {
         long stood = now;
         hoverUntil(stood + GLOBAL_TIMEOUT + 2 * SECOND);
         assertThat(detector.state()).isEqualTo(ProtocolState.EMERGENCY_LAND);
-        assertThat(copter.commands).containsExactly("brake", "land");
+        assertThat(copter.commands()).containsExactly("brake", "land");
         return ((stood + GLOBAL_TIMEOUT) / SECOND + 1) * SECOND;  // the first cycle past it
     }
 
     @Test
     void aLostEmergencyLandingIsAskedAgainOncePerStopTimeout() {
-        copter.lostLands = 2;
+        copter.loseLandings(2);
         long landed = deadlockUntilEmergencyLanding();
         assertThat(issued).containsExactly("brake", "land");
 
         hoverUntil(landed + STOP_TIMEOUT - 1);  // still hovering in BRAKE, but too early
-        assertThat(copter.commands).containsExactly("brake", "land");
+        assertThat(copter.commands()).containsExactly("brake", "land");
         hoverUntil(landed + STOP_TIMEOUT);  // lost again
-        assertThat(copter.commands).containsExactly("brake", "land", "land");
+        assertThat(copter.commands()).containsExactly("brake", "land", "land");
         hoverUntil(landed + 2 * STOP_TIMEOUT - 1);
-        assertThat(copter.commands).hasSize(3);
+        assertThat(copter.commands()).hasSize(3);
         hoverUntil(landed + 2 * STOP_TIMEOUT);  // taken: LAND
-        assertThat(copter.mode).isEqualTo(FlightMode.LAND);
+        assertThat(copter.mode()).isEqualTo(FlightMode.LAND);
 
         hoverUntil(landed + 60 * SECOND);  // LAND ends the watch
         assertThat(issued).containsExactly("brake", "land", LAND_AGAIN, LAND_AGAIN);
@@ -282,13 +283,13 @@ class CollisionDetectorCommandsTest {
     /** A pilot who takes the copter over in LOITER after a lost landing is not fought. */
     @Test
     void aPilotsModeAfterALostEmergencyLandingIsNotFought() {
-        copter.lostLands = 1;
+        copter.loseLandings(1);
         long landed = deadlockUntilEmergencyLanding();
         hoverUntil(landed + SECOND);
-        copter.mode = FlightMode.LOITER;
+        copter.takenOverIn(FlightMode.LOITER);
 
         hoverUntil(landed + 60 * SECOND);
-        assertThat(copter.commands).containsExactly("brake", "land");
-        assertThat(copter.mode).isEqualTo(FlightMode.LOITER);
+        assertThat(copter.commands()).containsExactly("brake", "land");
+        assertThat(copter.mode()).isEqualTo(FlightMode.LOITER);
     }
 }

@@ -45,6 +45,8 @@ public final class ScriptedCopter implements Copter {
     private boolean refuseGoTo;
     private boolean linkUp = true;
     private int lostResumes;
+    private int refusedResumes;
+    private int lostLandings;
     private final List<String> commands = new ArrayList<>();
 
     /** Creates a copter hovering at the plan's take-off point, about to fly it at a speed. */
@@ -69,6 +71,21 @@ public final class ScriptedCopter implements Copter {
      */
     public void loseResumes(int n) {
         this.lostResumes = n;
+    }
+
+    /** Refuses the next {@code n} resumes (false, recorded as "resume refused"). */
+    public void refuseResumes(int n) {
+        this.refusedResumes = n;
+    }
+
+    /** Loses the next {@code n} landings: accepted, but the mode stays, as for resumes. */
+    public void loseLandings(int n) {
+        this.lostLandings = n;
+    }
+
+    /** Switches to {@code m} as a pilot would with the RC: no command, nothing recorded. */
+    public void takenOverIn(FlightMode m) {
+        this.mode = m;
     }
 
     /** Sets what {@link #linkUp()} says, as a MAVLink copter whose heartbeat stopped would. */
@@ -230,6 +247,11 @@ public final class ScriptedCopter implements Copter {
 
     @Override
     public boolean resumeMission() {
+        if (refusedResumes > 0) {
+            refusedResumes--;
+            commands.add("resume refused");
+            return false;
+        }
         commands.add("resume");
         if (lostResumes > 0) {
             lostResumes--;
@@ -242,6 +264,10 @@ public final class ScriptedCopter implements Copter {
     @Override
     public boolean land() {
         commands.add("land");
+        if (lostLandings > 0) {
+            lostLandings--;
+            return true;
+        }
         mode = FlightMode.LAND;
         return true;
     }
