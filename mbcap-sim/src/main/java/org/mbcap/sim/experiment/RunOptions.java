@@ -59,9 +59,4 @@ public record RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEv
     public RunOptions withRecordBeacons(boolean on) {
         return new RunOptions(trackEvery, on, eventLog, progress, interrupted, threads);
     }
-
-    /** Returns a copy flying on {@code n} threads (1 or 2). */
-    public RunOptions withThreads(int n) {
-        return new RunOptions(trackEvery, recordBeacons, eventLog, progress, interrupted, n);
-    }
 }

@@ -119,16 +119,16 @@ public final class Simulation {
                 SimUav[] self = new SimUav[1];
                 int index = i;
                 ProtocolListener events = e -> {
+                    EventScheduler.Task record = t -> {
+                        recorder.onProtocolEvent(self[0], e);
+                        faults.onProtocolEvent(e);
+                    };
                     if (worker != null && !worker.isCurrentThread()) {
                         // The recorder is the worker's: it records in schedule order.
-                        worker.post(t -> {
-                            recorder.onProtocolEvent(self[0], e);
-                            faults.onProtocolEvent(e);
-                        }, scheduler.now());
-                        return;
+                        worker.post(record, scheduler.now());
+                    } else {
+                        record.run(scheduler.now());
                     }
-                    recorder.onProtocolEvent(self[0], e);
-                    faults.onProtocolEvent(e);
                 };
                 long id = s.id();
                 Copter seen = scenario.faults().linkDrop().filter(o -> o.uav() == id).isPresent()
