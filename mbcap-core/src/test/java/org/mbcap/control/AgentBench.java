@@ -136,6 +136,32 @@ final class AgentBench implements AutoCloseable {
         throw new AssertionError("not within " + WAIT_SECONDS + " s: " + what);
     }
 
+    /**
+     * Waits until {@code expected} datagrams reached the companion's inbox, accepted or not, or
+     * none arrived for 300 ms (the timer's statuses come a second apart), and returns how many
+     * were accepted.
+     */
+    int awaitArrivalsSettle(int expected) {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(WAIT_SECONDS);
+        long seen = -1;
+        long quietSince = System.nanoTime();
+        while (System.nanoTime() < end) {
+            InboxStats s = companionInbox.stats();
+            long now = s.accepted() + s.droppedTotal();
+            if (now >= expected) {
+                break;
+            }
+            if (now != seen) {
+                seen = now;
+                quietSince = System.nanoTime();
+            } else if (System.nanoTime() - quietSince > TimeUnit.MILLISECONDS.toNanos(300)) {
+                break;
+            }
+            pause();
+        }
+        return received.size();
+    }
+
     private static void pause() {
         try {
             TimeUnit.MILLISECONDS.sleep(10);
