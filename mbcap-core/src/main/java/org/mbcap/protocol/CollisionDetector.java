@@ -42,7 +42,8 @@ import org.mbcap.mission.FlightPlan;
  * completes when the UAV has slowed to {@code stabilizationSpeed}, the move aside when it is
  * within {@code safeSpotTolerance} of the safe spot and stopped. Timings are the paper's.
  * A resume the copter has not taken after {@code stopTimeout} is asked again ({@link
- * #watchResume}), and so is the emergency landing ({@link #watchLanding}).
+ * #watchResume}), and so are the move aside ({@link #watchMoveAside}) and the emergency
+ * landing ({@link #watchLanding}).
  *
  * <p>The fleet companion can {@link #override} it (hold, land, RTL, recover) and {@link
  * #resumeFromHold} it; see {@link ProtocolActivity}.
@@ -106,6 +107,8 @@ public final class CollisionDetector {
     private long resumedAt = -1;
     /** When the emergency landing was last asked for, while no step has seen LAND; or -1. */
     private long landAskedAt = -1;
+    /** When the move aside was last handed over, while in Moving aside; or -1. */
+    private long goToAskedAt = -1;
 
     /** Paused or stopped by the fleet companion: then neither step nor telemetry acts. */
     private ProtocolActivity activity = ProtocolActivity.ACTIVE;
@@ -208,7 +211,7 @@ public final class CollisionDetector {
                 case NORMAL, OVERTAKING -> resume(now, "companion resume");
                 case MOVING_ASIDE -> safeSpot == null
                         ? command(now, "companion resume", copter::brake)
-                        : command(now, "companion resume", () -> copter.goTo(safeSpot));
+                        : moveAside(now, "companion resume", safeSpot);
                 case EMERGENCY_LAND -> land(now, "companion resume");
                 case STAND_STILL, GO_ON_PLEASE -> command(now, "companion resume",
                         copter::brake);
@@ -300,6 +303,7 @@ public final class CollisionDetector {
             return;
         }
         watchResume(now, ms);
+        watchMoveAside(now, ms);
         ProtocolState s = state;
         if (globalTimeout(now, s) || otherStartedLanding(now, s) || ownMissionEnded(now, s,
                 ms)) {
@@ -343,6 +347,30 @@ public final class CollisionDetector {
         } else if ((state == ProtocolState.NORMAL || state == ProtocolState.OVERTAKING)
                 && now - resumedAt >= stopNanos) {
             resume(now, "resume again: still in " + mode + " after the last resume");
+        }
+    }
+
+    /**
+     * Asks again for the move aside while the copter stands still away from the safe spot in
+     * a mode the protocol flies (BRAKE: the GUIDED switch was lost; GUIDED: its target was).
+     * A lost GOTO would otherwise leave both UAVs waiting for each other until the global
+     * timeout lands them (Fig. 2 g), for one lost message. Moving, or at the spot, is progress;
+     * any other mode is someone else flying it, and ends the watch, as does leaving Moving
+     * aside. At most once per stopTimeout, as {@link #watchResume}: from rest, a copter that
+     * took the GOTO is moving well within it (jerk-limited, 0.6 m/s after about 1.1 s).
+     */
+    private void watchMoveAside(long now, MotionState ms) {
+        if (goToAskedAt < 0) {
+            return;
+        }
+        FlightMode mode = ms.telemetry().mode();
+        if (state != ProtocolState.MOVING_ASIDE || safeSpot == null
+                || mode != FlightMode.BRAKE && mode != FlightMode.GUIDED) {
+            goToAskedAt = -1;
+        } else if (now - goToAskedAt >= stopNanos && ms.speed() <= params.stabilizationSpeed()
+                && ms.position().distance2d(safeSpot) > params.safeSpotTolerance()) {
+            moveAside(now, "move aside again: still in " + mode + " away from the safe spot",
+                    safeSpot);
         }
     }
 
@@ -585,7 +613,7 @@ public final class CollisionDetector {
             Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), other.points(),
                     other.plannedSpeed());
             if (spot.isPresent()) {
-                if (command(now, "goto", () -> copter.goTo(spot.get()))) {
+                if (moveAside(now, "goto", spot.get())) {
                     safeSpot = spot.get();
                     arrivedAt = -1;
                     changeState(now, ProtocolState.MOVING_ASIDE, otherId, "on the other's path");
@@ -660,6 +688,15 @@ public final class CollisionDetector {
         boolean ok = command(now, name, copter::land);
         landAskedAt = now;
         return ok;
+    }
+
+    /** Flies to the safe spot; if handed over, {@link #watchMoveAside} checks it is taken. */
+    private boolean moveAside(long now, String name, UtmPoint spot) {
+        if (!command(now, name, () -> copter.goTo(spot))) {
+            return false;
+        }
+        goToAskedAt = now;
+        return true;
     }
 
     /** Resumes the mission; if handed over, {@link #watchResume} checks that it is taken. */

@@ -78,6 +78,31 @@ class CollisionDetectorScenarioTest {
         assertThat(f.uav(2).copter().commands()).containsExactly("brake", "resume");
     }
 
+    /**
+     * The low-priority UAV's GOTO to its safe spot is lost twice: it asks again once per
+     * stopTimeout instead of holding in BRAKE until the global timeout lands both.
+     */
+    @Test
+    void aLostMoveAsideIsAskedAgainSoBothFinishTheirMissions() {
+        TestFleet f = faceToFace();
+        f.uav(1).copter().loseGoTos(2);
+        assertThat(f.runUntil(f::allLanded, 600)).isTrue();
+        assertThat(f.transitions(1)).isEqualTo(MOVES_ASIDE);
+        assertThat(f.transitions(2)).isEqualTo(OVERTAKES);
+        String again = "move aside again: still in BRAKE away from the safe spot";
+        List<ProtocolEvent.CommandIssued> own = f.events().stream()
+                .filter(e -> e instanceof ProtocolEvent.CommandIssued c && c.uavId() == 1)
+                .map(e -> (ProtocolEvent.CommandIssued) e).toList();
+        assertThat(own).extracting(ProtocolEvent.CommandIssued::command)
+                .containsExactly("brake", "goto", again, again, "resume");
+        long stop = MbcapParams.nanos(MbcapParams.MBCAP_E.stopTimeout());
+        for (int i = 2; i <= 3; i++) {  // once per stopTimeout, at the first cycle past it
+            assertThat(own.get(i).timeNanos() - own.get(i - 1).timeNanos())
+                    .isBetween(stop, stop + 1_000_000_000L);
+        }
+        assertThat(f.minSeparation()).isBetween(7.0, 10.0);
+    }
+
     @Test
     void aUavWhoseFlightControllerLinkIsLostCommandsNothingUntilItReturns() {
         TestFleet f = faceToFace();

@@ -47,6 +47,7 @@ public final class ScriptedCopter implements Copter {
     private int lostResumes;
     private int refusedResumes;
     private int lostLandings;
+    private int lostGoTos;
     private final List<String> commands = new ArrayList<>();
 
     /** Creates a copter hovering at the plan's take-off point, about to fly it at a speed. */
@@ -81,6 +82,11 @@ public final class ScriptedCopter implements Copter {
     /** Loses the next {@code n} landings: accepted, but the mode stays, as for resumes. */
     public void loseLandings(int n) {
         this.lostLandings = n;
+    }
+
+    /** Loses the next {@code n} goTos: accepted, but the mode stays, as for resumes. */
+    public void loseGoTos(int n) {
+        this.lostGoTos = n;
     }
 
     /** Switches to {@code m} as a pilot would with the RC: no command, nothing recorded. */
@@ -239,6 +245,10 @@ public final class ScriptedCopter implements Copter {
         commands.add("goto");
         if (refuseGoTo) {
             return false;
+        }
+        if (lostGoTos > 0) {
+            lostGoTos--;
+            return true;
         }
         mode = FlightMode.GUIDED;
         guidedTarget = target;
