@@ -4,8 +4,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.net.DatagramSocket;
+import java.io.IOException;
 import java.net.InetAddress;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
@@ -39,7 +43,7 @@ class BeaconsCommandTest {
                 Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--json"));
         CompletableFuture<Cli.Result> text = CompletableFuture.supplyAsync(() ->
                 Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--id", "9"));
-        Thread.sleep(800);
+        awaitBound(port, 2);  // datagrams sent before a listener binds are lost to it
         try (UdpBroadcastRadio radio = UdpBroadcastRadio.open(InetAddress.getByName(
                 "127.255.255.255"), port)) {
             radio.broadcast(e, 0, e.length);
@@ -66,5 +70,32 @@ class BeaconsCommandTest {
 
         Cli.Result none = Cli.run("beacons", "--port", String.valueOf(port), "--for", "0.3");
         assertThat(none.code()).isEqualTo(ExitCodes.NO_ANSWER);
+    }
+
+    /**
+     * Waits up to 20 s until {@code n} UDP sockets are bound to {@code port}, as the kernel's
+     * socket table says: the listeners start cold (Picocli, Jackson) and a fixed sleep lost
+     * the race on a loaded host.
+     */
+    private static void awaitBound(int port, int n) throws IOException, InterruptedException {
+        String suffix = String.format(Locale.ROOT, ":%04X", port);
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+        long bound = 0;
+        while (System.nanoTime() < end) {
+            bound = 0;
+            for (String table : List.of("/proc/net/udp", "/proc/net/udp6")) {
+                Path p = Path.of(table);
+                if (Files.exists(p)) {
+                    bound += Files.readAllLines(p).stream().skip(1)
+                            .map(l -> l.trim().split("\\s+")[1])
+                            .filter(local -> local.endsWith(suffix)).count();
+                }
+            }
+            if (bound >= n) {
+                return;
+            }
+            Thread.sleep(20);
+        }
+        throw new AssertionError(bound + " of " + n + " listeners bound to port " + port);
     }
 }

@@ -42,12 +42,20 @@ class FleetFlowTest {
         return Cli.run(all);
     }
 
-    /** Returns the last status of each UAV, by id. */
+    /**
+     * Returns the last status of each of the three UAVs, by id. A listen of 1.3 s hears each
+     * UAV's status (one a second) with little slack, so a window that missed one on a loaded
+     * host is listened again, up to five times.
+     */
     private static Map<Long, JsonNode> status(SimFleet sim, Path key) {
-        Cli.Result r = cli(sim, key, "status", "--json", "--listen", "1.3");
-        assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
         Map<Long, JsonNode> byId = new HashMap<>();
-        r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
+        for (int i = 0; i < 5 && byId.size() < 3; i++) {
+            Cli.Result r = cli(sim, key, "status", "--json", "--listen", "1.3");
+            assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
+            byId.clear();
+            r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
+        }
+        assertThat(byId).as("statuses heard").containsOnlyKeys(1L, 2L, 3L);
         return byId;
     }
 
@@ -75,7 +83,10 @@ class FleetFlowTest {
             assertThat(uavs).extracting(u -> u.get("id").asLong()).containsExactly(1L, 2L, 3L);
             assertThat(uavs).extracting(u -> u.get("state").asText())
                     .containsOnly("CONFIGURING");
-            Cli.Result table = cli(sim, key, "discover", "--listen", "1.2");
+            Cli.Result table = null;
+            for (int i = 0; i < 5 && (table == null || !table.out().contains("3 UAV(s)")); i++) {
+                table = cli(sim, key, "discover", "--listen", "1.2");  // again if one was missed
+            }
             assertThat(table.out()).contains("3 UAV(s) heard.").contains("MBCAP-e");
 
             // Another fleet's key: nobody answers (nor is heard), and nothing changes.

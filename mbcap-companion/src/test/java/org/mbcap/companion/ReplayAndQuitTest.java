@@ -47,11 +47,20 @@ class ReplayAndQuitTest {
         return Cli.run(all);
     }
 
+    /**
+     * Returns the last status of each of the three UAVs, by id. A listen of 1.3 s hears each
+     * UAV's status (one a second) with little slack, so a window that missed one on a loaded
+     * host is listened again, up to five times.
+     */
     private static Map<Long, JsonNode> status(int port, Path key) {
-        Cli.Result r = cli(port, key, "status", "--json", "--listen", "1.3");
-        assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
         Map<Long, JsonNode> byId = new HashMap<>();
-        r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
+        for (int i = 0; i < 5 && byId.size() < 3; i++) {
+            Cli.Result r = cli(port, key, "status", "--json", "--listen", "1.3");
+            assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
+            byId.clear();
+            r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
+        }
+        assertThat(byId).as("statuses heard").containsOnlyKeys(1L, 2L, 3L);
         return byId;
     }
 

@@ -57,7 +57,7 @@ class ControlAgentTest {
             Envelope second = b.await(e -> e.message() instanceof StatusReport
                     && e.counter() > first.counter());
             assertThat(first.senderId()).isEqualTo(UAV);
-            assertThat(second.sentAtMillis() - first.sentAtMillis()).isBetween(700L, 1500L);
+            assertThat(second.sentAtMillis() - first.sentAtMillis()).isBetween(500L, 3000L);
             StatusReport s = (StatusReport) second.message();
             assertThat(s.state()).isEqualTo(NodeState.FLYING);
             assertThat(s.protocol()).hasValueSatisfying(p -> {

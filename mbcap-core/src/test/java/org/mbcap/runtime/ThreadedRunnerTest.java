@@ -7,6 +7,7 @@ import java.net.DatagramSocket;
 import java.net.InetAddress;
 import java.util.List;
 import java.util.Set;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.stream.Collectors;
 import org.junit.jupiter.api.Test;
 import org.mbcap.geo.UtmPoint;
@@ -77,9 +78,9 @@ class ThreadedRunnerTest {
     @Test
     void aTaskThatThrowsIsCountedAndItsThreadGoesOn() throws Exception {
         ScriptedCopter c = new ScriptedCopter(plan(0), 10);
-        int[] sends = {0};
+        AtomicInteger sends = new AtomicInteger();  // written by the beaconing thread
         UavNode n = new UavNode(5, MbcapParams.MBCAP_E, c, (d, o, l) -> {
-            sends[0]++;
+            sends.incrementAndGet();
             throw new IllegalStateException("boom");
         }, plan(0), 10, ProtocolListener.IGNORE);
         c.emitTelemetry(System.nanoTime());
@@ -89,11 +90,11 @@ class ThreadedRunnerTest {
             run.start();
             // Polls rather than sleeping a fixed time: a loaded host may run the tasks late.
             long deadline = System.nanoTime() + 20_000_000_000L;
-            while ((run.taskFailures() < 2 || sends[0] < 3) && System.nanoTime() < deadline) {
+            while ((run.taskFailures() < 2 || sends.get() < 3) && System.nanoTime() < deadline) {
                 Thread.sleep(20);
             }
             assertThat(run.taskFailures()).isGreaterThanOrEqualTo(2);
-            assertThat(sends[0]).isGreaterThanOrEqualTo(3);
+            assertThat(sends.get()).isGreaterThanOrEqualTo(3);
         }
     }
 }

@@ -117,11 +117,19 @@ class RunControlTest {
             assertThat(waiting.protocolName()).isEqualTo("MBCAP-e");
 
             for (Action a : new Action[] {Action.SETUP, Action.START}) {
-                byte[] cmd = codec.encode(new Envelope(1, counter.next(),
-                        System.currentTimeMillis(), new Command(a.code(), a, Target.everyUav())));
-                companion.broadcast(cmd, 0, cmd.length);
+                // Sent again every second until acked, as the companion does: one datagram
+                // may be lost on a loaded host, and a repeat is executed once, answered alike.
                 Ack ack = null;
-                while (ack == null && System.nanoTime() < end + TimeUnit.SECONDS.toNanos(5)) {
+                long ackBy = System.nanoTime() + TimeUnit.SECONDS.toNanos(15);
+                long sendAt = System.nanoTime();
+                while (ack == null && System.nanoTime() < ackBy) {
+                    if (System.nanoTime() >= sendAt) {
+                        byte[] cmd = codec.encode(new Envelope(1, counter.next(),
+                                System.currentTimeMillis(), new Command(a.code(), a,
+                                        Target.everyUav())));
+                        companion.broadcast(cmd, 0, cmd.length);
+                        sendAt += TimeUnit.SECONDS.toNanos(1);
+                    }
                     var got = companion.receive(buf, 200);
                     if (got.isPresent()) {
                         var e = inbox.accept(buf, 0, got.get().length());

@@ -40,23 +40,28 @@ final class Companion {
     }
 
     /**
-     * Broadcasts {@code action} for {@code target} and waits up to 10 s for an authenticated
-     * DONE from each of {@code uavs}.
+     * Broadcasts {@code action} for {@code target}, again every second as the companion does
+     * (a repeat is executed once and answered alike), and waits up to 10 s for an
+     * authenticated DONE from each of {@code uavs}.
      *
      * @throws IllegalStateException if one refuses or stays silent
      */
     void command(Action action, Target target, long... uavs) throws IOException {
         long request = ++requestId;
-        byte[] data = codec.encode(new Envelope(ID, ++counter, System.currentTimeMillis(),
-                new Command(request, action, target)));
-        socket.broadcast(data, 0, data.length);
         Set<Long> waiting = new HashSet<>();
         for (long u : uavs) {
             waiting.add(u);
         }
         byte[] buf = new byte[ControlProtocol.MAX_DATAGRAM_BYTES + 1];
         long deadline = System.nanoTime() + ACK_TIMEOUT_NANOS;
+        long sendAt = System.nanoTime();
         while (!waiting.isEmpty() && System.nanoTime() < deadline) {
+            if (System.nanoTime() >= sendAt) {
+                byte[] data = codec.encode(new Envelope(ID, ++counter,
+                        System.currentTimeMillis(), new Command(request, action, target)));
+                socket.broadcast(data, 0, data.length);
+                sendAt += 1_000_000_000L;
+            }
             Optional<ControlSocket.Received> r = socket.receive(buf, 200);
             if (r.isPresent() && codec.decode(buf, 0, r.get().length())
                     instanceof ControlDecode.Decoded d && d.authenticated()

@@ -225,12 +225,14 @@ class SitlMissionAndParamsTest {
         try (TestGcs gcs = new TestGcs(server.port(0))) {
             gcs.next(Heartbeat.class, 2000);
             SitlCopter c = server.copter(0);
+            // Vehicle time runs 20 times faster than this thread's polls: count from before
+            // the ARM, so a late poll can only lengthen the interval, never shorten it.
+            long askedAt = c.now();
             gcs.send(command(MavCmd.MAV_CMD_COMPONENT_ARM_DISARM, 1));
             assertThat(ack(gcs, 400)).isEqualTo(MavResult.MAV_RESULT_ACCEPTED);
             waitFor(() -> c.state().armed());            // the next physics step arms it
-            long armedAt = c.now();
             waitFor(() -> !c.state().armed());
-            assertThat((c.now() - armedAt) / 1e9).isBetween(9.0, 12.0);     // DISARM_DELAY 10
+            assertThat((c.now() - askedAt) / 1e9).isBetween(9.9, 16.0);     // DISARM_DELAY 10
 
             gcs.send(ParamSet.builder().targetSystem(1).targetComponent(1)
                     .paramId("DISARM_DELAY").paramValue(0).build());

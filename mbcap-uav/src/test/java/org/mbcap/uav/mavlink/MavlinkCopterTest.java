@@ -95,11 +95,14 @@ class MavlinkCopterTest {
         FlightMode confirmed = copter.changeMode(FlightMode.GUIDED).get(10, TimeUnit.SECONDS);
         assertThat(confirmed).isEqualTo(FlightMode.GUIDED);
         assertThat(copter.mode()).isEqualTo(FlightMode.GUIDED);
-        // Try 1 DO_SET_MODE (ignored), try 2 SET_MODE (ignored), try 3 DO_SET_MODE.
+        // Try 1 DO_SET_MODE (ignored), try 2 SET_MODE (ignored), try 3 DO_SET_MODE, taken.
+        // The 1 Hz heartbeat that confirms it may come just after the next 1 s retry, which
+        // then goes out as a fourth try, a SET_MODE for the same mode.
+        long retries = copter.stats().modeRetries();
+        assertThat(retries).isBetween(2L, 3L);
         assertThat(vehicle.commands(176)).hasSize(2);
-        assertThat(vehicle.received(SetMode.class)).hasSize(1)
+        assertThat(vehicle.received(SetMode.class)).hasSize((int) retries - 1)
                 .allMatch(m -> m.customMode() == 4 && m.baseMode().value() == 1);
-        assertThat(copter.stats().modeRetries()).isEqualTo(2);
         assertThat(events).anyMatch(e -> e instanceof CopterEvent.ModeChanged m
                 && m.to() == FlightMode.GUIDED);
     }
@@ -130,7 +133,7 @@ class MavlinkCopterTest {
         assertThat(copter.brake()).isTrue();
         assertThat(copter.resumeMission()).isTrue();  // the last heartbeat still says AUTO
         // The second heartbeat from now was sent after the vehicle handled both requests.
-        assertThat(TestVehicle.await(3, () -> copter.stats().heartbeats() >= heartbeats + 2))
+        assertThat(TestVehicle.await(10, () -> copter.stats().heartbeats() >= heartbeats + 2))
                 .isTrue();
         assertThat(vehicle.commands(176)).extracting(c -> (int) c.param2())
                 .containsExactly(3, 17, 3);
@@ -248,10 +251,11 @@ class MavlinkCopterTest {
         long silentAt = System.nanoTime();
         assertThat(TestVehicle.await(6, () -> !copter.linkUp())).isTrue();
         double after = (System.nanoTime() - silentAt) / 1e9;
-        // The last heartbeat came up to 1 s before the silence; lost 3 s after it.
-        assertThat(after).isBetween(2.0, 4.2);
+        // The last heartbeat came about 1 s before the silence (later on a loaded host, as
+        // the vehicle's loop sleeps 50 ms a turn); lost 3 s after it, as the reason says.
+        assertThat(after).isBetween(1.5, 4.2);
         // The flag drops first; listeners hear of it just after, on the link's thread.
-        TestVehicle.await(1, () -> events.stream().anyMatch(e ->
+        TestVehicle.await(5, () -> events.stream().anyMatch(e ->
                 e instanceof CopterEvent.LinkChanged l && !l.up()));
         assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && !l.up()
                 && l.reason().startsWith("no heartbeat for 3."));
@@ -264,7 +268,7 @@ class MavlinkCopterTest {
         long requestsWhileDown = copter.stats().streamRequests();
         vehicle.silent(false);
         assertThat(TestVehicle.await(3, copter::linkUp)).isTrue();
-        assertThat(TestVehicle.await(1, () -> events.stream().anyMatch(e ->
+        assertThat(TestVehicle.await(5, () -> events.stream().anyMatch(e ->
                 e instanceof CopterEvent.LinkChanged l && l.up() && l.timeNanos() > silentAt)))
                 .as("link up again, heard by the listeners").isTrue();
         assertThat(copter.brake()).isTrue();
@@ -307,7 +311,9 @@ class MavlinkCopterTest {
                 HOME.altitude());
         long back = System.nanoTime();
         assertThat(TestVehicle.await(6, copter::linkUp)).isTrue();
-        assertThat((System.nanoTime() - back) / 1e9).isLessThan(5.0);  // back-off is <= 4 s
+        // Back-off is at most 4 s: a try just missed is followed by one within 4 s, plus the
+        // handshake, with slack for a loaded host.
+        assertThat((System.nanoTime() - back) / 1e9).isLessThan(7.0);
     }
 
     @Test

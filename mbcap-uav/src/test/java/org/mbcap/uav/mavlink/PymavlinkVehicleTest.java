@@ -193,14 +193,18 @@ class PymavlinkVehicleTest {
         int port = ScriptedVehicle.freeTcpPort();
         vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + port, HOME_ARG);
         connect("tcp:127.0.0.1:" + port);
+        // The silence starts between sentAt and silentAt (the peer's line reaches us late on
+        // a loaded host): lower bounds count from the first, upper bounds from the second.
+        long sentAt = System.nanoTime();
         vehicle.send("silent 5");
         assertThat(vehicle.awaitEvent("silent", 3)).isPresent();
         long silentAt = System.nanoTime();
 
         assertThat(TestVehicle.await(6, () -> !copter.linkUp())).isTrue();
-        double lostAfter = (System.nanoTime() - silentAt) / 1e9;
+        long lostAt = System.nanoTime();
         // The last heartbeat came up to 1 s before the silence; lost 3 s after it.
-        assertThat(lostAfter).isBetween(1.9, 4.3);
+        assertThat((lostAt - sentAt) / 1e9).isGreaterThan(1.9);
+        assertThat((lostAt - silentAt) / 1e9).isLessThan(4.3);
         TestVehicle.await(1, () -> events.stream().anyMatch(e ->
                 e instanceof CopterEvent.LinkChanged l && !l.up()));
         assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && !l.up()
@@ -212,9 +216,9 @@ class PymavlinkVehicleTest {
 
         long samplesBefore = copter.telemetry().orElseThrow().timeNanos();
         assertThat(TestVehicle.await(6, copter::linkUp)).as("recovered").isTrue();
-        assertThat((System.nanoTime() - silentAt) / 1e9).isGreaterThan(4.9);
+        assertThat((System.nanoTime() - sentAt) / 1e9).isGreaterThan(4.9);
         assertThat(events).anyMatch(e -> e instanceof CopterEvent.LinkChanged l && l.up()
-                && l.timeNanos() > silentAt);
+                && l.timeNanos() > lostAt);
         assertThat(TestVehicle.await(5, () -> copter.telemetry().orElseThrow().timeNanos()
                 > samplesBefore)).as("telemetry again").isTrue();
         assertThat(copter.stats().linkLosses()).isEqualTo(1);
