@@ -15,7 +15,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "robustness", mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
         header = "Flies scenarios 1-5 under injected faults and checks what must hold.",
-        description = {"Faults: independent beacon loss 0-50 %, bursty (Gilbert-Elliott) loss, "
+        description = {"Faults: independent beacon loss 0-50 %%, bursty (Gilbert-Elliott) loss, "
                 + "extra latency and jitter, GPS error up to 5 m, a radio that dies "
                 + "mid-encounter, a flight-controller link down for 10 s, a clock jump, a UAV "
                 + "without the protocol. Writes DIR/robustness.csv, an SVG per fault and "
