@@ -1,5 +1,6 @@
 package org.mbcap.sim.export;
 
+import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Files;
@@ -62,11 +63,15 @@ public final class KmzWriter {
             GeoReference geo, OutputStream out) throws IOException {
         ZipOutputStream zip = new ZipOutputStream(out);
         zip.putNextEntry(new ZipEntry("doc.kml"));
+        // Buffered: the XML writer hands over a few bytes at a time, and each write into the
+        // deflater is a native call; unbuffered, a 1000-UAV run spent 17 s here.
+        BufferedOutputStream buffered = new BufferedOutputStream(zip, 1 << 16);
         try {
             XMLStreamWriter xml = XMLOutputFactory.newFactory()
-                    .createXMLStreamWriter(zip, "UTF-8");
+                    .createXMLStreamWriter(buffered, "UTF-8");
             new Document(xml, geo).write(name, tracks, markers);
             xml.flush();
+            buffered.flush();
         } catch (XMLStreamException e) {
             throw new IOException("cannot write KML: " + e.getMessage(), e);
         }
