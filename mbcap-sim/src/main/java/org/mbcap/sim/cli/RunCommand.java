@@ -56,11 +56,15 @@ import picocli.CommandLine.Spec;
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:success", "1:internal error", "2:bad command line",
             "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened, "
-                + "or --via-mavlink cannot reach its copters",
+                + "--via-mavlink cannot reach its copters, or an output cannot be written",
             "130:interrupted (outputs written)"})
 public final class RunCommand implements Callable<Integer> {
 
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
+    /** From this fleet size writing the outputs takes long enough to say so. */
+    static final int WRITING_NOTE_FROM = 200;
+    /** A progress line is on stderr, not yet ended (progress may come from a run's thread). */
+    private volatile boolean progressShown;
 
     @Spec
     private CommandSpec spec;
@@ -255,10 +259,18 @@ public final class RunCommand implements Callable<Integer> {
                 result = sim.run();
             }
             events.flush();
-            RunMetrics metrics = noReport
-                    ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(), commandLine,
-                            dir)
-                    : RunOutputs.write(result, VersionProvider.version(), commandLine, dir);
+            endProgress(dir, !noReport && result.uavs().size() >= WRITING_NOTE_FROM);
+            RunMetrics metrics;
+            try {
+                metrics = noReport
+                        ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(),
+                                commandLine, dir)
+                        : RunOutputs.write(result, VersionProvider.version(), commandLine, dir);
+            } catch (IOException e) {
+                err.println("mbcap-sim: cannot write the outputs: " + e.getMessage()
+                        + "; the others are in " + dir + " (free the path, or give --out)");
+                return ExitCodes.UNAVAILABLE;
+            }
             summarise(result, metrics, dir, stdout);
             return result.interrupted() ? ExitCodes.INTERRUPTED : ExitCodes.OK;
         } finally {
@@ -361,8 +373,26 @@ public final class RunCommand implements Callable<Integer> {
         return s;
     }
 
+    /**
+     * Ends the progress line, if one was shown, so it stays readable above the summary, and
+     * says where the outputs go when writing them takes a while (a few seconds at 1000 UAVs),
+     * rather than leaving the last progress line standing still.
+     */
+    private void endProgress(Path dir, boolean writingTakesAWhile) {
+        PrintWriter err = spec.commandLine().getErr();
+        if (progressShown) {
+            err.println();
+            progressShown = false;
+        }
+        if (writingTakesAWhile) {
+            err.println("  writing paths, traces, KMZ, GeoJSON and the report to " + dir + " ...");
+        }
+        err.flush();
+    }
+
     private void progress(double sim, double limit, double factor, long soft, long hard,
             int flying) {
+        progressShown = true;
         PrintWriter err = spec.commandLine().getErr();
         err.printf(Locale.ROOT, "\r  t = %7.0f s of %.0f s  %6.0fx real time  %d UAVs flying  "
                 + "collisions %d soft / %d hard   ", sim, limit, factor, flying, soft, hard);

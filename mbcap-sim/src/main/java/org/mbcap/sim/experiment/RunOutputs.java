@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -13,6 +14,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.Executor;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.sim.export.BeaconCsvWriter;
 import org.mbcap.sim.export.BonnMotionWriter;
@@ -38,6 +42,13 @@ public final class RunOutputs {
 
     private static final ObjectMapper JSON = JsonMapper.builder()
             .enable(SerializationFeature.INDENT_OUTPUT).build();
+
+    /** One daemon thread for the KMZ, so a run's JVM can exit without shutting it down. */
+    private static final Executor KMZ_WRITER = task -> {
+        Thread t = new Thread(task, "mbcap-kmz-writer");
+        t.setDaemon(true);
+        t.start();
+    };
 
     private RunOutputs() {
     }
@@ -65,6 +76,41 @@ public final class RunOutputs {
 
         GeoReference geo = new GeoReference(FleetBuilder.projection(s), s.origin().altitude());
         List<UavTrack> tracks = tracks(result);
+        // The KMZ (its XML and deflate) takes as long as all the rest together, so it is
+        // written on a second thread, with a projection of its own; the files do not depend
+        // on each other, so their bytes do not depend on the order.
+        CompletableFuture<Void> kmz = CompletableFuture.runAsync(() -> {
+            try {
+                KmzWriter.write(s.name(), tracks, result.markers(), new GeoReference(
+                        FleetBuilder.projection(s), s.origin().altitude()), dir.resolve(
+                                s.name() + ".kmz"));
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        }, KMZ_WRITER);
+        try {
+            writeTheRest(result, metrics, tracks, geo, dir);
+        } finally {
+            awaitKmz(kmz);
+        }
+        return metrics;
+    }
+
+    /** Waits for the KMZ and rethrows what failed it. */
+    private static void awaitKmz(CompletableFuture<Void> kmz) throws IOException {
+        try {
+            kmz.join();
+        } catch (CompletionException e) {
+            if (e.getCause() instanceof UncheckedIOException io) {
+                throw io.getCause();
+            }
+            throw e;
+        }
+    }
+
+    private static void writeTheRest(SimulationResult result, RunMetrics metrics,
+            List<UavTrack> tracks, GeoReference geo, Path dir) throws IOException {
+        Scenario s = result.scenario();
         double end = result.simulatedSeconds();
         Path paths = Files.createDirectories(dir.resolve("paths"));
         Path mobility = Files.createDirectories(dir.resolve("mobility"));
@@ -77,8 +123,6 @@ public final class RunOutputs {
         BonnMotionWriter.write2d(tracks, mobility.resolve("mobility_OMNeT-INET-BonnMotion.txt"));
         BonnMotionWriter.write3d(tracks, s.origin().altitude(),
                 mobility.resolve("mobility_OMNeT-INET-BonnMotion_3D.txt"));
-        KmzWriter.write(s.name(), tracks, result.markers(), geo, dir.resolve(s.name()
-                + ".kmz"));
         GeoJsonWriter.write(tracks, result.markers(), geo, dir.resolve(s.name() + ".geojson"));
         if (s.params().isPresent() && result.uavs().stream().anyMatch(u -> !u.beacons()
                 .isEmpty())) {
@@ -95,7 +139,6 @@ public final class RunOutputs {
             }
         }
         ReportWriter.write(report(result, metrics, tracks), dir.resolve("report.html"));
-        return metrics;
     }
 
     /** Writes only {@code run.json} and {@code metrics.json}, and returns the metrics. */

@@ -40,6 +40,41 @@ class RunCommandTest {
         }
     }
 
+    /** The KMZ is written on a thread of its own; its failure still fails the run, named. */
+    @Test
+    void aKmzThatCannotBeWrittenFailsTheRunAfterTheOtherOutputs(@TempDir Path dir)
+            throws Exception {
+        Files.createDirectories(dir.resolve("demo-face-to-face.kmz"));  // in the file's way
+        CliRun o = run("run", "--demo", "--out", dir.toString());
+        assertThat(o.code()).isEqualTo(ExitCodes.UNAVAILABLE);
+        assertThat(o.err()).contains("cannot write the outputs: ").contains(
+                "demo-face-to-face.kmz").doesNotContain("internal error");
+        for (String f : new String[] {"metrics.json", "events.jsonl", "report.html",
+            "demo-face-to-face.geojson", "paths/1_path.csv"}) {
+            assertThat(dir.resolve(f)).as(f).isNotEmptyFile();
+        }
+    }
+
+    /** A large fleet's outputs take seconds to write: the run says so below its progress. */
+    @Test
+    void aLargeFleetSaysItIsWritingItsOutputs(@TempDir Path dir) throws Exception {
+        Path scenario = dir.resolve("big.json");
+        Files.writeString(scenario, """
+                {"name": "big", "seed": 3, "protocol": "mbcap-e", "timeLimit": 3,
+                 "channel": {"model": "fixed-range", "range": 800},
+                 "randomFleet": {"uavs": %d, "areaSide": 5000, "minDistance": 100,
+                   "segmentMin": 250, "segmentMax": 500, "alpha": 0.75, "waypoints": 5,
+                   "altitude": 30, "speed": 10}}
+                """.formatted(RunCommand.WRITING_NOTE_FROM));
+        CliRun o = run("run", scenario.toString(), "--out", dir.resolve("out").toString());
+        assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
+        assertThat(o.err()).contains("writing paths, traces, KMZ, GeoJSON and the report to "
+                + dir.resolve("out"));
+        assertThat(dir.resolve("out/big.kmz")).isNotEmptyFile();
+        CliRun small = run("run", "--demo", "--out", dir.resolve("demo").toString());
+        assertThat(small.err()).doesNotContain("writing paths");
+    }
+
     @Test
     void theSameSeedWritesIdenticalMetricsAndEvents(@TempDir Path dir) throws Exception {
         String scenario = "../scenarios/examples/perpendicular.json";
