@@ -42,23 +42,6 @@ class FleetFlowTest {
         return Cli.run(all);
     }
 
-    /**
-     * Returns the last status of each of the three UAVs, by id. A listen of 1.3 s hears each
-     * UAV's status (one a second) with little slack, so a window that missed one on a loaded
-     * host is listened again, up to five times.
-     */
-    private static Map<Long, JsonNode> status(SimFleet sim, Path key) {
-        Map<Long, JsonNode> byId = new HashMap<>();
-        for (int i = 0; i < 5 && byId.size() < 3; i++) {
-            Cli.Result r = cli(sim, key, "status", "--json", "--listen", "1.3");
-            assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
-            byId.clear();
-            r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
-        }
-        assertThat(byId).as("statuses heard").containsOnlyKeys(1L, 2L, 3L);
-        return byId;
-    }
-
     private static Map<Long, JsonNode> acks(Cli.Result r) {
         Map<Long, JsonNode> byId = new HashMap<>();
         r.json().get("acks").forEach(a -> byId.put(a.get("id").asLong(), a));
@@ -96,7 +79,7 @@ class FleetFlowTest {
             // A command signed with the right key but sent 60 s ago: rejected as stale.
             sendStale(sim.port(), FleetKey.read(key), Action.SETUP);
             Thread.sleep(300);
-            Map<Long, JsonNode> ground = status(sim, key);
+            Map<Long, JsonNode> ground = sim.statuses(key);
             assertThat(ground).hasSize(3);
             ground.values().forEach(u -> {
                 assertThat(u.get("state").asText()).isEqualTo("CONFIGURING");
@@ -149,10 +132,10 @@ class FleetFlowTest {
             assertThat(recover.out()).contains("recover UAV 2: 1 done").contains("LOITER");
             // They carry on: each poll finds 2 recovered and 1 and 3 under the protocol, until
             // 1 or 3 has moved on or changed protocol state.
-            Map<Long, JsonNode> before = status(sim, key);
+            Map<Long, JsonNode> before = sim.statuses(key);
             boolean carriedOn = false;
             for (int poll = 0; poll < 12 && !carriedOn; poll++) {
-                Map<Long, JsonNode> s = status(sim, key);
+                Map<Long, JsonNode> s = sim.statuses(key);
                 assertThat(s.get(2L).get("mode").asText()).isEqualTo("LOITER");
                 assertThat(s.get(2L).get("protocolActivity").asText()).isEqualTo("STOPPED");
                 assertThat(s.get(2L).get("state").asText()).isEqualTo("FLYING");

@@ -10,7 +10,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.time.InstantSource;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -45,23 +44,6 @@ class ReplayAndQuitTest {
         all[args.length + 2] = "--port";
         all[args.length + 3] = String.valueOf(port);
         return Cli.run(all);
-    }
-
-    /**
-     * Returns the last status of each of the three UAVs, by id. A listen of 1.3 s hears each
-     * UAV's status (one a second) with little slack, so a window that missed one on a loaded
-     * host is listened again, up to five times.
-     */
-    private static Map<Long, JsonNode> status(int port, Path key) {
-        Map<Long, JsonNode> byId = new HashMap<>();
-        for (int i = 0; i < 5 && byId.size() < 3; i++) {
-            Cli.Result r = cli(port, key, "status", "--json", "--listen", "1.3");
-            assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
-            byId.clear();
-            r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
-        }
-        assertThat(byId).as("statuses heard").containsOnlyKeys(1L, 2L, 3L);
-        return byId;
     }
 
     @Test
@@ -108,14 +90,14 @@ class ReplayAndQuitTest {
             // hold --id 2 (captured on the air), then resume --id 2.
             Cli.Result hold = cli(port, key, "hold", "--id", "2");
             assertThat(hold.code()).as(hold.toString()).isEqualTo(ExitCodes.OK);
-            Map<Long, JsonNode> held = status(port, key);
+            Map<Long, JsonNode> held = sim.statuses(key);
             assertThat(held.get(2L).get("protocolActivity").asText()).isEqualTo("PAUSED");
             assertThat(held.get(2L).get("mode").asText()).isEqualTo("BRAKE");
             Cli.Result resume = cli(port, key, "resume", "--id", "2");
             assertThat(resume.code()).as(resume.toString()).isEqualTo(ExitCodes.OK);
             assertThat(resume.out()).contains("resumed");
             assertThat(holds).as("the hold heard on the air").isNotEmpty();
-            long droppedBefore = status(port, key).get(2L).get("dropped").asLong();
+            long droppedBefore = sim.statuses(key).get(2L).get("dropped").asLong();
 
             // Replay the captured hold: rejected, no ack, UAV 2 flies on.
             byte[] replay = holds.get(0);
@@ -141,7 +123,7 @@ class ReplayAndQuitTest {
                 }
             }
             assertThat(answers).as("acks to the replayed hold").isEmpty();
-            Map<Long, JsonNode> after = status(port, key);
+            Map<Long, JsonNode> after = sim.statuses(key);
             assertThat(after.get(2L).get("protocolActivity").asText()).isEqualTo("ACTIVE");
             assertThat(after.get(2L).get("mode").asText()).isEqualTo("AUTO");
             assertThat(after.get(2L).get("dropped").asLong()).isGreaterThan(droppedBefore);

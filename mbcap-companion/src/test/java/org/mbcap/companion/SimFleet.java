@@ -1,12 +1,17 @@
 package org.mbcap.companion;
 
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.net.DatagramSocket;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.sim.cli.Main;
@@ -59,6 +64,25 @@ final class SimFleet implements AutoCloseable {
     /** Returns the control port the UAVs answer on. */
     int port() {
         return port;
+    }
+
+    /**
+     * Returns the last status of each of the three UAVs, by id, as {@code status --json} with
+     * fleet key {@code key} heard them. A listen of 1.3 s hears each UAV's status (one a
+     * second) with little slack, so a window that missed one on a loaded host is listened
+     * again, up to five times.
+     */
+    Map<Long, JsonNode> statuses(Path key) {
+        Map<Long, JsonNode> byId = new HashMap<>();
+        for (int i = 0; i < 5 && byId.size() < 3; i++) {
+            Cli.Result r = Cli.run("status", "--json", "--listen", "1.3", "--fleet-key",
+                    key.toString(), "--port", String.valueOf(port));
+            assertThat(r.code()).as(r.toString()).isEqualTo(ExitCodes.OK);
+            byId.clear();
+            r.json().get("uavs").forEach(u -> byId.put(u.get("id").asLong(), u));
+        }
+        assertThat(byId).as("statuses heard").containsOnlyKeys(1L, 2L, 3L);
+        return byId;
     }
 
     /** Tells whether the run is still flying. */
