@@ -90,9 +90,15 @@ public final class RunOutputs {
         }, KMZ_WRITER);
         try {
             writeTheRest(result, metrics, tracks, geo, dir);
-        } finally {
-            awaitKmz(kmz);
+        } catch (IOException | RuntimeException e) {
+            try {
+                awaitKmz(kmz);  // the first failure is the one reported
+            } catch (IOException | RuntimeException alsoKmz) {
+                e.addSuppressed(alsoKmz);
+            }
+            throw e;
         }
+        awaitKmz(kmz);
         return metrics;
     }
 
