@@ -13,6 +13,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
@@ -74,6 +75,10 @@ class ReplayAndQuitTest {
                     "java").toString(), "-cp", System.getProperty("java.class.path"),
                     Main.class.getName(), "status", "--watch", "--fleet-key", key.toString(),
                     "--port", String.valueOf(port)).redirectErrorStream(true).start();
+            // A watcher that never shows "flying" would block readLine forever: killed after
+            // 60 s, its output ends and the assertion below fails instead of the build hanging.
+            CompletableFuture.delayedExecutor(60, TimeUnit.SECONDS)
+                    .execute(watcher::destroyForcibly);
             try (BufferedReader r = new BufferedReader(new InputStreamReader(
                     watcher.getInputStream(), StandardCharsets.UTF_8))) {
                 String line;

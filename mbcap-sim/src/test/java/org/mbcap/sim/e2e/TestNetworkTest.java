@@ -9,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -56,6 +57,9 @@ class TestNetworkTest {
         Process jvm = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin",
                 "java").toString(), "-cp", System.getProperty("java.class.path"),
                 TestNetworkHookMain.class.getName()).redirectErrorStream(true).start();
+        // A child that hangs before printing would block readLine forever: killed after 60 s,
+        // its output ends and the test fails instead of the build hanging.
+        CompletableFuture.delayedExecutor(60, TimeUnit.SECONDS).execute(jvm::destroyForcibly);
         try (BufferedReader out = new BufferedReader(new InputStreamReader(
                 jvm.getInputStream(), StandardCharsets.UTF_8))) {
             String line = out.readLine();
