@@ -147,12 +147,12 @@ final class AgentBench implements AutoCloseable {
         long quietSince = System.nanoTime();
         while (System.nanoTime() < end) {
             InboxStats s = companionInbox.stats();
-            long now = s.accepted() + s.droppedTotal();
-            if (now >= expected) {
+            long arrived = s.accepted() + s.droppedTotal();
+            if (arrived >= expected) {
                 break;
             }
-            if (now != seen) {
-                seen = now;
+            if (arrived != seen) {
+                seen = arrived;
                 quietSince = System.nanoTime();
             } else if (System.nanoTime() - quietSince > TimeUnit.MILLISECONDS.toNanos(300)) {
                 break;

@@ -70,9 +70,7 @@ class CollisionDetectorScenarioTest {
         f.uav(1).copter().loseResumes(1);
         assertThat(f.runUntil(f::allLanded, 600)).isTrue();
         assertThat(f.transitions(1)).isEqualTo(MOVES_ASIDE);
-        assertThat(f.events().stream()
-                .filter(e -> e instanceof ProtocolEvent.CommandIssued c && c.uavId() == 1)
-                .map(e -> ((ProtocolEvent.CommandIssued) e).command()))
+        assertThat(commandsIssued(f, 1)).extracting(ProtocolEvent.CommandIssued::command)
                 .containsExactly("brake", "goto", "resume",
                         "resume again: still in GUIDED after the last resume");
         assertThat(f.uav(2).copter().commands()).containsExactly("brake", "resume");
@@ -90,9 +88,7 @@ class CollisionDetectorScenarioTest {
         assertThat(f.transitions(1)).isEqualTo(MOVES_ASIDE);
         assertThat(f.transitions(2)).isEqualTo(OVERTAKES);
         String again = "move aside again: still in BRAKE away from the safe spot";
-        List<ProtocolEvent.CommandIssued> own = f.events().stream()
-                .filter(e -> e instanceof ProtocolEvent.CommandIssued c && c.uavId() == 1)
-                .map(e -> (ProtocolEvent.CommandIssued) e).toList();
+        List<ProtocolEvent.CommandIssued> own = commandsIssued(f, 1);
         assertThat(own).extracting(ProtocolEvent.CommandIssued::command)
                 .containsExactly("brake", "goto", again, again, "resume");
         long stop = MbcapParams.nanos(MbcapParams.MBCAP_E.stopTimeout());
@@ -128,6 +124,13 @@ class CollisionDetectorScenarioTest {
         assertThat(f.transitions(2)).isEqualTo(OVERTAKES);
         assertTwoUavTrace(f);
         assertThat(f.minSeparation()).isBetween(7.0, 10.0);
+    }
+
+    /** Returns the commands UAV {@code id}'s detector issued, in order. */
+    private static List<ProtocolEvent.CommandIssued> commandsIssued(TestFleet f, long id) {
+        return f.events().stream()
+                .filter(e -> e instanceof ProtocolEvent.CommandIssued c && c.uavId() == id)
+                .map(e -> (ProtocolEvent.CommandIssued) e).toList();
     }
 
     /** Reference §3.8 steps 1-6, as timings between the two UAVs' transitions. */

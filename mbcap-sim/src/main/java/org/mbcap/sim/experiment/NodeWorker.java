@@ -20,8 +20,9 @@ import org.mbcap.sim.radio.FrameReceivers;
  * after every job, an acquire load when waiting; likewise for posted jobs).
  *
  * <p>One producer (the scheduler's thread), one consumer (the worker), a fixed ring of
- * reusable slots: posting allocates nothing. The worker spins while idle, since in a run the
- * next job is microseconds away; it exits on {@link #close}. A job that throws stops the
+ * reusable slots: posting allocates nothing. Idle, the worker spins a while, since in a run
+ * the next job is usually microseconds away, then sleeps 200 us at a time
+ * until the owner posts (and unparks it); it exits on {@link #close}. A job that throws stops the
  * worker, and the owner's next call rethrows it.
  */
 final class NodeWorker implements AutoCloseable {

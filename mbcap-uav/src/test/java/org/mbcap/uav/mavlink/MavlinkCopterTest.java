@@ -310,10 +310,11 @@ class MavlinkCopterTest {
         vehicle = new TestVehicle(port, HOME.latitudeDeg(), HOME.longitudeDeg(),
                 HOME.altitude());
         long back = System.nanoTime();
-        assertThat(TestVehicle.await(6, copter::linkUp)).isTrue();
+        assertThat(TestVehicle.await(10, copter::linkUp)).isTrue();
         // Back-off is at most 4 s: a try just missed is followed by one within 4 s, plus the
-        // handshake, with slack for a loaded host.
-        assertThat((System.nanoTime() - back) / 1e9).isLessThan(7.0);
+        // handshake, with 2 s of slack for a loaded host (the wait above is longer, so this
+        // is what checks the back-off).
+        assertThat((System.nanoTime() - back) / 1e9).isLessThan(6.0);
     }
 
     @Test
