@@ -10,7 +10,7 @@ import org.mbcap.control.ControlSecurity;
 import org.mbcap.control.ControlSocket;
 import org.mbcap.control.FleetKey;
 import org.mbcap.control.FleetKeyException;
-import org.mbcap.sim.experiment.ControlSettings;
+import org.mbcap.sim.scenario.ControlSettings;
 import picocli.CommandLine.Option;
 
 /**

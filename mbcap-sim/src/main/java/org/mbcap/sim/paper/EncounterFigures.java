@@ -4,24 +4,24 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import org.mbcap.beacon.ProtocolState;
+import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.Mission;
 import org.mbcap.mission.MissionCommand;
 import org.mbcap.mission.MissionFrame;
 import org.mbcap.mission.MissionItem;
-import org.mbcap.geo.GeoPoint;
-import org.mbcap.geo.UtmProjection;
-import org.mbcap.sim.experiment.Protocol;
-import org.mbcap.sim.experiment.RunOptions;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.SimUav;
-import org.mbcap.sim.experiment.SimulationResult;
-import org.mbcap.sim.experiment.UavSpec;
 import org.mbcap.sim.export.PlotPoint;
 import org.mbcap.sim.export.SeriesStyle;
 import org.mbcap.sim.export.StateSpan;
 import org.mbcap.sim.export.SvgPlot;
 import org.mbcap.sim.export.TrackPoint;
+import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.SimulationResult;
+import org.mbcap.sim.scenario.Protocol;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.scenario.UavSpec;
 
 /**
  * Figures 5a, 5b and 6 of the paper: how far apart two UAVs are once both have stopped for a

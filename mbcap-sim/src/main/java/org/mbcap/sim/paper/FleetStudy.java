@@ -5,10 +5,10 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import org.mbcap.sim.experiment.Protocol;
-import org.mbcap.sim.experiment.RunMetrics;
-import org.mbcap.sim.experiment.RunOptions;
-import org.mbcap.sim.experiment.Scenario;
+import org.mbcap.sim.run.RunMetrics;
+import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.scenario.Protocol;
+import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
 
 /**

@@ -5,10 +5,10 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
-import org.mbcap.sim.experiment.Protocol;
 import org.mbcap.sim.export.PlotPoint;
 import org.mbcap.sim.export.SeriesStyle;
 import org.mbcap.sim.export.SvgPlot;
+import org.mbcap.sim.scenario.Protocol;
 
 /**
  * Table 4, Table 5 and Figures 16-19 of the paper: what MBCAP does in random fleets of 25 to

@@ -6,10 +6,10 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import org.mbcap.sim.experiment.Protocol;
-import org.mbcap.sim.experiment.RunOptions;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.SimUav;
+import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.scenario.Protocol;
+import org.mbcap.sim.scenario.Scenario;
 
 /**
  * Tables 1 and 2 of the paper: the flight time overhead of each UAV in the two-UAV scenarios

@@ -13,13 +13,13 @@ import java.util.Optional;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.sim.copter.GpsErrorModel;
 import org.mbcap.sim.copter.Wind;
-import org.mbcap.sim.experiment.Protocol;
-import org.mbcap.sim.experiment.RandomFleetSpec;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.ScenarioException;
-import org.mbcap.sim.experiment.ScenarioLoader;
-import org.mbcap.sim.experiment.UavSpec;
 import org.mbcap.sim.radio.ChannelConfig;
+import org.mbcap.sim.scenario.Protocol;
+import org.mbcap.sim.scenario.RandomFleetSpec;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.scenario.ScenarioException;
+import org.mbcap.sim.scenario.ScenarioLoader;
+import org.mbcap.sim.scenario.UavSpec;
 
 /**
  * What every reproduction shares: the repetitions, the seed, whether it is the quick variant

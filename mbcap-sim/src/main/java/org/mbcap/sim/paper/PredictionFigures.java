@@ -10,11 +10,6 @@ import org.mbcap.mission.Mission;
 import org.mbcap.mission.MissionCommand;
 import org.mbcap.mission.MissionFrame;
 import org.mbcap.mission.MissionItem;
-import org.mbcap.sim.experiment.Protocol;
-import org.mbcap.sim.experiment.RunOptions;
-import org.mbcap.sim.experiment.RunOutputs;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.UavSpec;
 import org.mbcap.sim.export.PlotPoint;
 import org.mbcap.sim.export.PredictionError;
 import org.mbcap.sim.export.PredictionErrors;
@@ -22,6 +17,11 @@ import org.mbcap.sim.export.SeriesStyle;
 import org.mbcap.sim.export.SvgPlot;
 import org.mbcap.sim.export.TrackPoint;
 import org.mbcap.sim.export.UavTrack;
+import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.RunOutputs;
+import org.mbcap.sim.scenario.Protocol;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.scenario.UavSpec;
 
 /**
  * Figures 7a, 7b and 8 of the paper: how far the predicted positions in the beacons are from

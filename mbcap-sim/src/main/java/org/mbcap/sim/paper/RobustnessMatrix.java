@@ -14,16 +14,16 @@ import java.util.Optional;
 import java.util.Set;
 import java.util.function.UnaryOperator;
 import org.mbcap.sim.copter.GpsErrorModel;
-import org.mbcap.sim.experiment.FaultInjector;
-import org.mbcap.sim.experiment.FaultSpec;
-import org.mbcap.sim.experiment.Protocol;
-import org.mbcap.sim.experiment.RunOptions;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.SimUav;
-import org.mbcap.sim.experiment.SimulationResult;
 import org.mbcap.sim.export.PlotPoint;
 import org.mbcap.sim.export.SeriesStyle;
 import org.mbcap.sim.export.SvgPlot;
+import org.mbcap.sim.faults.FaultInjector;
+import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.SimulationResult;
+import org.mbcap.sim.scenario.FaultSpec;
+import org.mbcap.sim.scenario.Protocol;
+import org.mbcap.sim.scenario.Scenario;
 
 /**
  * The robustness study of issue 7: the two-UAV scenarios 1-5 of paper §5.2 flown with MBCAP-e

@@ -11,10 +11,10 @@ import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BiFunction;
 import java.util.function.Function;
-import org.mbcap.sim.experiment.RunOptions;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.Simulation;
-import org.mbcap.sim.experiment.SimulationResult;
+import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.Simulation;
+import org.mbcap.sim.run.SimulationResult;
+import org.mbcap.sim.scenario.Scenario;
 
 /**
  * Flies independent fast-time runs side by side on all cores (each run is deterministic on

@@ -11,9 +11,9 @@ import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.ScenarioLoader;
-import org.mbcap.sim.experiment.ViaMavlinkSimulation;
+import org.mbcap.sim.run.ViaMavlinkSimulation;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.scenario.ScenarioLoader;
 import org.mbcap.sim.sitl.HomeLocation;
 import org.mbcap.sim.sitl.SitlProcesses;
 

@@ -16,7 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
 import org.mbcap.protocol.MbcapParams;
-import org.mbcap.sim.experiment.RealTimeSimulation;
+import org.mbcap.sim.run.RealTimeSimulation;
 
 /**
  * {@code run --realtime --udp --udp-port}: the beacons of a real-time run go where the output

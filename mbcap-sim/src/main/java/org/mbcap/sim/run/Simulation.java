@@ -1,0 +1,547 @@
+package org.mbcap.sim.run;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.random.RandomGenerator;
+import org.mbcap.beacon.Beacon;
+import org.mbcap.beacon.BeaconCodec;
+import org.mbcap.beacon.DecodeResult;
+import org.mbcap.beacon.HeardBeacon;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.copter.Copter;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.protocol.ProtocolListener;
+import org.mbcap.runtime.Listener;
+import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.CopterConfig;
+import org.mbcap.sim.copter.LinkOutageCopter;
+import org.mbcap.sim.copter.VirtualCopter;
+import org.mbcap.sim.engine.EventScheduler;
+import org.mbcap.sim.engine.Phase;
+import org.mbcap.sim.engine.RandomStreams;
+import org.mbcap.sim.faults.FaultInjector;
+import org.mbcap.sim.fleet.BeaconKeys;
+import org.mbcap.sim.fleet.FleetBuilder;
+import org.mbcap.sim.fleet.RunRecorder;
+import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.radio.Channel;
+import org.mbcap.sim.radio.Endpoint;
+import org.mbcap.sim.radio.FrameReceivers;
+import org.mbcap.sim.scenario.CopterParams;
+import org.mbcap.sim.scenario.FaultSpec;
+import org.mbcap.sim.scenario.RandomFleetSpec;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.UavSetup;
+
+/**
+ * A fast-time run of one scenario (ARCHITECTURE.md, "Data through the system"): virtual
+ * copters, the protocol nodes and the channel, driven by one {@link EventScheduler} on a
+ * virtual clock. Physics steps, telemetry at 4 Hz, beacons at 5 Hz, the state machine at 1 Hz
+ * (each UAV with its own seeded phase) and the channel's deliveries are events; the collision
+ * monitor watches ground truth every 100 ms. The same scenario and seed give the same run to
+ * the bit, on one thread or on two ({@link RunOptions#threads()}).
+ */
+public final class Simulation {
+
+    /**
+     * Fleets from this size fly on two threads by default: below it the hand-over between
+     * them costs more than the second core gives (docs/performance.md, "Two threads").
+     */
+    public static final int TWO_THREADS_FROM = 300;
+
+    /** Ground truth is checked for collisions this often [ns]. */
+    public static final long MONITOR_PERIOD = 100_000_000L;
+    private static final long SECOND = 1_000_000_000L;
+
+    private final Scenario scenario;
+    private final RunOptions options;
+    private final EventScheduler scheduler = new EventScheduler(0);
+    private final RandomStreams streams;
+    private final List<SimUav> uavs = new ArrayList<>();
+    private final Map<Long, SimUav> byId = new HashMap<>();
+    private final RunRecorder recorder;
+    private final Channel channel;
+    private final CollisionMonitor monitor;
+    private final BeaconCodec codec;
+    private final RepeatFilter repeats;
+    private final Inbox inbox;
+    private DecodeResult lastDecoded;
+    private long lastArrival;
+    private HeardBeacon lastHeard;
+    private Inbox.Copy lastRejected;
+    private final FaultInjector faults;
+    private final boolean faulty;
+    private int[] takers = new int[16];
+    /** Whether frames reach the inboxes through {@link #frameEnded}, a fleet-wide pass. */
+    private final boolean batched;
+    /** A frame's repeat filter, dating and inbox appends, on the worker. */
+    private final FrameReceivers takeFrame = this::takeFrame;
+    /** Per UAV, the last job posted to the worker that touched its node. */
+    private final long[] lastJob;
+    /** The nodes' second thread while a two-thread run flies, else null. */
+    private NodeWorker nodeThread;
+    /** The second thread while it is in use ({@link ThreadChoice}), else null: run inline. */
+    private NodeWorker worker;
+    private ThreadChoice choice = new ThreadChoice(false);
+    private long secondStartedAt;
+    private long workerCpuNanos;
+    private int flying;
+    private boolean interrupted;
+    private long wallStart;
+    private long lastProgress;
+
+    /** Prepares a run of {@code scenario}; {@link #run()} flies it. */
+    public Simulation(Scenario scenario, RunOptions options) {
+        this.scenario = scenario;
+        this.options = options;
+        this.streams = new RandomStreams(scenario.seed());
+        this.recorder = new RunRecorder(options.eventLog(), 0, u -> u.copter().truePosition());
+        MbcapParams params = scenario.params().orElse(null);
+        this.codec = params == null ? null : new BeaconCodec(params.pointEncoding());
+        this.repeats = codec == null ? null : new RepeatFilter(codec);
+        this.channel = new Channel(scenario.channel(), scheduler, streams);
+        List<UavSetup> setups = FleetBuilder.build(scenario);
+        this.inbox = new Inbox(setups.size());
+        long[] ids = new long[setups.size()];
+        for (int i = 0; i < setups.size(); i++) {
+            ids[i] = setups.get(i).id();
+        }
+        this.faults = new FaultInjector(scenario.faults(), ids, streams);
+        this.faulty = !scenario.faults().isNone();
+        boolean anyVerifies = false;
+        int attached = 0;
+        for (int i = 0; i < setups.size(); i++) {
+            UavSetup s = setups.get(i);
+            CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
+            VirtualCopter copter = new VirtualCopter(s.id(), config, s.copterMission(),
+                    scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), 0);
+            CopterParams.apply(scenario.copterParams(), copter);
+            UavNode node = null;
+            SimUav uav;
+            if (params != null && !faults.nonCooperative(s.id())) {
+                SimUav[] self = new SimUav[1];
+                int index = i;
+                ProtocolListener events = e -> {
+                    EventScheduler.Task record = t -> {
+                        recorder.onProtocolEvent(self[0], e);
+                        faults.onProtocolEvent(e);
+                    };
+                    if (worker != null && !worker.isCurrentThread()) {
+                        // The recorder is the worker's: it records in schedule order.
+                        worker.post(record, scheduler.now());
+                    } else {
+                        record.run(scheduler.now());
+                    }
+                };
+                long id = s.id();
+                Copter seen = scenario.faults().linkDrop().filter(o -> o.uav() == id).isPresent()
+                        ? new LinkOutageCopter(copter, () -> faults.linkUp(id, scheduler.now()))
+                        : copter;
+                node = new UavNode(s.id(), params, seen, (d, o, l) -> {
+                    if (!faulty || faults.maySend(index, scheduler.now())) {
+                        self[0].radio().orElseThrow().broadcast(d, o, l);
+                    }
+                }, s.flightPlan(), s.speed(), events, BeaconKeys.of(scenario, streams, s.id()));
+                uav = new SimUav(s, copter, node);
+                self[0] = uav;
+                Listener verifying = node.listener().verifies() ? node.listener() : null;
+                anyVerifies |= verifying != null;
+                attached++;
+                uav.attach(channel.attach(s.id(), copter::truePosition,
+                        (from, data, len, now) -> deliver(verifying, index, from, data, len,
+                                now)));
+            } else {
+                uav = new SimUav(s, copter, null);
+            }
+            uavs.add(uav);
+            byId.put(s.id(), uav);
+        }
+        scenario.faults().spoofer().ifPresent(this::attachSpoofer);
+        // Signatures are checked per receiver on arrival, and faults draw per receiver.
+        // Every UAV attached in order, so a channel index is the UAV's index.
+        this.batched = !faulty && !anyVerifies && repeats != null && attached == uavs.size();
+        if (batched) {
+            channel.deliverFramesTo(this::frameEnded);
+        }
+        this.lastJob = new long[uavs.size()];
+        this.monitor = CollisionMonitor.paper(ids);
+        monitor.onClose(recorder::onCollision);
+        schedule(params);
+    }
+
+    private void schedule(MbcapParams params) {
+        long dtNanos = Math.round(scenario.physicsStep() * 1e9);
+        double dt = dtNanos / 1e9;
+        int half = uavs.size() / 2;
+        EventScheduler.Task secondHalf = now -> advance(half, uavs.size(), now, dt);
+        scheduler.every(dtNanos, dtNanos, Phase.PHYSICS, now -> {
+            awaitNodes();
+            if (worker == null) {
+                advance(0, uavs.size(), now, dt);
+            } else {
+                // Each copter's step touches that copter only: half of them on each thread.
+                worker.post(secondHalf, now);
+                advance(0, half, now, dt);
+                worker.awaitAll();
+            }
+        });
+        for (int index = 0; index < uavs.size(); index++) {
+            SimUav u = uavs.get(index);
+            int k = index;
+            RandomGenerator phase = streams.stream("phase", u.id());
+            long start = Math.round(u.setup().startDelay() * 1e9);
+            scheduler.at(start, Phase.PHYSICS, now -> {
+                awaitNodes();
+                takeOff(u, now);
+            });
+            long telemetryPeriod = u.copter().config().telemetryPeriodNanos();
+            EventScheduler.Task telemetry = now -> {
+                u.copter().sample(now);
+                u.sample(seconds(now), options.trackEvery());
+            };
+            scheduler.every(start + phase.nextLong(telemetryPeriod), telemetryPeriod,
+                    Phase.TELEMETRY, now -> {
+                        // Writes the node's motion, which its detector step reads, and the
+                        // copter's clock, which the step's commands are dated by.
+                        awaitUav(k);
+                        telemetry.run(now);
+                    });
+            if (u.node().isPresent()) {
+                UavNode node = u.node().orElseThrow();
+                long beaconPeriod = params.beaconPeriodNanos();
+                scheduler.every(start + phase.nextLong(beaconPeriod), beaconPeriod,
+                        Phase.BEACONING, now -> {
+                            // Reads the state its detector step writes, and writes the own
+                            // prediction that the step reads.
+                            awaitUav(k);
+                            node.beaconing().step(now);
+                            if (options.recordBeacons()) {
+                                u.recordPrediction(this::seconds);
+                            }
+                        });
+                long checkPeriod = params.riskCheckPeriodNanos();
+                EventScheduler.Task detector = now -> {
+                    inbox.drainTo(k, node.listener());
+                    node.detector().step(faulty ? now + faults.clockOffset(k, now) : now);
+                };
+                scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
+                        Phase.DETECTOR, now -> onNode(k, detector, now));
+            }
+        }
+        scheduler.every(MONITOR_PERIOD, MONITOR_PERIOD, Phase.MONITOR, now -> {
+            if (worker == null) {
+                observe(now);
+            } else {
+                worker.post(this::observe, now);
+            }
+            if (now % SECOND == 0) {
+                awaitNodes();
+                everySecond(now);
+            }
+        });
+    }
+
+    /*
+     * On two threads (docs/performance.md, "Two threads") the worker runs, in schedule order: each
+     * detector step with the drain of its inbox, each frame's repeat filter, dating and appends to
+     * the inboxes, the monitor, the recorder's protocol events, and half of each physics step. The
+     * scheduler's thread keeps the event queue, the channel, telemetry, beaconing and the other
+     * half of the physics. It waits for the worker before what reads or writes the worker's state:
+     * before a UAV's telemetry sample or beacon, for that UAV's last detector step (which reads its
+     * motion and own prediction, writes its state and queues commands dated by the copter's clock);
+     * before physics (which applies the commands), take-off and the end-of-second checks, for
+     * everything. A command changes nothing a copter shows until a physics step applies it, and
+     * between physics steps the bodies stand still, so the channel and the monitor may read the
+     * fleet on either thread.
+     */
+
+    private void advance(int from, int to, long now, double dt) {
+        for (int i = from; i < to; i++) {
+            uavs.get(i).copter().advance(now, dt);
+        }
+    }
+
+    /** Runs {@code task} of UAV {@code k} now, or posts it to the worker. */
+    private void onNode(int k, EventScheduler.Task task, long now) {
+        if (worker == null) {
+            task.run(now);
+        } else {
+            lastJob[k] = worker.post(task, now);
+        }
+    }
+
+    /** Waits until the worker has run UAV {@code k}'s last detector step, if there is one. */
+    private void awaitUav(int k) {
+        if (worker != null) {
+            worker.awaitDone(lastJob[k]);
+        }
+    }
+
+    /** Waits until the worker has run everything posted, if there is a worker. */
+    private void awaitNodes() {
+        if (worker != null) {
+            worker.awaitAll();
+        }
+    }
+
+    private void takeOff(SimUav u, long now) {
+        VirtualCopter c = u.copter();
+        c.setSpeed(u.setup().speed());
+        c.arm();
+        c.startMission();
+        u.tookOff(seconds(now));
+        flying++;
+        recorder.record(now, u.id(), "takeoff");
+    }
+
+    /**
+     * A stranger on the channel (docs/security.md): it hears the target's beacons and sends
+     * each straight back, unsigned, as a NORMAL beacon of UAV {@code claimId}, from a point
+     * {@code ahead} metres in front of the target.
+     */
+    private void attachSpoofer(FaultSpec.Spoofer spoofer) {
+        SimUav target = byId.get(spoofer.target());
+        if (target == null || codec == null) {
+            throw new IllegalArgumentException("the spoofer's target UAV " + spoofer.target()
+                    + " flies no protocol in this scenario");
+        }
+        Endpoint[] radio = new Endpoint[1];
+        VirtualCopter c = target.copter();
+        radio[0] = channel.attach(spoofer.claimId(), () -> {
+            UtmPoint p = c.truePosition();
+            double h = Math.toRadians(c.telemetry().map(t -> t.heading()).orElse(0.0));
+            return new UtmPoint(p.x() + spoofer.ahead() * Math.sin(h),
+                    p.y() + spoofer.ahead() * Math.cos(h), p.z());
+        }, (from, data, len, now) -> {
+            if (from != spoofer.target()) {
+                return;
+            }
+            DecodeResult heard = codec.decode(data, 0, len);
+            if (heard instanceof DecodeResult.Decoded d) {
+                Beacon b = d.beacon();
+                byte[] forged = codec.encode(new Beacon(spoofer.claimId(), b.event(),
+                        ProtocolState.NORMAL, false, -1, b.plannedSpeed(), b.speed(),
+                        b.ageNanos(), b.points()));
+                radio[0].broadcast(forged, 0, forged.length);
+            }
+        });
+    }
+
+    /** Decodes each transmission once and skips copies a receiver already holds. */
+    private void deliver(Listener verifying, int index, long from, byte[] data, int length,
+            long now) {
+        if (faulty && faults.lost(index, from, now)) {
+            return;
+        }
+        if (verifying != null) {
+            // Signatures and counters are checked per receiver, on arrival: no shared decode.
+            long delay = faulty ? faults.deliveryDelay() : 0;
+            if (delay == 0) {
+                verifying.onDatagram(data, 0, length, receivedAt(index, now));
+            } else {
+                byte[] copy = Arrays.copyOf(data, length);
+                scheduler.at(now + delay, Phase.RADIO, t -> verifying.onDatagram(copy, 0,
+                        length, receivedAt(index, t)));
+            }
+            return;
+        }
+        DecodeResult copy = repeats.accept(from, data, length, index, now);
+        if (copy == null) {
+            return;
+        }
+        if (!faulty) {
+            inbox.add(index, dated(copy, now));
+            return;
+        }
+        // The receiver stamps arrivals with its own clock, which a clock jump moves.
+        long delay = faults.deliveryDelay();
+        if (delay == 0) {
+            inbox.add(index, copy, receivedAt(index, now));
+        } else {
+            scheduler.at(now + delay, Phase.RADIO, t -> inbox.add(index, copy,
+                    receivedAt(index, t)));
+        }
+    }
+
+    /**
+     * Returns {@code copy}, arrived {@code now}, as inboxes hold it: every receiver hears the
+     * frame at the same instant, so it is dated once for all.
+     */
+    private Object dated(DecodeResult copy, long now) {
+        if (copy != lastDecoded || now != lastArrival) {
+            lastDecoded = copy;
+            lastArrival = now;
+            lastHeard = copy instanceof DecodeResult.Decoded d
+                    ? HeardBeacon.received(d.beacon(), now) : null;
+            lastRejected = lastHeard == null ? new Inbox.Copy(copy, now) : null;
+        }
+        return lastHeard != null ? lastHeard : lastRejected;
+    }
+
+    /**
+     * The end of a frame, for a run without faults or signatures: the same as {@link
+     * #deliver} to each receiver in turn, in one pass over them.
+     */
+    private void frameEnded(long from, byte[] data, int length, long now, int[] receivers,
+            int count) {
+        if (worker != null) {
+            // Nothing on this thread reads the repeat filter, the dating or the inboxes, and
+            // a frame's bytes are its own (the channel copies each datagram it is given).
+            worker.post(takeFrame, from, data, length, now, receivers, count);
+        } else {
+            takeFrame(from, data, length, now, receivers, count);
+        }
+    }
+
+    private void takeFrame(long from, byte[] data, int length, long now, int[] receivers,
+            int count) {
+        if (takers.length < count) {
+            takers = new int[Math.max(count, 2 * takers.length)];
+        }
+        int taking = repeats.acceptAll(from, data, length, receivers, count, now, takers);
+        if (taking == 0) {
+            return;
+        }
+        Object copy = dated(repeats.lastCopy(), now);
+        for (int k = 0; k < taking; k++) {
+            inbox.add(takers[k], copy);
+        }
+    }
+
+    /** When UAV {@code index}'s own clock says a frame arrived at {@code t}: a jump moves it. */
+    private long receivedAt(int index, long t) {
+        return faulty ? t + faults.clockOffset(index, t) : t;
+    }
+
+    /** Returns the fault injector of this run: what the faults did, once it has run. */
+    public FaultInjector faults() {
+        return faults;
+    }
+
+    /** Ground truth at {@code now}: finished UAVs, collisions. */
+    private void observe(long now) {
+        double t = seconds(now);
+        for (int i = 0; i < uavs.size(); i++) {
+            SimUav u = uavs.get(i);
+            VirtualCopter c = u.copter();
+            // Landing as the reference's detector counts it (§7.5): in LAND, or past the last
+            // waypoint on the way down; the protocol is off then (paper §4.4).
+            monitor.place(i, c.truePosition(), c.armed() && !c.landed(),
+                    c.mode() == FlightMode.LAND
+                            || u.setup().flightPlan().isFinished(c.lastReachedSeq()));
+            if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
+                u.finished(t);
+                flying--;
+                recorder.record(now, u.id(), "finished");
+            }
+        }
+        monitor.check(t);
+        if (faulty) {
+            faults.observe(now, uavs);
+        }
+    }
+
+    private void everySecond(long now) {
+        if (nodeThread != null) {
+            // Every job has run: the work may move between the threads here.
+            long wall = System.nanoTime();
+            worker = choice.second(wall - secondStartedAt) ? nodeThread : null;
+            secondStartedAt = wall;
+        }
+        boolean allDone = uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
+        if (allDone || options.interrupted().getAsBoolean()) {
+            interrupted = !allDone;
+            scheduler.stop();
+            return;
+        }
+        if (options.progress().isPresent()) {
+            long wall = System.nanoTime();
+            if (wall - lastProgress > 2 * SECOND) {
+                lastProgress = wall;
+                double wallSeconds = (wall - wallStart) / 1e9;
+                options.progress().get().report(seconds(now), scenario.timeLimit(),
+                        seconds(now) / Math.max(wallSeconds, 1e-9),
+                        monitor.count(CollisionMonitor.Severity.SOFT, false),
+                        monitor.count(CollisionMonitor.Severity.HARD, false), flying);
+            }
+        }
+    }
+
+    /** Flies the scenario to its end, its time limit or an interruption; returns the result. */
+    public SimulationResult run() {
+        wallStart = System.nanoTime();
+        lastProgress = wallStart;
+        // Faults draw from their streams in events of both kinds, and signed beacons are
+        // checked per receiver on arrival: such runs fly on one thread.
+        boolean twoThreads = threads() == 2;
+        if (twoThreads) {
+            nodeThread = new NodeWorker("mbcap-nodes");
+            worker = nodeThread;
+            choice = new ThreadChoice(true);
+            secondStartedAt = wallStart;
+        }
+        try {
+            scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
+            awaitNodes();
+        } finally {
+            if (twoThreads) {
+                worker = null;
+                nodeThread.close();
+                workerCpuNanos = nodeThread.cpuNanos();
+                nodeThread = null;
+            }
+        }
+        long end = scheduler.now();
+        double t = seconds(end);
+        for (int i = 0; i < uavs.size(); i++) {
+            int index = i;
+            uavs.get(i).node().ifPresent(n -> inbox.drainTo(index, n.listener()));
+        }
+        return SimulationResult.close(scenario, uavs, monitor, channel.stats(),
+                recorder.markers(), t, wallStart, interrupted, scheduler.executed());
+    }
+
+    /** Returns the threads a fast-time run of {@code scenario} flies on by default. */
+    public static int defaultThreads(Scenario scenario) {
+        return defaultThreads(scenario.randomFleet().map(RandomFleetSpec::uavs)
+                .orElse(scenario.uavs().size()));
+    }
+
+    /** Returns the threads a fast-time run of {@code uavs} UAVs flies on by default. */
+    public static int defaultThreads(int uavs) {
+        return uavs >= TWO_THREADS_FROM && Runtime.getRuntime().availableProcessors() >= 2
+                ? 2 : 1;
+    }
+
+    /**
+     * Returns the threads this run flies on: those its options ask for, except that runs with
+     * faults or signed beacons fly on one.
+     */
+    public int threads() {
+        return options.threads() == 2 && batched ? 2 : 1;
+    }
+
+    /**
+     * Returns the share of the simulated seconds flown with the second thread in use, 0 to 1:
+     * a two-thread run moves its work back to one thread while that is faster ({@link
+     * ThreadChoice}).
+     */
+    public double shareOnTwoThreads() {
+        return choice.shareOnTwo();
+    }
+
+    /** Returns the CPU time of the second thread, after a two-thread run [ns]; else 0. */
+    public long workerCpuNanos() {
+        return workerCpuNanos;
+    }
+
+    private double seconds(long nanos) {
+        return recorder.seconds(nanos);
+    }
+}

@@ -1,0 +1,401 @@
+package org.mbcap.sim.run;
+
+import java.io.IOException;
+import java.net.InetAddress;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.CountDownLatch;
+import java.util.function.IntFunction;
+import java.util.function.IntUnaryOperator;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.GeoPoint;
+import org.mbcap.geo.UtmProjection;
+import org.mbcap.mission.Mission;
+import org.mbcap.net.DatagramSource;
+import org.mbcap.net.Radio;
+import org.mbcap.protocol.MbcapParams;
+import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.ThreadedRunner;
+import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.engine.EventScheduler;
+import org.mbcap.sim.engine.RandomStreams;
+import org.mbcap.sim.fleet.BeaconKeys;
+import org.mbcap.sim.fleet.FleetBuilder;
+import org.mbcap.sim.fleet.RunRecorder;
+import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.radio.Channel;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.scenario.UavSpec;
+import org.mbcap.sim.sitl.GeoFrame;
+import org.mbcap.sim.sitl.HomeLocation;
+import org.mbcap.sim.sitl.SitlCopter;
+import org.mbcap.sim.sitl.SitlOptions;
+import org.mbcap.sim.sitl.SitlProcesses;
+import org.mbcap.sim.sitl.SitlServer;
+import org.mbcap.sim.sitl.VehicleClock;
+import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.UavSetup;
+import org.mbcap.uav.FlightSteps;
+import org.mbcap.uav.mavlink.MavlinkCopter;
+
+/**
+ * A scenario flown the ArduSim way (docs/via-mavlink.md): every UAV's protocol node drives a
+ * {@link MavlinkCopter} over TCP to a copter of its own, either a virtual copter of an
+ * in-process {@link SitlServer} (port 5760 + 10·i, booted at the UAV's start position) or a
+ * real {@code arducopter} SITL process ({@link SitlProcesses}). The mission goes up over
+ * MAVLink and the UAV takes off and flies in AUTO by the deployment jar's own steps ({@link
+ * FlightSteps}); the node runs on its three {@link ThreadedRunner} threads. Beacons travel
+ * over the simulated channel or real loopback UDP. The collision monitor and the tracks read
+ * the in-process copters' true state; real SITL processes only tell their telemetry, so then
+ * the telemetry is the ground truth. Everything runs on the vehicles' clock, the wall clock
+ * sped up {@link ViaMavlinkOptions#speedup()} times, so every period and timeout keeps its
+ * meaning in vehicle time.
+ */
+public final class ViaMavlinkSimulation {
+
+    private static final long MONITOR_PERIOD = 100_000_000L;
+    private static final long SAMPLE_PERIOD = 250_000_000L;
+    private static final long POLL_PERIOD = 1_000_000_000L;
+    static final double READY_TIMEOUT = 120;
+
+    private final Scenario scenario;
+    private final RunOptions options;
+    private final boolean udp;
+    private final int udpPort;
+    private final ViaMavlinkOptions via;
+    private final List<String> linkReports = new ArrayList<>();
+    private final MavlinkFlight.RunStop stop = new MavlinkFlight.RunStop();
+
+    /** Prepares the run; {@code udp} sends beacons over real loopback UDP. */
+    public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp,
+            ViaMavlinkOptions via) {
+        this(scenario, options, udp, 0, via);
+    }
+
+    /** Prepares the run as above, its UDP beacons on {@code udpPort} (0: a free port). */
+    public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp, int udpPort,
+            ViaMavlinkOptions via) {
+        this.scenario = scenario;
+        this.options = options;
+        this.udp = udp;
+        this.udpPort = udpPort;
+        this.via = via;
+    }
+
+    /**
+     * Returns the copters' homes, one per UAV in order of id: where each UAV's mission starts
+     * (as in the fast-time run), at the scenario's reference altitude.
+     *
+     * @throws IllegalArgumentException if the scenario cannot be flown over MAVLink
+     */
+    public static List<HomeLocation> homes(Scenario scenario) {
+        if (scenario.randomFleet().isPresent()) {
+            throw new IllegalArgumentException("--via-mavlink flies listed UAVs with missions; "
+                    + "this scenario has a random fleet");
+        }
+        UtmProjection projection = FleetBuilder.projection(scenario);
+        double reference = scenario.origin().altitude();
+        List<UavSpec> specs = new ArrayList<>(scenario.uavs());
+        specs.sort((a, b) -> Long.compare(a.id(), b.id()));
+        List<HomeLocation> homes = new ArrayList<>();
+        for (UavSpec u : specs) {
+            Mission m = u.mission();
+            GeoPoint h = m.home().orElse(m.items().get(0).position());
+            double alt = m.home().map(GeoPoint::altitude).orElse(reference);
+            if (Math.abs(alt - reference) > 1e-6) {
+                throw new IllegalArgumentException("--via-mavlink needs every home at the "
+                        + "scenario's reference altitude (" + reference + " m); UAV " + u.id()
+                        + "'s is at " + alt + " m");
+            }
+            homes.add(new HomeLocation(h.latitudeDeg(), h.longitudeDeg(), alt, 0));
+        }
+        UtmProjection sitl = new GeoFrame(homes.get(0)).projection();
+        if (sitl.zone() != projection.zone() || sitl.north() != projection.north()) {
+            throw new IllegalArgumentException("--via-mavlink needs UAV " + specs.get(0).id()
+                    + "'s home in the scenario origin's " + projection);
+        }
+        return homes;
+    }
+
+    /** Returns one line per UAV on its MAVLink link, after {@link #run()}. */
+    public synchronized List<String> linkReports() {
+        return List.copyOf(linkReports);
+    }
+
+    /**
+     * Flies the scenario and returns the result.
+     *
+     * @throws IOException if the copters cannot be started or reached, or a UAV never got
+     *     ready (no heartbeat, home or fix, or a failed mission upload)
+     */
+    public SimulationResult run() throws IOException {
+        List<HomeLocation> homes = homes(scenario);
+        Fleet fleet = via.sitlBinary().isPresent() ? processes(homes) : inProcess(homes);
+        try {
+            return fly(fleet);
+        } finally {
+            stop.request("the end of the run");
+            fleet.close();
+        }
+    }
+
+    private Fleet inProcess(List<HomeLocation> homes) throws IOException {
+        SitlServer server = SitlServer.start(new SitlOptions(homes.size(), homes, 0,
+                via.speedup(), InetAddress.getLoopbackAddress(), via.basePort(), via.log()),
+                Clock.system());
+        return new Fleet(server.clock(), i -> server.port(i), i -> Optional.of(
+                server.copter(i)), server::close, "in-process SITL copters");
+    }
+
+    private Fleet processes(List<HomeLocation> homes) throws IOException {
+        SitlProcesses p = SitlProcesses.start(via.sitlBinary().orElseThrow(), homes,
+                via.speedup(), via.sitlDefaults(), via.workDir(),
+                SitlProcesses.firstInstance(via.basePort()));
+        for (int i = 0; i < homes.size(); i++) {
+            via.log().accept("SITL instance " + (SitlProcesses.firstInstance(via.basePort())
+                    + i) + " (pid " + p.pids().get(i) + "): "
+                    + String.join(" ", p.command(i)));
+        }
+        return new Fleet(new VehicleClock(Clock.system(), via.speedup()), p::port,
+                i -> Optional.empty(), p::close, "arducopter SITL processes");
+    }
+
+    private SimulationResult fly(Fleet fleet) throws IOException {
+        MbcapParams params = scenario.params().orElse(null);
+        Clock clock = fleet.clock;
+        RandomStreams streams = new RandomStreams(scenario.seed());
+        long t0 = clock.nanoTime();
+        options.eventLog().ifPresent(l -> l.rebase(t0));
+        List<UavSetup> setups = FleetBuilder.build(scenario);
+        Map<Long, UavSpec> specs = new HashMap<>();
+        scenario.uavs().forEach(u -> specs.put(u.id(), u));
+        List<MavlinkFlight> flights = new ArrayList<>();
+        Map<Long, MavlinkFlight> byId = new HashMap<>();
+        RunRecorder recorder = new RunRecorder(options.eventLog(), t0,
+                u -> byId.get(u.id()).truth().position());
+        Object channelLock = new Object();
+        EventScheduler channelClock = new EventScheduler(0);
+        Channel channel = new Channel(scenario.channel(), channelClock, streams);
+        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, channel, channelLock);
+        StringBuilder ports = new StringBuilder();
+        for (int i = 0; i < setups.size(); i++) {
+            UavSetup s = setups.get(i);
+            MavlinkFlight f = new MavlinkFlight(i, s, specs.get(s.id()).mission(), fleet, clock,
+                    FleetBuilder.projection(scenario), options.trackEvery(), stop, via.log());
+            flights.add(f);
+            byId.put(s.id(), f);
+            ports.append(i == 0 ? "" : ", ").append("UAV ").append(s.id()).append(" on tcp:")
+                    .append("127.0.0.1:").append(fleet.port(i));
+        }
+        via.log().accept(String.format(Locale.ROOT, "via MAVLink (real time%s): %s; %s",
+                via.speedup() == 1 ? "" : ", " + via.speedup() + "x", fleet.description,
+                ports));
+        List<ThreadedRunner> runners = new ArrayList<>();
+        Thread channelThread = null;
+        long wallStart = System.nanoTime();
+        boolean interrupted = false;
+        CollisionMonitor monitor;
+        try {
+            for (MavlinkFlight f : flights) {
+                if (params == null) {
+                    f.attach(new SimUav(f.setup(), f.model(), null), null);
+                    continue;
+                }
+                RealTimeRadios.Attached attached = radios.attach(f.setup().id(),
+                        () -> f.truth().position());
+                Radio radio = attached.radio();
+                DatagramSource source = attached.source();
+                SimUav[] self = new SimUav[1];
+                UavNode node = new UavNode(f.setup().id(), params, f.copter(), radio,
+                        f.setup().flightPlan(), f.setup().speed(),
+                        e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario,
+                        streams, f.setup().id()));
+                self[0] = new SimUav(f.setup(), f.model(), node);
+                f.attach(self[0], new ThreadedRunner(node, clock, source));
+            }
+            long[] ids = setups.stream().mapToLong(UavSetup::id).toArray();
+            monitor = CollisionMonitor.paper(ids);
+            monitor.onClose(recorder::onCollision);
+            CountDownLatch ready = new CountDownLatch(flights.size());
+            long[] release = {0};
+            for (MavlinkFlight f : flights) {
+                f.start(ready, release, recorder);
+            }
+            if (!udp && params != null) {
+                Thread t = new Thread(() -> driveChannel(clock, channelClock, channelLock, t0),
+                        "sim-channel");
+                t.setDaemon(true);
+                t.start();
+                channelThread = t;
+            }
+            interrupted = awaitReady(flights, ready, clock);
+            if (!interrupted) {
+                synchronized (release) {
+                    release[0] = clock.nanoTime();
+                }
+                for (MavlinkFlight f : flights) {
+                    f.runner().ifPresent(r -> {
+                        r.start();
+                        runners.add(r);
+                    });
+                }
+                interrupted = watch(flights, monitor, recorder, clock, release[0]);
+            }
+        } finally {
+            stop.request("the end of the run");
+            for (ThreadedRunner r : runners) {
+                r.close();
+            }
+            for (MavlinkFlight f : flights) {
+                f.join();
+            }
+            for (AutoCloseable r : radios.opened()) {
+                try {
+                    r.close();
+                } catch (Exception e) {
+                    via.log().accept("cannot close a radio: " + e.getMessage());
+                }
+            }
+            for (MavlinkFlight f : flights) {
+                report(f.closeCopter());
+            }
+            if (channelThread != null) {
+                try {
+                    channelThread.join(1000);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }
+        double t = recorder.seconds(clock.nanoTime());
+        List<SimUav> uavs = flights.stream().map(MavlinkFlight::uav).toList();
+        return SimulationResult.close(scenario, uavs, monitor, radios.stats(t),
+                recorder.markers(), t, wallStart, interrupted, 0);
+    }
+
+    /** Waits until every UAV is connected with its mission uploaded; true if interrupted. */
+    private boolean awaitReady(List<MavlinkFlight> flights, CountDownLatch ready, Clock clock)
+            throws IOException {
+        long start = clock.nanoTime();
+        while (ready.getCount() > 0) {
+            for (MavlinkFlight f : flights) {
+                if (f.failure() != null) {
+                    throw new IOException("UAV " + f.setup().id() + ": " + f.failure());
+                }
+            }
+            if (options.interrupted().getAsBoolean()) {
+                return true;
+            }
+            if (clock.nanoTime() - start > READY_TIMEOUT * 1e9) {
+                throw new IOException("the UAVs were not ready within " + READY_TIMEOUT
+                        + " s (vehicle time)");
+            }
+            sleepWall(50);
+        }
+        return false;
+    }
+
+    /** The monitor loop: tracks, collisions, the end of the run; true if interrupted. */
+    private boolean watch(List<MavlinkFlight> flights, CollisionMonitor monitor,
+            RunRecorder recorder, Clock clock, long release) {
+        int n = flights.size();
+        long limit = Math.round(scenario.timeLimit() * 1e9);
+        long nextMonitor = clock.nanoTime();
+        long nextSample = nextMonitor;
+        long nextPoll = nextMonitor + POLL_PERIOD;
+        while (true) {
+            long now = clock.nanoTime();
+            if (now >= nextSample) {
+                nextSample += SAMPLE_PERIOD;
+                for (MavlinkFlight f : flights) {
+                    f.sample(recorder.seconds(now));
+                }
+            }
+            if (now >= nextMonitor) {
+                nextMonitor += MONITOR_PERIOD;
+                for (int i = 0; i < n; i++) {
+                    MavlinkFlight.Truth s = flights.get(i).truth();
+                    monitor.place(i, s.position(), s.air(), s.mode() == FlightMode.LAND
+                            || flights.get(i).setup().flightPlan()
+                                    .isFinished(s.lastReachedSeq()));
+                }
+                monitor.check(recorder.seconds(now));
+            }
+            if (now >= nextPoll) {
+                nextPoll += POLL_PERIOD;
+                if (flights.stream().allMatch(MavlinkFlight::ended) || now - release >= limit) {
+                    return false;
+                }
+                if (options.interrupted().getAsBoolean()) {
+                    stop.request("an interruption");
+                    return true;
+                }
+                double s = recorder.seconds(now);
+                options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(),
+                        via.speedup(), monitor.count(CollisionMonitor.Severity.SOFT, false),
+                        monitor.count(CollisionMonitor.Severity.HARD, false),
+                        (int) flights.stream().filter(f -> !f.ended()).count()));
+            }
+            long next = Math.min(nextSample, Math.min(nextMonitor, nextPoll));
+            sleepWall(Math.max(1, clock.wallNanos(next - clock.nanoTime()) / 1_000_000));
+        }
+    }
+
+    /** Keeps the channel's virtual clock in step with the vehicles' clock. */
+    private void driveChannel(Clock clock, EventScheduler scheduler, Object lock, long t0) {
+        while (!stop.requested()) {
+            synchronized (lock) {
+                scheduler.runUntil(Math.max(scheduler.now(), clock.nanoTime() - t0));
+            }
+            sleepWall(1);
+        }
+    }
+
+    private synchronized void report(String line) {
+        linkReports.add(line);
+    }
+
+    /** Where the copters are and how to reach them. */
+    static final class Fleet implements AutoCloseable {
+        private final Clock clock;
+        private final IntUnaryOperator ports;
+        private final IntFunction<Optional<SitlCopter>> copters;
+        private final Runnable closer;
+        private final String description;
+
+        Fleet(Clock clock, IntUnaryOperator ports,
+                IntFunction<Optional<SitlCopter>> copters, Runnable closer,
+                String description) {
+            this.clock = clock;
+            this.ports = ports;
+            this.copters = copters;
+            this.closer = closer;
+            this.description = description;
+        }
+
+        int port(int i) {
+            return ports.applyAsInt(i);
+        }
+
+        Optional<SitlCopter> copter(int i) {
+            return copters.apply(i);
+        }
+
+        @Override
+        public void close() {
+            closer.run();
+        }
+    }
+
+    private static void sleepWall(long millis) {
+        try {
+            Thread.sleep(millis);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+}
