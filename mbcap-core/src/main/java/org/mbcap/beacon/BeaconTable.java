@@ -14,17 +14,12 @@ import java.util.Optional;
  * fields, so within {@link #REORDER_TOLERANCE_NANOS} the later arrival wins. Entries expire
  * {@code expiryNanos} after their data was captured (10 s by default).
  *
- * <p>Thread-safe for one writer (the Listener) and any number of readers (the
- * CollisionDetector). The store is an open-addressing table of immutable {@link HeardBeacon}s
- * keyed by the sender id: an offer costs a probe and one reference store, no boxing, which
- * matters in fleets where a UAV hears hundreds of beacons a second. Readers see a consistent
- * snapshot of each slot (the beacons are immutable, so publishing them by a plain store is
- * safe). The writer probes and ages slots through private arrays of ids and data times that
- * mirror the slots, so an offer or a purge reads primitives, not one object per slot. A purge
- * marks expired slots removed in place rather than rebuilding the table, which every UAV did
- * every two seconds as neighbours left range: in a 1000-UAV fleet that was most of the
- * garbage a run made. Removed slots are reused by offers and dropped when the table is rebuilt
- * to grow or to shed them.
+ * <p>Not thread-safe: its node serialises offers, purges and reads. The store is an
+ * open-addressing table of immutable {@link HeardBeacon}s keyed by the sender id: an offer
+ * costs a probe and one reference store, no boxing, which matters in fleets where a UAV hears
+ * hundreds of beacons a second. Arrays of ids and data times mirror the slots, so an offer or
+ * a purge reads primitives, not one object per slot. A purge that finds expired beacons
+ * rebuilds the table without them.
  */
 public final class BeaconTable {
 
@@ -49,23 +44,15 @@ public final class BeaconTable {
     private static final Comparator<HeardBeacon> HIGHEST_ID_FIRST =
             Comparator.comparingLong(HeardBeacon::senderId).reversed();
     private static final int INITIAL_SLOTS = 16;
-    /**
-     * What a removed slot holds, so that a probe walks on past it: a null there would cut off
-     * the senders stored beyond it. Never handed out.
-     */
-    private static final HeardBeacon REMOVED = new HeardBeacon(new Beacon(Beacon.NO_UAV, 0,
-            ProtocolState.NORMAL, false, Beacon.NO_UAV, 0f, 0f, 0, List.of()), 0, 0);
 
     private final long ownId;
     private final long expiryNanos;
-    /** Power-of-two sized; null slots are free. Replaced whole on growth and purge. */
-    private volatile HeardBeacon[] slots = new HeardBeacon[INITIAL_SLOTS];
-    /** The writer's copies of each occupied slot's sender id and data time. */
+    /** Power-of-two sized, at most half full; null slots are free. */
+    private HeardBeacon[] slots = new HeardBeacon[INITIAL_SLOTS];
+    /** Each occupied slot's sender id and data time. */
     private long[] ids = new long[INITIAL_SLOTS];
     private long[] dataTimes = new long[INITIAL_SLOTS];
-    private volatile int size;
-    /** Slots marked {@link #REMOVED}; they count towards the load as occupied ones do. */
-    private int removed;
+    private int size;
 
     /** Creates an empty table for UAV {@code ownId}. */
     public BeaconTable(long ownId, long expiryNanos) {
@@ -107,50 +94,32 @@ public final class BeaconTable {
             return Offer.EMPTY;
         }
         long dataTime = receivedAtNanos - ageNanos;
-        HeardBeacon[] s = slots;
-        long[] keys = ids;
-        int mask = s.length - 1;
+        int mask = slots.length - 1;
         int i = (int) mix(id) & mask;
-        int reuse = -1;
-        HeardBeacon at;
-        while ((at = s[i]) != null && (at == REMOVED || keys[i] != id)) {
-            if (at == REMOVED && reuse < 0) {
-                reuse = i;
-            }
+        while (slots[i] != null && ids[i] != id) {
             i = (i + 1) & mask;
         }
-        boolean added = at == null;
+        boolean added = slots[i] == null;
         if (!added && dataTime < dataTimes[i] - REORDER_TOLERANCE_NANOS) {
             return Offer.OUTDATED;
         }
-        if (added && reuse >= 0) {
-            i = reuse;
-            removed--;
-        }
-        keys[i] = id;
+        ids[i] = id;
         dataTimes[i] = dataTime;
-        s[i] = heard != null ? heard : new HeardBeacon(beacon, receivedAtNanos, dataTime);
-        if (added) {
-            size++;
-            if ((size + removed) * 2 > s.length) {
-                // Grow if the senders alone fill three eighths; else shed the removed slots,
-                // keeping the table as small as one that never removed anything.
-                rehash(size * 8 > s.length * 3 ? s.length * 2 : s.length);
-            }
+        slots[i] = heard != null ? heard : new HeardBeacon(beacon, receivedAtNanos, dataTime);
+        if (added && ++size * 2 > slots.length) {
+            rebuild(slots.length * 2, false, 0);
         }
         return Offer.STORED;
     }
 
     /** Returns the newest beacon of {@code senderId}, whatever its age. */
     public Optional<HeardBeacon> latest(long senderId) {
-        HeardBeacon[] s = slots;
-        int mask = s.length - 1;
+        int mask = slots.length - 1;
         int i = (int) mix(senderId) & mask;
-        HeardBeacon at;
-        while ((at = s[i]) != null && (at == REMOVED || at.senderId() != senderId)) {
+        while (slots[i] != null && ids[i] != senderId) {
             i = (i + 1) & mask;
         }
-        return Optional.ofNullable(at);
+        return Optional.ofNullable(slots[i]);
     }
 
     /** Returns the beacons not yet expired at {@code nowNanos}, highest sender id first. */
@@ -167,7 +136,7 @@ public final class BeaconTable {
      */
     public void collectFresh(long nowNanos, List<HeardBeacon> into) {
         for (HeardBeacon h : slots) {
-            if (h != null && h != REMOVED && nowNanos - h.dataTimeNanos() <= expiryNanos) {
+            if (h != null && nowNanos - h.dataTimeNanos() <= expiryNanos) {
                 into.add(h);
             }
         }
@@ -177,7 +146,7 @@ public final class BeaconTable {
     public List<HeardBeacon> all() {
         List<HeardBeacon> out = new ArrayList<>(size);
         for (HeardBeacon h : slots) {
-            if (h != null && h != REMOVED) {
+            if (h != null) {
                 out.add(h);
             }
         }
@@ -187,17 +156,15 @@ public final class BeaconTable {
 
     /** Removes the beacons expired at {@code nowNanos} and returns how many went. */
     public int purge(long nowNanos) {
-        HeardBeacon[] s = slots;
         int expired = 0;
-        for (int i = 0; i < s.length; i++) {
-            HeardBeacon h = s[i];
-            if (h != null && h != REMOVED && nowNanos - dataTimes[i] > expiryNanos) {
-                s[i] = REMOVED;
+        for (int i = 0; i < slots.length; i++) {
+            if (slots[i] != null && nowNanos - dataTimes[i] > expiryNanos) {
                 expired++;
             }
         }
-        removed += expired;
-        size -= expired;
+        if (expired > 0) {
+            rebuild(slots.length, true, nowNanos);
+        }
         return expired;
     }
 
@@ -208,16 +175,17 @@ public final class BeaconTable {
 
     /**
      * Replaces the slots by a table of {@code length} holding the stored beacons, in the order
-     * of the old slots and without the removed ones, then publishes it.
+     * of the old slots; with {@code dropExpired}, only those not expired at {@code nowNanos}.
      */
-    private void rehash(int length) {
+    private void rebuild(int length, boolean dropExpired, long nowNanos) {
         HeardBeacon[] from = slots;
         HeardBeacon[] to = new HeardBeacon[length];
         long[] toIds = new long[length];
         long[] toTimes = new long[length];
         int mask = length - 1;
+        int kept = 0;
         for (int k = 0; k < from.length; k++) {
-            if (from[k] != null && from[k] != REMOVED) {
+            if (from[k] != null && (!dropExpired || nowNanos - dataTimes[k] <= expiryNanos)) {
                 int i = (int) mix(ids[k]) & mask;
                 while (to[i] != null) {
                     i = (i + 1) & mask;
@@ -225,12 +193,13 @@ public final class BeaconTable {
                 to[i] = from[k];
                 toIds[i] = ids[k];
                 toTimes[i] = dataTimes[k];
+                kept++;
             }
         }
+        slots = to;
         ids = toIds;
         dataTimes = toTimes;
-        removed = 0;
-        slots = to;
+        size = kept;
     }
 
     /** SplitMix64's finaliser: spreads ids such as consecutive small numbers or MACs. */

@@ -13,7 +13,6 @@ import java.util.concurrent.atomic.AtomicLong;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.net.Radio;
-import org.mbcap.protocol.CollisionDetector;
 import org.mbcap.protocol.ProtocolStatus;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.UavNode;
@@ -22,7 +21,7 @@ import org.mbcap.runtime.UavNode;
  * The UAV side of the control protocol (docs/protocol.md): answers the companion's commands
  * for this UAV, each with an ack, and sends its status when asked (every second, by {@link
  * ControlEndpoint}, and at once after a command). A request is executed once: its retries get
- * the same ack again. Commands go through the protocol's {@link CollisionDetector#override}
+ * the same ack again. Commands go through the node's {@link UavNode#override}
  * so the state machine never fights the pilot.
  *
  * <p>It must be given a fleet key, or be explicitly insecure (logged as such): a UAV without a
@@ -96,7 +95,7 @@ public final class ControlAgent {
         this.inbox = new ControlInbox("UAV " + setup.id(), codec, Set.of(MessageType.COMMAND),
                 wall);
         this.counter = new MessageCounter(wall);
-        this.overrides = new Overrides(setup.copter(), setup.node().map(UavNode::detector));
+        this.overrides = new Overrides(setup.copter(), setup.node());
         this.protocolName = WireText.fit(setup.node().map(n -> n.params().name())
                 .orElse("none"), StatusReport.MAX_TEXT_BYTES);
         this.phase = setup.started() ? Phase.STARTED : Phase.CONFIGURING;
@@ -168,12 +167,11 @@ public final class ControlAgent {
         long now = clock.nanoTime();
         Optional<Telemetry> t = setup.copter().telemetry();
         Optional<ProtocolView> protocol = setup.node().map(n -> {
-            CollisionDetector d = n.detector();
-            ProtocolStatus s = d.status();
-            return new ProtocolView(d.activity(), s.state(), s.idAvoiding(), s.event() & 0xFFFF);
+            ProtocolStatus s = n.detector().status();
+            return new ProtocolView(n.detector().activity(), s.state(), s.idAvoiding(),
+                    s.event() & 0xFFFF);
         });
-        int peers = setup.node().map(n -> Math.min(0xFFFF, n.beacons().fresh(now).size()))
-                .orElse(0);
+        int peers = setup.node().map(n -> Math.min(0xFFFF, n.peersHeard(now))).orElse(0);
         return new StatusReport(nodeState(), protocol,
                 t.map(Telemetry::mode).orElse(FlightMode.UNKNOWN),
                 t.map(Telemetry::armed).orElse(false),

@@ -4,36 +4,36 @@ import java.util.Optional;
 import java.util.function.BooleanSupplier;
 import org.mbcap.copter.Copter;
 import org.mbcap.copter.Telemetry;
-import org.mbcap.protocol.CollisionDetector;
 import org.mbcap.protocol.ProtocolActivity;
+import org.mbcap.runtime.UavNode;
 
 /**
  * The companion's in-flight commands on one UAV (docs/protocol.md, "What each command does"):
  * hold pauses the protocol and brakes; resume gives the copter back to the protocol where it
  * was; land, RTL and recover stop the protocol for good and land, return or hand the sticks to
  * the pilot in LOITER. With a protocol, every command goes through {@link
- * CollisionDetector#override} so no protocol cycle can slip in between. Not thread-safe: the
+ * UavNode#override} so no protocol cycle can slip in between. Not thread-safe: the
  * agent serialises calls.
  */
 final class Overrides {
 
     private final Copter copter;
-    private final Optional<CollisionDetector> detector;
+    private final Optional<UavNode> node;
     /** Without a protocol: whether a hold is on (so resume has something to end). */
     private boolean held;
 
-    Overrides(Copter copter, Optional<CollisionDetector> detector) {
+    Overrides(Copter copter, Optional<UavNode> node) {
         this.copter = copter;
-        this.detector = detector;
+        this.node = node;
     }
 
     ActionResult hold(long now) {
         if (!airborne()) {
             return ActionResult.refused("not flying");
         }
-        if (detector.isPresent()) {
-            ProtocolActivity before = detector.get().activity();
-            if (!detector.get().override(now, ProtocolActivity.PAUSED, "hold", copter::brake)) {
+        if (node.isPresent()) {
+            ProtocolActivity before = node.get().detector().activity();
+            if (!node.get().override(now, ProtocolActivity.PAUSED, "hold", copter::brake)) {
                 return ActionResult.refused("the flight controller refused BRAKE");
             }
             return ActionResult.done(before == ProtocolActivity.STOPPED
@@ -51,14 +51,14 @@ final class Overrides {
         if (!airborne()) {
             return ActionResult.refused("not flying");
         }
-        if (detector.isPresent()) {
-            CollisionDetector d = detector.get();
-            return switch (d.activity()) {
+        if (node.isPresent()) {
+            UavNode n = node.get();
+            return switch (n.detector().activity()) {
                 case ACTIVE -> ActionResult.refused("not on hold");
                 case STOPPED -> ActionResult.refused("the protocol was stopped (land, rtl or "
                         + "recover); it does not resume");
-                case PAUSED -> d.resumeFromHold(now)
-                        ? ActionResult.done("resumed in " + d.state().label())
+                case PAUSED -> n.resumeFromHold(now)
+                        ? ActionResult.done("resumed in " + n.detector().state().label())
                         : ActionResult.refused("the flight controller refused the command");
             };
         }
@@ -110,8 +110,8 @@ final class Overrides {
 
     private boolean stop(long now, String name, BooleanSupplier command) {
         held = false;
-        if (detector.isPresent()) {
-            return detector.get().override(now, ProtocolActivity.STOPPED, name, command);
+        if (node.isPresent()) {
+            return node.get().override(now, ProtocolActivity.STOPPED, name, command);
         }
         return command.getAsBoolean();
     }

@@ -30,6 +30,8 @@ import org.mbcap.beacon.PointEncoding;
  *     [m/s²] (-0.6)
  * @param standStillTimeout SStimeout of Fig. 2 [s] (5)
  * @param passingTimeout Ptimeout of Fig. 2: least time overtaking [s] (5)
+ * @param overtakenDistance the overtaking ends once the other UAV is farther than this from
+ *     the own position [m] (20, strict; reference §3.4 step 3.3 (iii))
  * @param resumeTimeout the "risk check timeout" of §4.4: after a state change, wait this long
  *     before adopting a UAV that says it avoids us [s] (4)
  * @param recheckTimeout after a conflict with a UAV is solved, ignore it this long [s] (5)
@@ -64,6 +66,7 @@ public record MbcapParams(
         double brakingThreshold,
         double standStillTimeout,
         double passingTimeout,
+        double overtakenDistance,
         double resumeTimeout,
         double recheckTimeout,
         double globalTimeout,
@@ -82,7 +85,7 @@ public record MbcapParams(
             0.2, 5, 0.5, 1.0, 10.0,
             20.0, 50.0, 0.5, 1.0, 10,
             2.5, 1.5, 1.0, 0.0, -0.6,
-            5.0, 5.0, 4.0, 5.0, 120.0,
+            5.0, 5.0, 20.0, 4.0, 5.0, 120.0,
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
             LookAhead.EQUATION_2, BrakeModel.LOITER_FIT, PointEncoding.DOUBLE);
 
@@ -96,7 +99,7 @@ public record MbcapParams(
             0.2, 5, 0.5, 1.0, 10.0,
             20.0, 50.0, 3.0, 2.0, 10,
             2.5, 1.5, 0.1, 20.0, -0.6,
-            5.0, 3.0, 4.0, 5.0, 60.0,
+            5.0, 3.0, 20.0, 4.0, 5.0, 60.0,
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
             LookAhead.fixed(50, 90.0), BrakeModel.LOITER_FIT, PointEncoding.FLOAT);
 
@@ -121,6 +124,7 @@ public record MbcapParams(
                 "must be <= 0 m/s²");
         nonNegative(standStillTimeout, "standStillTimeout");
         nonNegative(passingTimeout, "passingTimeout");
+        positive(overtakenDistance, "overtakenDistance");
         nonNegative(resumeTimeout, "resumeTimeout");
         nonNegative(recheckTimeout, "recheckTimeout");
         positive(globalTimeout, "globalTimeout");

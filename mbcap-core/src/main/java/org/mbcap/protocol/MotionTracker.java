@@ -10,7 +10,7 @@ import org.mbcap.geo.UtmPoint;
  * Turns the stream of telemetry samples into {@link MotionState}s: filters the acceleration
  * (Eq. 1) and remembers the last three positions (reference §1.7).
  *
- * <p>Thread-safe: the telemetry thread feeds it, the protocol tasks read snapshots.
+ * <p>Not thread-safe: its node feeds it one sample at a time and publishes the states.
  */
 public final class MotionTracker {
 
@@ -18,10 +18,10 @@ public final class MotionTracker {
 
     private final AccelerationFilter filter = new AccelerationFilter();
     private final ArrayDeque<UtmPoint> positions = new ArrayDeque<>(POSITIONS);
-    private volatile MotionState current;
+    private MotionState current;
 
     /** Feeds one sample; samples not newer than the last one are ignored. */
-    public synchronized void update(Telemetry t) {
+    public void update(Telemetry t) {
         MotionState last = current;
         if (last != null && t.timeNanos() <= last.timeNanos()) {
             return;

@@ -2,10 +2,9 @@ package org.mbcap.runtime;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.lang.invoke.MethodHandles;
-import java.lang.invoke.VarHandle;
 import java.util.List;
 import java.util.Optional;
+import java.util.concurrent.atomic.AtomicLongArray;
 import java.util.function.Supplier;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
@@ -19,7 +18,6 @@ import org.mbcap.mission.FlightPlan;
 import org.mbcap.net.Radio;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.protocol.MotionState;
-import org.mbcap.protocol.MotionTracker;
 import org.mbcap.protocol.OwnPrediction;
 import org.mbcap.protocol.PathPredictor;
 import org.mbcap.protocol.ProtocolStatus;
@@ -40,15 +38,18 @@ public final class Beaconing {
             long bytesSent) {
     }
 
-    private static final VarHandle SENT = counter("sent");
-    private static final VarHandle REBUILT = counter("rebuilt");
-    private static final VarHandle SEND_ERRORS = counter("sendErrors");
-    private static final VarHandle BYTES_SENT = counter("bytesSent");
+    /** Indices into {@link #counts}. */
+    private static final int SENT = 0;
+    private static final int REBUILT = 1;
+    private static final int SEND_ERRORS = 2;
+    private static final int BYTES_SENT = 3;
+    private static final int MIN_BYTES = 4;
+    private static final int MAX_BYTES = 5;
 
     private final long id;
     private final MbcapParams params;
     private final FlightPlan plan;
-    private final MotionTracker motion;
+    private final Supplier<Optional<MotionState>> motion;
     private final Supplier<ProtocolStatus> status;
     private final Radio radio;
     private final float plannedSpeed;
@@ -63,29 +64,23 @@ public final class Beaconing {
     private int sendsSinceBuild;
     private volatile Optional<OwnPrediction> ownPrediction = Optional.empty();
 
-    // One writer (class contract): plain fields beside the buffer's reference, written with
-    // release stores and read with acquire loads, as Listener's counters. Four AtomicLongs
-    // were four more objects to fetch at every send of a thousand UAVs, each out of cache.
-    private long sent;
-    private long rebuilt;
-    private long sendErrors;
-    private long bytesSent;
-    private volatile int minBytes = Integer.MAX_VALUE;
-    private volatile int maxBytes;
+    /** Sent, rebuilt, send errors, bytes sent, and the smallest and largest datagram. */
+    private final AtomicLongArray counts = new AtomicLongArray(MAX_BYTES + 1);
 
     /**
      * Creates the task of UAV {@code id}, flying {@code plan} at {@code plannedSpeed} [m/s],
      * advertising the state {@code status} supplies.
      */
     public Beaconing(long id, MbcapParams params, FlightPlan plan, double plannedSpeed,
-            MotionTracker motion, Supplier<ProtocolStatus> status, Radio radio) {
+            Supplier<Optional<MotionState>> motion, Supplier<ProtocolStatus> status,
+            Radio radio) {
         this(id, params, plan, plannedSpeed, motion, status, radio, BeaconSecurity.NONE);
     }
 
     /** As above, signing every beacon sent when {@code security} holds a key (issue 7). */
     public Beaconing(long id, MbcapParams params, FlightPlan plan, double plannedSpeed,
-            MotionTracker motion, Supplier<ProtocolStatus> status, Radio radio,
-            BeaconSecurity security) {
+            Supplier<Optional<MotionState>> motion, Supplier<ProtocolStatus> status,
+            Radio radio, BeaconSecurity security) {
         this.id = id;
         this.params = params;
         this.plan = plan;
@@ -96,6 +91,7 @@ public final class Beaconing {
         this.codec = new BeaconCodec(params.pointEncoding());
         this.predictor = new PathPredictor(params, plan, plannedSpeed);
         this.signer = security.signer(codec).orElse(null);
+        counts.set(MIN_BYTES, Long.MAX_VALUE);
     }
 
     /** Returns the prediction of the last beacon built, or empty if none could be built. */
@@ -105,7 +101,7 @@ public final class Beaconing {
 
     /** Sends one beacon, rebuilding it first when due (reference §2.2). */
     public void step(long now) {
-        Optional<MotionState> m = motion.current();
+        Optional<MotionState> m = motion.get();
         if (m.isEmpty()) {
             return;
         }
@@ -127,24 +123,16 @@ public final class Beaconing {
         int datagram = signer == null ? length : signer.sign(buffer);
         try {
             radio.broadcast(buffer, 0, datagram);
-            SENT.setRelease(this, sent + 1);
-            BYTES_SENT.setRelease(this, bytesSent + datagram);
-            if (datagram < minBytes) {
-                minBytes = datagram;
+            counts.incrementAndGet(SENT);
+            counts.addAndGet(BYTES_SENT, datagram);
+            if (datagram < counts.get(MIN_BYTES)) {
+                counts.set(MIN_BYTES, datagram);
             }
-            if (datagram > maxBytes) {
-                maxBytes = datagram;
+            if (datagram > counts.get(MAX_BYTES)) {
+                counts.set(MAX_BYTES, datagram);
             }
         } catch (IOException | UncheckedIOException e) {
-            SEND_ERRORS.setRelease(this, sendErrors + 1);  // the next period tries again
-        }
-    }
-
-    private static VarHandle counter(String name) {
-        try {
-            return MethodHandles.lookup().findVarHandle(Beaconing.class, name, long.class);
-        } catch (ReflectiveOperationException e) {
-            throw new ExceptionInInitializerError(e);
+            counts.incrementAndGet(SEND_ERRORS);  // the next period tries again
         }
     }
 
@@ -153,7 +141,7 @@ public final class Beaconing {
         builtIn = s.state();
         sendsSinceBuild = 0;
         captureNanos = m.timeNanos();
-        REBUILT.setRelease(this, rebuilt + 1);
+        counts.incrementAndGet(REBUILT);
         if (points.isEmpty()) {
             length = 0;
             ownPrediction = Optional.empty();
@@ -176,9 +164,9 @@ public final class Beaconing {
 
     /** Returns the counters. */
     public Stats stats() {
-        int min = minBytes;
-        return new Stats((long) SENT.getAcquire(this), (long) REBUILT.getAcquire(this),
-                (long) SEND_ERRORS.getAcquire(this), min == Integer.MAX_VALUE ? 0 : min,
-                maxBytes, (long) BYTES_SENT.getAcquire(this));
+        long min = counts.get(MIN_BYTES);
+        return new Stats(counts.get(SENT), counts.get(REBUILT), counts.get(SEND_ERRORS),
+                min == Long.MAX_VALUE ? 0 : (int) min, (int) counts.get(MAX_BYTES),
+                counts.get(BYTES_SENT));
     }
 }

@@ -1,7 +1,5 @@
 package org.mbcap.runtime;
 
-import java.lang.invoke.MethodHandles;
-import java.lang.invoke.VarHandle;
 import java.util.EnumMap;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicLongArray;
@@ -18,7 +16,8 @@ import org.mbcap.beacon.RejectReason;
  * BeaconTable}. Every {@code purgePeriod} it forgets expired beacons. It never throws for any
  * datagram content.
  *
- * <p>One thread calls {@link #onDatagram}; {@link #stats()} may be read from any.
+ * <p>One datagram at a time: its {@link UavNode} serialises them. {@link #stats()} may be read
+ * from any thread.
  */
 public final class Listener {
 
@@ -35,26 +34,18 @@ public final class Listener {
         }
     }
 
-    private static final VarHandle DATAGRAMS = counter("datagrams");
-    private static final VarHandle STORED = counter("stored");
-    private static final VarHandle OWN = counter("own");
-    private static final VarHandle EMPTY = counter("empty");
-    private static final VarHandle OUTDATED = counter("outdated");
+    /** Indices into {@link #counts}, after one per {@link RejectReason}. */
+    private static final int DATAGRAMS = RejectReason.values().length;
+    private static final int STORED = DATAGRAMS + 1;
+    private static final int OWN = DATAGRAMS + 2;
+    private static final int EMPTY = DATAGRAMS + 3;
+    private static final int OUTDATED = DATAGRAMS + 4;
 
     private final BeaconCodec codec;
     private final BeaconTable table;
     private final BeaconVerifier verifier;
-    // One writer (the listener thread): plain fields next to the table reference, rather
-    // than an atomic array elsewhere in memory, keep a delivery to one cache line here. They
-    // are written with release stores and read with acquire loads: a thread reading stats()
-    // sees current counts in order, without the full fence that a volatile store costs on
-    // x86 at every datagram (it also waits for the table's store of the beacon to drain).
-    private long datagrams;
-    private long stored;
-    private long own;
-    private long empty;
-    private long outdated;
-    private final AtomicLongArray rejected = new AtomicLongArray(RejectReason.values().length);
+    /** The counts by reason, then datagrams, stored, own, empty and outdated. */
+    private final AtomicLongArray counts = new AtomicLongArray(OUTDATED + 1);
     private long lastPurge = Long.MIN_VALUE;
 
     /** Creates a Listener decoding with {@code codec} into {@code table}. */
@@ -99,8 +90,8 @@ public final class Listener {
         if (result instanceof DecodeResult.Decoded d) {
             count(table.offer(d.beacon(), now));
         } else {
-            DATAGRAMS.setRelease(this, datagrams + 1);
-            rejected.incrementAndGet(((DecodeResult.Rejected) result).reason().ordinal());
+            counts.incrementAndGet(DATAGRAMS);
+            counts.incrementAndGet(((DecodeResult.Rejected) result).reason().ordinal());
         }
         purgeIfDue(now);
     }
@@ -117,14 +108,13 @@ public final class Listener {
     }
 
     private void count(BeaconTable.Offer offer) {
-        DATAGRAMS.setRelease(this, datagrams + 1);
-        switch (offer) {
-            case STORED -> STORED.setRelease(this, stored + 1);
-            case OWN -> OWN.setRelease(this, own + 1);
-            case EMPTY -> EMPTY.setRelease(this, empty + 1);
-            case OUTDATED -> OUTDATED.setRelease(this, outdated + 1);
-            default -> throw new IllegalStateException("unknown offer result");
-        }
+        counts.incrementAndGet(DATAGRAMS);
+        counts.incrementAndGet(switch (offer) {
+            case STORED -> STORED;
+            case OWN -> OWN;
+            case EMPTY -> EMPTY;
+            case OUTDATED -> OUTDATED;
+        });
     }
 
     private void purgeIfDue(long now) {
@@ -134,22 +124,13 @@ public final class Listener {
         }
     }
 
-    private static VarHandle counter(String name) {
-        try {
-            return MethodHandles.lookup().findVarHandle(Listener.class, name, long.class);
-        } catch (ReflectiveOperationException e) {
-            throw new ExceptionInInitializerError(e);
-        }
-    }
-
     /** Returns the counters. */
     public Stats stats() {
         Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
         for (RejectReason r : RejectReason.values()) {
-            byReason.put(r, rejected.get(r.ordinal()));
+            byReason.put(r, counts.get(r.ordinal()));
         }
-        return new Stats((long) DATAGRAMS.getAcquire(this), (long) STORED.getAcquire(this),
-                (long) OWN.getAcquire(this), (long) EMPTY.getAcquire(this),
-                (long) OUTDATED.getAcquire(this), Map.copyOf(byReason));
+        return new Stats(counts.get(DATAGRAMS), counts.get(STORED), counts.get(OWN),
+                counts.get(EMPTY), counts.get(OUTDATED), Map.copyOf(byReason));
     }
 }

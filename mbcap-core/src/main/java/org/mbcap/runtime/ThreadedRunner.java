@@ -13,8 +13,9 @@ import org.mbcap.net.DatagramSource;
  * Runs one {@link UavNode} on three named platform threads, as the paper's implementation
  * does (§4.1): {@code uav-<id>-beaconing} and {@code uav-<id>-detector} at fixed rates on
  * {@code clock}, and {@code uav-<id>-listener} blocked on {@code source}. A task that throws
- * is counted and logged, and its thread goes on. Used by the deployment jar and by real-time
- * simulation.
+ * is counted and logged, and its thread goes on. The node serialises what its threads hand
+ * it, with the copter's telemetry and the control agent's commands. Used by the deployment jar
+ * and by real-time simulation.
  */
 public final class ThreadedRunner implements AutoCloseable {
 
@@ -42,10 +43,10 @@ public final class ThreadedRunner implements AutoCloseable {
         running = true;
         String prefix = "uav-" + node.id() + "-";
         threads.add(start(prefix + "beaconing", () -> periodic(
-                node.params().beaconPeriodNanos(), node.beaconing()::step)));
+                node.params().beaconPeriodNanos(), node::stepBeaconing)));
         threads.add(start(prefix + "listener", this::listen));
         threads.add(start(prefix + "detector", () -> periodic(
-                node.params().riskCheckPeriodNanos(), node.detector()::step)));
+                node.params().riskCheckPeriodNanos(), node::stepDetector)));
     }
 
     /** Returns the names of the running threads. */
@@ -124,8 +125,8 @@ public final class ThreadedRunner implements AutoCloseable {
                 return;
             }
             int len = length;
-            runSafely(now -> node.listener().onDatagram(buffer, 0, Math.min(len,
-                    buffer.length), now), clock.nanoTime());
+            runSafely(now -> node.onDatagram(buffer, 0, Math.min(len, buffer.length), now),
+                    clock.nanoTime());
         }
     }
 

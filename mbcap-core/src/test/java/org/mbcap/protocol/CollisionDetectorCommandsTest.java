@@ -17,6 +17,7 @@ import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
+import org.mbcap.runtime.CollisionDetector;
 import org.mbcap.testkit.ScriptedCopter;
 
 /**
@@ -45,8 +46,8 @@ class CollisionDetectorCommandsTest {
     private final BeaconTable beacons = new BeaconTable(1,
             MbcapParams.nanos(MbcapParams.MBCAP_E.beaconExpiry()));
     private final List<String> issued = new ArrayList<>();
-    private final CollisionDetector detector = new CollisionDetector(1, MbcapParams.MBCAP_E,
-            copter, beacons, motion, this::ownPrediction, PLAN, e -> {
+    private final CollisionDetector detector = new CollisionDetector(1,
+            new Figure2(1, MbcapParams.MBCAP_E, PLAN), copter, e -> {
                 if (e instanceof ProtocolEvent.CommandIssued c) {
                     issued.add(c.command());
                 }
@@ -80,7 +81,13 @@ class CollisionDetectorCommandsTest {
         now = t;
         motion.update(new Telemetry(t, at(0, 0), speed, 0, Math.PI / 2, copter.mode(), true,
                 lastReached, OptionalDouble.empty()));
-        detector.onTelemetry(t);
+        detector.onTelemetry(t, motion.current().orElseThrow());
+    }
+
+    /** Runs one detector cycle at {@code t}, as a node does. */
+    private void cycle(long t) {
+        detector.step(new DetectorInput.Tick(t, motion.current(), ownPrediction(),
+                copter.linkUp(), beacons.fresh(t)));
     }
 
     /** Hovers, sampling every 250 ms up to {@code until}, with a cycle every whole second. */
@@ -91,7 +98,7 @@ class CollisionDetectorCommandsTest {
                 if (other != Beacon.NO_UAV) {
                     hear(other, otherLanding);
                 }
-                detector.step(now);
+                cycle(now);
             }
         }
     }
@@ -102,7 +109,7 @@ class CollisionDetectorCommandsTest {
         other = id;
         otherLanding = false;
         hear(id, false);
-        detector.step(t);
+        cycle(t);
         assertThat(detector.state()).isEqualTo(ProtocolState.NORMAL);
         assertThat(copter.commands()).last().isEqualTo("brake");
     }

@@ -8,6 +8,7 @@ import static org.mbcap.protocol.Fixtures.plan;
 import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.runtime.UavNode;
 import org.mbcap.testkit.TestFleet;
 
 /**
@@ -29,17 +30,17 @@ class CollisionDetectorOverrideTest {
         TestFleet f = new TestFleet(MbcapParams.MBCAP_E);
         f.add(1, plan(at(-300, 0), at(300, 0)), 10);
         f.run(5);
-        CollisionDetector d = f.uav(1).node().detector();
+        UavNode d = f.uav(1).node();
         assertThat(d.override(f.now(), ProtocolActivity.PAUSED, "hold",
                 f.uav(1).copter()::brake)).isTrue();
-        assertThat(d.activity()).isEqualTo(ProtocolActivity.PAUSED);
+        assertThat(d.detector().activity()).isEqualTo(ProtocolActivity.PAUSED);
         f.run(30);
         assertThat(f.uav(1).copter().mode()).isEqualTo(FlightMode.BRAKE);
         assertThat(f.uav(1).copter().commands()).containsExactly("brake");
         assertThat(f.uav(1).copter().position().x()).isLessThan(at(0, 0).x());
 
         assertThat(d.resumeFromHold(f.now())).isTrue();
-        assertThat(d.activity()).isEqualTo(ProtocolActivity.ACTIVE);
+        assertThat(d.detector().activity()).isEqualTo(ProtocolActivity.ACTIVE);
         assertThat(f.uav(1).copter().commands()).containsExactly("brake", "resume");
         assertThat(f.runUntil(f::allLanded, 120)).isTrue();
         assertThat(f.uav(1).copter().finished()).isTrue();
@@ -50,8 +51,8 @@ class CollisionDetectorOverrideTest {
         TestFleet f = faceToFace();
         assertThat(f.runUntil(() -> f.state(1) == ProtocolState.STAND_STILL
                 && f.state(2) == ProtocolState.STAND_STILL, 120)).isTrue();
-        CollisionDetector low = f.uav(1).node().detector();
-        CollisionDetector high = f.uav(2).node().detector();
+        UavNode low = f.uav(1).node();
+        UavNode high = f.uav(2).node();
         assertThat(low.override(f.now(), ProtocolActivity.PAUSED, "hold",
                 f.uav(1).copter()::brake)).isTrue();
         assertThat(high.override(f.now(), ProtocolActivity.PAUSED, "hold",
@@ -68,7 +69,7 @@ class CollisionDetectorOverrideTest {
                 "STAND_STILL>MOVING_ASIDE", "MOVING_ASIDE>GO_ON_PLEASE", "GO_ON_PLEASE>NORMAL");
         assertThat(f.transitions(2)).containsExactly("NORMAL>STAND_STILL",
                 "STAND_STILL>OVERTAKING", "OVERTAKING>NORMAL");
-        assertThat(low.stats().deadlocksFailed()).isZero();
+        assertThat(low.detector().stats().deadlocksFailed()).isZero();
         assertThat(f.minSeparation()).isGreaterThan(7.0);
     }
 
@@ -76,7 +77,7 @@ class CollisionDetectorOverrideTest {
     void aStoppedMachineStaysFrozenCommandsNothingAndCannotBeResumed() {
         TestFleet f = faceToFace();
         assertThat(f.runUntil(() -> f.state(1) == ProtocolState.STAND_STILL, 120)).isTrue();
-        CollisionDetector d = f.uav(1).node().detector();
+        UavNode d = f.uav(1).node();
         int commandsBefore = f.uav(1).copter().commands().size();
         assertThat(d.override(f.now(), ProtocolActivity.STOPPED, "recover",
                 f.uav(1).copter()::loiter)).isTrue();
@@ -89,16 +90,16 @@ class CollisionDetectorOverrideTest {
         // A later hold keeps it stopped.
         assertThat(d.override(f.now(), ProtocolActivity.PAUSED, "hold",
                 f.uav(1).copter()::brake)).isTrue();
-        assertThat(d.activity()).isEqualTo(ProtocolActivity.STOPPED);
+        assertThat(d.detector().activity()).isEqualTo(ProtocolActivity.STOPPED);
     }
 
     @Test
     void aRefusedCommandLeavesTheMachineRunning() {
         TestFleet f = faceToFace();
         f.run(3);
-        CollisionDetector d = f.uav(1).node().detector();
+        UavNode d = f.uav(1).node();
         assertThat(d.override(f.now(), ProtocolActivity.STOPPED, "rtl", () -> false)).isFalse();
-        assertThat(d.activity()).isEqualTo(ProtocolActivity.ACTIVE);
+        assertThat(d.detector().activity()).isEqualTo(ProtocolActivity.ACTIVE);
         assertThat(d.resumeFromHold(f.now())).isFalse();  // not on hold
         assertThatThrownBy(() -> d.override(f.now(), ProtocolActivity.ACTIVE, "x", () -> true))
                 .isInstanceOf(IllegalArgumentException.class);

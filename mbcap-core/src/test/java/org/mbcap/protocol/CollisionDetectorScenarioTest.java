@@ -8,6 +8,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.runtime.CollisionDetector;
 import org.mbcap.testkit.TestFleet;
 
 /**

@@ -35,7 +35,7 @@ class BeaconingTest {
     private final MotionTracker motion = new MotionTracker();
     private final AtomicReference<ProtocolStatus> status =
             new AtomicReference<>(ProtocolStatus.INITIAL);
-    private final Beaconing beaconing = new Beaconing(7, E, PLAN, 10, motion, status::get,
+    private final Beaconing beaconing = new Beaconing(7, E, PLAN, 10, motion::current, status::get,
             (data, off, len) -> sent.add(((DecodeResult.Decoded) CODEC.decode(data, off, len))
                     .beacon()));
 
@@ -106,7 +106,7 @@ class BeaconingTest {
     @Test
     void aSendFailureIsCountedAndTheNextPeriodTriesAgain() {
         int[] calls = {0};
-        Beaconing failing = new Beaconing(7, E, PLAN, 10, motion, status::get,
+        Beaconing failing = new Beaconing(7, E, PLAN, 10, motion::current, status::get,
                 (data, off, len) -> {
                     if (calls[0]++ == 0) {
                         throw new java.io.IOException("network is unreachable");

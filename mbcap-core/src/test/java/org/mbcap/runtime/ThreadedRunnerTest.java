@@ -55,13 +55,13 @@ class ThreadedRunnerTest {
                 assertThat(live).contains("uav-42-beaconing", "uav-42-listener",
                         "uav-42-detector");
                 long deadline = System.nanoTime() + 20_000_000_000L;
-                while ((a.beacons().latest(42).isEmpty() || b.beacons().latest(41).isEmpty())
+                while ((a.heardFrom(42).isEmpty() || b.heardFrom(41).isEmpty())
                         && System.nanoTime() < deadline) {
                     Thread.sleep(20);
                 }
-                assertThat(a.beacons().latest(42)).hasValueSatisfying(h -> assertThat(
+                assertThat(a.heardFrom(42)).hasValueSatisfying(h -> assertThat(
                         h.beacon().position()).isEqualTo(new UtmPoint(300, 0, 30)));
-                assertThat(b.beacons().latest(41)).isPresent();
+                assertThat(b.heardFrom(41)).isPresent();
                 // 5 beacons a second each, and each also hears its own: allow for a loaded host.
                 deadline = System.nanoTime() + 20_000_000_000L;
                 while ((b.listener().stats().stored() < 4 || b.listener().stats().own() < 4)

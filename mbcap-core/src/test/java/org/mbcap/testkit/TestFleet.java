@@ -153,10 +153,10 @@ public final class TestFleet {
                 m.copter.emitTelemetry(now);
             }
             if (t % params.beaconPeriodNanos() == 0) {
-                m.node.beaconing().step(now);
+                m.node.stepBeaconing(now);
             }
             if (t % params.riskCheckPeriodNanos() == 0) {
-                m.node.detector().step(now);
+                m.node.stepDetector(now);
             }
         }
         List<Member> list = new ArrayList<>(members.values());
@@ -179,7 +179,7 @@ public final class TestFleet {
         long now = clock.nanoTime();
         for (Member to : members.values()) {
             if (to != from && to.receiving) {
-                to.node.listener().onDatagram(data.clone(), off, len, now);
+                to.node.onDatagram(data.clone(), off, len, now);
             }
         }
     }

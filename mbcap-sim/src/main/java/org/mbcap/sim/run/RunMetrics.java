@@ -5,7 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.mbcap.beacon.ProtocolState;
-import org.mbcap.protocol.CollisionDetector;
+import org.mbcap.runtime.CollisionDetector;
 import org.mbcap.runtime.Beaconing;
 import org.mbcap.runtime.Listener;
 import org.mbcap.sim.export.StateSpan;

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Consumer;
 import java.util.random.RandomGenerator;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
@@ -150,7 +151,7 @@ public final class Simulation {
                 }, s.flightPlan(), s.speed(), events, BeaconKeys.of(scenario, streams, s.id()));
                 uav = new SimUav(s, copter, node);
                 self[0] = uav;
-                Listener verifying = node.listener().verifies() ? node.listener() : null;
+                UavNode verifying = node.listener().verifies() ? node : null;
                 anyVerifies |= verifying != null;
                 attached++;
                 uav.attach(channel.attach(s.id(), copter::truePosition,
@@ -220,15 +221,16 @@ public final class Simulation {
                             // Reads the state its detector step writes, and writes the own
                             // prediction that the step reads.
                             awaitUav(k);
-                            node.beaconing().step(now);
+                            node.stepBeaconing(now);
                             if (options.recordBeacons()) {
                                 u.recordPrediction(this::seconds);
                             }
                         });
                 long checkPeriod = params.riskCheckPeriodNanos();
+                Consumer<Listener> arrivals = l -> inbox.drainTo(k, l);
                 EventScheduler.Task detector = now -> {
-                    inbox.drainTo(k, node.listener());
-                    node.detector().step(faulty ? now + faults.clockOffset(k, now) : now);
+                    node.receive(arrivals);
+                    node.stepDetector(faulty ? now + faults.clockOffset(k, now) : now);
                 };
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
                         Phase.DETECTOR, now -> onNode(k, detector, now));
@@ -334,7 +336,7 @@ public final class Simulation {
     }
 
     /** Decodes each transmission once and skips copies a receiver already holds. */
-    private void deliver(Listener verifying, int index, long from, byte[] data, int length,
+    private void deliver(UavNode verifying, int index, long from, byte[] data, int length,
             long now) {
         if (faulty && faults.lost(index, from, now)) {
             return;
@@ -501,7 +503,7 @@ public final class Simulation {
         double t = seconds(end);
         for (int i = 0; i < uavs.size(); i++) {
             int index = i;
-            uavs.get(i).node().ifPresent(n -> inbox.drainTo(index, n.listener()));
+            uavs.get(i).node().ifPresent(n -> n.receive(l -> inbox.drainTo(index, l)));
         }
         return SimulationResult.close(scenario, uavs, monitor, channel.stats(),
                 recorder.markers(), t, wallStart, interrupted, scheduler.executed());

@@ -1,0 +1,730 @@
+package org.mbcap.protocol;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.OptionalInt;
+import java.util.OptionalLong;
+import org.mbcap.beacon.Beacon;
+import org.mbcap.beacon.HeardBeacon;
+import org.mbcap.beacon.ProtocolState;
+import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.UtmPoint;
+import org.mbcap.mission.FlightPlan;
+import org.mbcap.protocol.DetectorInput.Overridden;
+import org.mbcap.protocol.DetectorInput.ResumeFromHold;
+import org.mbcap.protocol.DetectorInput.Sample;
+import org.mbcap.protocol.DetectorInput.Tick;
+import org.mbcap.protocol.Stage.Braking;
+import org.mbcap.protocol.Stage.EmergencyLand;
+import org.mbcap.protocol.Stage.GoOnPlease;
+import org.mbcap.protocol.Stage.Idle;
+import org.mbcap.protocol.Stage.MovingAside;
+import org.mbcap.protocol.Stage.Normal;
+import org.mbcap.protocol.Stage.Overtaking;
+import org.mbcap.protocol.Stage.StandStill;
+
+/**
+ * The MBCAP state machine of paper Fig. 2 (§4.2, §4.5) as the reference runs it in its
+ * CollisionDetector thread (reference §3.4), for one UAV: the rules of the presets MBCAP-e and
+ * MBCAP-i, which differ in their parameters only.
+ *
+ * <p>Transitions, with the letters of Fig. 2 (as §4.2 and §5.4.2 use them), what takes them
+ * and the reference step:
+ *
+ * <pre>
+ *  a  Normal -> Stand still         a risk: brake, then stopped (2.1, 3.1); or pulled in after
+ *                                   the resume timeout by a UAV that avoids this one (2.1.4)
+ *  b  Stand still (wait)            SStimeout, the other busy with a third UAV (3.2)
+ *  c  Stand still -> Go on please   low priority, off the other's path (3.2)
+ *  d  Stand still -> Moving aside   low priority, on the other's path (3.2, §4.5)
+ *  e  Moving aside -> Go on please  safe spot reached and stopped (3.4)
+ *  f  Go on please -> Normal        the other's event went up: overtaken (3.5)
+ *  g  any -> Emergency land         Gtimeout with the other still heard: a deadlock (1c)
+ *  h  Stand still -> Overtaking     high priority, the other grants "go on, please" (3.2)
+ *  i  Overtaking -> Normal          Ptimeout, moving away, past the overtaken distance (3.3)
+ *  j  Stand still -> Normal         the other is landing (1b, 3.2)
+ *  k  Moving aside -> Normal        the other is landing (1b)
+ * </pre>
+ *
+ * <p>MBCAP-e's resilience adds the same arrows for timeouts (§4.2): Gtimeout with the other
+ * silent resumes the mission from any state but Normal (f, j, k; 1a), and so does Gtimeout
+ * in Overtaking, the other heard or not (i; 1b); the other landing releases Go on please and
+ * Overtaking too (f, i); and the own mission's last waypoint, reached in any state but
+ * Normal, returns to it (f, i, j, k; paper §4.3, "land"). The table-driven {@code
+ * Figure2TransitionsTest} holds a row for each.
+ *
+ * <p>A command is handed over once and later telemetry shows its effect (reference Decision 3):
+ * the stop completes into Stand still once the UAV has slowed to {@code stabilizationSpeed},
+ * the move aside once it rests within {@code safeSpotTolerance} of the safe spot. A resume the
+ * copter has not taken after {@code stopTimeout} is asked again, and so are the move aside and
+ * the emergency landing; a transition whose command the copter refuses is not taken (the node
+ * takes the {@link Step.Effect.Attempt}'s state).
+ */
+public final class Figure2 implements CollisionRules {
+
+    private final long myId;
+    private final MbcapParams params;
+    private final FlightPlan plan;
+    private final RiskDetector riskDetector;
+    private final SafeSpotPlanner safeSpotPlanner;
+    private final long standStillNanos;
+    private final long passingNanos;
+    private final long resumeNanos;
+    private final long recheckNanos;
+    private final long globalNanos;
+    private final long stopNanos;
+    private final long stabilizationNanos;
+
+    /** Creates the rules of UAV {@code myId} flying {@code plan} with {@code params}. */
+    public Figure2(long myId, MbcapParams params, FlightPlan plan) {
+        this.myId = myId;
+        this.params = params;
+        this.plan = plan;
+        this.riskDetector = new RiskDetector(params);
+        this.safeSpotPlanner = new SafeSpotPlanner(params);
+        this.standStillNanos = MbcapParams.nanos(params.standStillTimeout());
+        this.passingNanos = MbcapParams.nanos(params.passingTimeout());
+        this.resumeNanos = MbcapParams.nanos(params.resumeTimeout());
+        this.recheckNanos = MbcapParams.nanos(params.recheckTimeout());
+        this.globalNanos = MbcapParams.nanos(params.globalTimeout());
+        this.stopNanos = MbcapParams.nanos(params.stopTimeout());
+        this.stabilizationNanos = MbcapParams.nanos(params.stabilizationTimeout());
+    }
+
+    @Override
+    public Step step(DetectorState state, DetectorInput input) {
+        if (input instanceof Tick t) {
+            return tick(state, t);
+        }
+        if (input instanceof Sample s) {
+            return sample(state, s);
+        }
+        if (input instanceof ResumeFromHold r) {
+            return resumeFromHold(state, r.now());
+        }
+        Overridden o = (Overridden) input;
+        if (state.activity() == ProtocolActivity.STOPPED) {
+            return Step.unchanged(state);  // stopped is final: a later hold keeps it stopped
+        }
+        Cycle c = new Cycle(state, o.now());
+        c.activity = o.next();
+        return c.build();
+    }
+
+    // ---- the cycle (reference §3.4) ---------------------------------------------------------
+
+    private Step tick(DetectorState state, Tick in) {
+        if (in.motion().isEmpty() || !in.motion().get().telemetry().armed()) {
+            return Step.unchanged(state);  // nothing is done while not flying (reference §3.3)
+        }
+        if (state.activity() != ProtocolActivity.ACTIVE || !in.linkUp()) {
+            // Held or stopped by the companion; or a lost flight-controller link: command
+            // nothing until it returns.
+            return Step.unchanged(state);
+        }
+        MotionState ms = in.motion().get();
+        Cycle c = new Cycle(state, in.now());
+        if (c.stage instanceof Idle) {
+            c.stage = new Normal(c.now, Optional.empty());
+        }
+        if (c.stage instanceof EmergencyLand e) {
+            watchLanding(c, e, ms);
+            return c.build();
+        }
+        if (c.stage instanceof Braking) {
+            return c.build();
+        }
+        watchResume(c, ms);
+        watchMoveAside(c, ms);
+        if (globalTimeout(c) || otherStartedLanding(c) || ownMissionEnded(c, ms)) {
+            return c.build();
+        }
+        if (in.own().isEmpty()) {
+            return c.build();
+        }
+        OwnPrediction own = in.own().get();
+        boolean overtaken = false;
+        if (c.stage instanceof Normal n) {
+            updateNormal(c, n, own, ms, in.heard());
+        } else {
+            overtaken = updateOther(c, in.heard());
+        }
+        if (c.stage.partner().isPresent()) {
+            transition(c, ms, own, overtaken);
+        }
+        return c.build();
+    }
+
+    /**
+     * Asks again for a resume the copter has not taken. In Normal and Overtaking the protocol
+     * wants the mission flown (reference §3.1), but a resume lost on the link, or given up
+     * unconfirmed by the copter, leaves it in the BRAKE or GUIDED hold it was resumed from,
+     * and no transition would ever ask again: it would hover until its battery dies. The
+     * watch starts at each resume handed over (not at any BRAKE or GUIDED: a deployed UAV
+     * takes off in GUIDED) and ends at the first other mode a cycle sees (AUTO: taken; LAND,
+     * RTL, LOITER: someone else flies it). It asks at most once per stopTimeout, the longest
+     * this machine waits for a stop to show (reference §7.2 waits 5 s for a mode's
+     * heartbeat), so a MAVLink copter's own tries, a second apart, are over first. The other
+     * states hold on purpose.
+     */
+    private void watchResume(Cycle c, MotionState ms) {
+        if (c.resumeAskedAt.isEmpty()) {
+            return;
+        }
+        FlightMode mode = ms.telemetry().mode();
+        if (mode != FlightMode.BRAKE && mode != FlightMode.GUIDED) {
+            c.resumeAskedAt = OptionalLong.empty();
+        } else if ((c.stage instanceof Normal || c.stage instanceof Overtaking)
+                && c.now - c.resumeAskedAt.getAsLong() >= stopNanos) {
+            c.order(CopterCommand.RESUME, "resume again: still in " + mode
+                    + " after the last resume");
+            c.resumeAskedAt = OptionalLong.of(c.now);
+        }
+    }
+
+    /**
+     * Asks again for the move aside while the copter stands still away from the safe spot in
+     * a mode the protocol flies (BRAKE: the GUIDED switch was lost; GUIDED: its target was).
+     * A lost GOTO would otherwise leave both UAVs waiting for each other until the global
+     * timeout lands them (Fig. 2 g), for one lost message. Moving, or at the spot, is progress;
+     * any other mode is someone else flying it, and ends the watch. At most once per
+     * stopTimeout, as {@link #watchResume}: from rest, a copter that took the GOTO is moving
+     * well within it (jerk-limited, 0.6 m/s after about 1.1 s).
+     */
+    private void watchMoveAside(Cycle c, MotionState ms) {
+        if (!(c.stage instanceof MovingAside m) || m.goToAskedAt().isEmpty()) {
+            return;
+        }
+        FlightMode mode = ms.telemetry().mode();
+        if (mode != FlightMode.BRAKE && mode != FlightMode.GUIDED) {
+            c.stage = withGoToAskedAt(m, OptionalLong.empty());
+        } else if (c.now - m.goToAskedAt().getAsLong() >= stopNanos
+                && ms.speed() <= params.stabilizationSpeed()
+                && ms.position().distance2d(m.spot()) > params.safeSpotTolerance()) {
+            c.order(new CopterCommand.GoTo(m.spot()), "move aside again: still in " + mode
+                    + " away from the safe spot");
+            c.stage = withGoToAskedAt(m, OptionalLong.of(c.now));
+        }
+    }
+
+    /**
+     * Asks again for the emergency landing while the copter has not taken it. Emergency land
+     * is final (Fig. 2): a LAND lost on the link or given up unconfirmed, or refused while the
+     * link was down, would leave the UAV hovering in the deadlock it was meant to end. Only
+     * while the copter is still in a mode the protocol flies (AUTO, BRAKE, GUIDED): LAND ends
+     * the watch, and so does any other mode, which a pilot or the companion chose. At most once
+     * per stopTimeout, as {@link #watchResume}.
+     */
+    private void watchLanding(Cycle c, EmergencyLand e, MotionState ms) {
+        if (e.landAskedAt().isEmpty()) {
+            return;
+        }
+        FlightMode mode = ms.telemetry().mode();
+        if (mode != FlightMode.AUTO && mode != FlightMode.BRAKE && mode != FlightMode.GUIDED) {
+            c.stage = new EmergencyLand(e.since(), OptionalLong.empty());
+        } else if (c.now - e.landAskedAt().getAsLong() >= stopNanos) {
+            c.order(CopterCommand.LAND, "land again: still in " + mode + " in Emergency land");
+            c.stage = new EmergencyLand(e.since(), OptionalLong.of(c.now));
+        }
+    }
+
+    // ---- step 1: global timeout; step 1b: the other started landing; the own mission ended --
+
+    private boolean globalTimeout(Cycle c) {
+        if (c.stage instanceof Normal || c.now - since(c.stage) <= globalNanos) {
+            return false;
+        }
+        boolean overtaking = c.stage instanceof Overtaking;
+        if (c.stage.partner().isEmpty() && !overtaking) {
+            // (a) The other fell silent: no risk left, resume (Fig. 2 f, j or k).
+            if (resume(c, "resume")) {
+                c.risks.clear();
+                finishSituation(c, "global timeout, other UAV silent", true);
+            }
+        } else if (overtaking) {
+            // (b) Overtaking needs no permission to go on (Fig. 2 i).
+            finishSituation(c, "global timeout while overtaking", true);
+        } else {
+            // (c) A deadlock with the other still in range: land (Fig. 2 g). Emergency land
+            // shows no partner.
+            c.order(CopterCommand.LAND, "land");
+            long other = c.stage.partnerId();
+            c.ignored = Optional.of(new DetectorState.Ignored(other, c.now));
+            c.event++;
+            c.deadlocksFailed++;
+            c.changeState(new EmergencyLand(c.now, OptionalLong.of(c.now)), other,
+                    "global timeout, deadlock");
+        }
+        return true;
+    }
+
+    private boolean otherStartedLanding(Cycle c) {
+        Optional<HeardBeacon> partner = c.stage.partner();
+        if (partner.isEmpty() || !partner.get().beacon().landing()
+                || c.stage instanceof Normal) {
+            return false;
+        }
+        if (c.stage instanceof Overtaking || resume(c, "resume")) {
+            finishSituation(c, "other UAV is landing", false);
+        }
+        return true;
+    }
+
+    /**
+     * Leaves the protocol when the own mission has reached its last waypoint: the UAV lands
+     * (paper §4.3, "land"), and its beacons already tell the others it is landing, so no one
+     * would ever negotiate with it again (the reference's quirk 11 otherwise leaves it hovering
+     * in Stand still until the global timeout lands it).
+     */
+    private boolean ownMissionEnded(Cycle c, MotionState ms) {
+        if (c.stage instanceof Normal || !plan.isFinished(ms.telemetry().lastReachedSeq())) {
+            return false;
+        }
+        if (resume(c, "resume")) {
+            finishSituation(c, "own mission finished: landing", false);
+        }
+        return true;
+    }
+
+    // ---- step 2: update knowledge -----------------------------------------------------------
+
+    /**
+     * Step 2.1: risk checks against every fresh beacon. The reference scans them highest id
+     * first and keeps the first; keeping the highest-id match in any order is the same.
+     */
+    private void updateNormal(Cycle c, Normal n, OwnPrediction own, MotionState ms,
+            List<HeardBeacon> heard) {
+        if (own.builtIn() != ProtocolState.NORMAL
+                || plan.isFinished(ms.telemetry().lastReachedSeq())) {
+            return;
+        }
+        RiskDetector.Reach reach = riskDetector.reach(own);
+        HeardBeacon risky = null;
+        for (int k = 0; k < heard.size(); k++) {
+            HeardBeacon h = heard.get(k);
+            long id = h.senderId();
+            if (c.ignored.isPresent() && c.ignored.get().uav() == id) {
+                if (c.now - c.ignored.get().since() < recheckNanos) {
+                    continue;
+                }
+                c.ignored = Optional.empty();
+            }
+            Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
+            if (risk.isPresent()) {
+                c.risks.put(id, risk.get());
+                if (risky == null || id > risky.senderId()) {
+                    risky = h;
+                }
+            }
+        }
+        if (risky == null) {
+            if (c.now - n.since() > resumeNanos && n.partner().isEmpty()) {
+                // Pulled into a conflict only the other UAV detected (reference 2.1.4).
+                HeardBeacon pulling = null;
+                for (int k = 0; k < heard.size(); k++) {
+                    HeardBeacon h = heard.get(k);
+                    if (h.beacon().isAvoiding(myId)
+                            && (pulling == null || h.senderId() > pulling.senderId())) {
+                        pulling = h;
+                    }
+                }
+                if (pulling != null) {
+                    c.stage = new Normal(n.since(), Optional.of(pulling));
+                }
+            }
+        } else if (n.partner().isEmpty() || n.partner().get().senderId() < risky.senderId()) {
+            c.stage = new Normal(n.since(), Optional.of(risky));
+        }
+    }
+
+    /**
+     * Step 2.2: follow the UAV being dealt with, or switch to a higher one in Stand still.
+     * Returns whether the partner, in Go on please, has been overtaken: its event went up.
+     */
+    private boolean updateOther(Cycle c, List<HeardBeacon> heard) {
+        Stage s = c.stage;
+        Optional<HeardBeacon> partner = s.partner();
+        if (s instanceof StandStill st && c.now - st.since() < standStillNanos) {
+            // The highest-id UAV in Stand still that targets me and outranks my partner.
+            HeardBeacon higher = null;
+            for (int k = 0; k < heard.size(); k++) {
+                HeardBeacon h = heard.get(k);
+                Beacon b = h.beacon();
+                if (b.state() == ProtocolState.STAND_STILL && !b.landing() && b.isAvoiding(myId)
+                        && (partner.isEmpty() || h.senderId() > partner.get().senderId())
+                        && (higher == null || h.senderId() > higher.senderId())) {
+                    higher = h;
+                }
+            }
+            if (higher != null) {
+                c.stage = new StandStill(st.since(), higher.senderId(), Optional.of(higher));
+                return false;
+            }
+        }
+        if (partner.isEmpty()) {
+            return false;
+        }
+        HeardBeacon newer = null;
+        long id = partner.get().senderId();
+        for (int k = 0; k < heard.size() && newer == null; k++) {
+            if (heard.get(k).senderId() == id) {
+                newer = heard.get(k);
+            }
+        }
+        boolean overtaken = false;
+        if (newer != null && !(s instanceof StandStill)) {
+            overtaken = s instanceof GoOnPlease
+                    && Beacon.isNewerEvent(newer.beacon().event(), partner.get().beacon().event());
+            List<UtmPoint> pts = newer.beacon().points();
+            if (!c.risks.containsKey(id)
+                    && newer.beacon().state() == ProtocolState.GO_ON_PLEASE && pts.size() > 1) {
+                c.risks.put(id, pts.get(1));
+            }
+        }
+        c.stage = withPartner(s, Optional.ofNullable(newer));  // empty once silent past expiry
+        return overtaken;
+    }
+
+    // ---- step 3: transitions ----------------------------------------------------------------
+
+    private void transition(Cycle c, MotionState ms, OwnPrediction own, boolean overtaken) {
+        Beacon other = c.stage.partner().orElseThrow().beacon();
+        long otherId = other.senderId();
+        if (c.stage instanceof Normal n) {
+            if (!plan.isFinished(ms.telemetry().lastReachedSeq())
+                    && ms.telemetry().mode() != FlightMode.LAND) {
+                c.risksDetected++;
+                UtmPoint at = c.risks.get(otherId);
+                c.report(new ProtocolEvent.RiskDetected(c.now, myId, otherId,
+                        at != null ? at : ms.position()));
+                if (c.attempt(CopterCommand.BRAKE, "brake")) {
+                    c.stage = new Braking(n.since(), n.partner().orElseThrow(), c.now);
+                }
+            }
+        } else if (c.stage instanceof StandStill s) {
+            standStill(c, s, ms, other);
+        } else if (c.stage instanceof Overtaking o) {
+            if (myId > otherId && c.now - o.since() > passingNanos && overtaken(c, ms, own,
+                    other)) {
+                finishSituation(c, "overtaking finished", false);  // Fig. 2 i
+            }
+        } else if (c.stage instanceof GoOnPlease && overtaken) {
+            if (resume(c, "resume")) {
+                finishSituation(c, "overtaken", false);  // Fig. 2 f
+            }
+        }
+        // Moving aside completes on a telemetry sample; Emergency land is final.
+    }
+
+    /** Step 3.2: after SStimeout, negotiate (Fig. 2 b, c, d, h, j). */
+    private void standStill(Cycle c, StandStill s, MotionState ms, Beacon other) {
+        if (c.now - s.since() < standStillNanos) {
+            return;
+        }
+        long otherId = other.senderId();
+        if (other.landing()) {
+            if (resume(c, "resume")) {
+                finishSituation(c, "other UAV is landing", false);  // Fig. 2 j
+            }
+            return;
+        }
+        boolean mutual = other.isAvoiding(myId) && s.partnerId() == otherId;
+        if (!mutual) {
+            if (other.idAvoiding() != Beacon.NO_UAV && !other.isAvoiding(myId)) {
+                // The other is busy with a third UAV: wait in Stand still until it is done
+                // (Fig. 2 b; paper §4.2; the reference's branch for this is unreachable,
+                // Decision 4).
+                c.stage = new StandStill(c.now, s.partnerId(), s.partner());
+            }
+            return;
+        }
+        if (myId > otherId && other.state() == ProtocolState.GO_ON_PLEASE) {
+            if (resume(c, "resume")) {
+                c.changeState(new Overtaking(c.now, otherId, s.partner()), otherId,
+                        "going on permission granted");  // Fig. 2 h
+            }
+        } else if (myId < otherId && other.state() == ProtocolState.STAND_STILL) {
+            Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), other.points(),
+                    other.plannedSpeed());
+            if (spot.isPresent()) {
+                if (c.attempt(new CopterCommand.GoTo(spot.get()), "goto")) {
+                    c.changeState(new MovingAside(c.now, otherId, s.partner(), spot.get(),
+                            OptionalLong.empty(), OptionalLong.of(c.now)), otherId,
+                            "on the other's path");  // Fig. 2 d
+                }
+            } else {
+                c.changeState(new GoOnPlease(c.now, otherId, s.partner()), otherId,
+                        "granting permission to go on");  // Fig. 2 c
+            }
+        }
+    }
+
+    /**
+     * Tells whether the overtaking has ended (reference 3.3): moving away from the other and
+     * from the risk point, and more than {@code overtakenDistance} from the other.
+     */
+    private boolean overtaken(Cycle c, MotionState ms, OwnPrediction own, Beacon other) {
+        UtmPoint otherPos = other.position();
+        if (!ms.isMovingAwayFrom(otherPos)) {
+            return false;
+        }
+        UtmPoint risk = c.risks.get(other.senderId());
+        if (risk != null && !ms.isMovingAwayFrom(risk)) {
+            return false;
+        }
+        return otherPos.distance2d(own.points().get(0)) > params.overtakenDistance();
+    }
+
+    /**
+     * Ends the situation with the UAV being dealt with and returns to Normal; the other is
+     * ignored for the recheck timeout, and the event counter goes up (reference §3.6).
+     */
+    private void finishSituation(Cycle c, String reason, boolean deadlockSolved) {
+        long other = c.stage.partnerId();
+        if (other != Beacon.NO_UAV) {
+            c.ignored = Optional.of(new DetectorState.Ignored(other, c.now));
+            c.risks.remove(other);
+        }
+        c.event++;
+        if (deadlockSolved) {
+            c.deadlocksSolved++;
+        }
+        c.changeState(new Normal(c.now, Optional.empty()), other, reason);
+    }
+
+    // ---- telemetry: the stop and the move aside complete (reference Decision 3) -------------
+
+    private Step sample(DetectorState state, Sample in) {
+        if (state.activity() != ProtocolActivity.ACTIVE) {
+            return Step.unchanged(state);
+        }
+        MotionState ms = in.motion();
+        Cycle c = new Cycle(state, in.now());
+        int reached = ms.telemetry().lastReachedSeq();
+        if (c.pathHiddenAt.isPresent() && reached > c.pathHiddenAt.getAsInt()) {
+            c.pathHiddenAt = OptionalInt.empty();  // a waypoint was reached (3.4)
+        }
+        if (c.stage instanceof Braking b && plan.isFinished(reached)) {
+            // The last waypoint came while braking: land as the mission says, do not hover in
+            // Stand still while the beacon tells the others this UAV is landing. Braking ends
+            // only once the resume is handed over: in Normal with the plan finished nothing
+            // else would ever ask again, and the UAV would hover in BRAKE.
+            if (resume(c, "resume")) {
+                c.stage = new Normal(b.normalSince(), Optional.of(b.risky()));
+            }
+        } else if (c.stage instanceof Braking b) {
+            if (ms.speed() <= params.stabilizationSpeed() || c.now - b.since() >= stopNanos) {
+                long other = b.risky().senderId();
+                c.changeState(new StandStill(c.now, other, Optional.of(b.risky())), other,
+                        "stopped");  // Fig. 2 a
+            }
+        } else if (c.stage instanceof MovingAside m && m.partner().isPresent()
+                && ms.position().distance2d(m.spot()) <= params.safeSpotTolerance()) {
+            long arrived = m.arrivedAt().orElse(c.now);
+            if (ms.speed() <= params.stabilizationSpeed()
+                    || c.now - arrived >= stabilizationNanos) {
+                c.pathHiddenAt = OptionalInt.of(reached);
+                c.changeState(new GoOnPlease(c.now, m.partnerId(), m.partner()),
+                        m.partnerId(), "safe spot reached");  // Fig. 2 e
+            } else {
+                c.stage = new MovingAside(m.since(), m.partnerId(), m.partner(), m.spot(),
+                        OptionalLong.of(arrived), m.goToAskedAt());
+            }
+        }
+        return c.build();
+    }
+
+    // ---- the companion ends a hold ----------------------------------------------------------
+
+    /**
+     * Gives the copter back what the frozen state expects (the mission in Normal and
+     * Overtaking, the safe spot in Moving aside, the landing in Emergency land; braking,
+     * Stand still and Go on please hold) and restarts the state's timers, so the hold's
+     * duration counts toward no timeout. Without the copter's consent the hold goes on.
+     */
+    private Step resumeFromHold(DetectorState state, long now) {
+        if (state.activity() != ProtocolActivity.PAUSED) {
+            return Step.unchanged(state);
+        }
+        Cycle c = new Cycle(state, now);
+        String label = "companion resume";
+        Stage s = c.stage;
+        Stage resumed;
+        if (s instanceof Braking b) {
+            c.attempt(CopterCommand.BRAKE, label);
+            resumed = new Braking(now, b.risky(), now);
+        } else if (s instanceof Idle || s instanceof Normal || s instanceof Overtaking) {
+            resume(c, label);
+            resumed = restarted(s, now);
+        } else if (s instanceof MovingAside m) {
+            c.attempt(new CopterCommand.GoTo(m.spot()), label);
+            resumed = new MovingAside(now, m.partnerId(), m.partner(), m.spot(),
+                    OptionalLong.empty(), OptionalLong.of(now));
+        } else if (s instanceof EmergencyLand) {
+            c.attempt(CopterCommand.LAND, label);
+            resumed = new EmergencyLand(now, OptionalLong.of(now));
+        } else {
+            c.attempt(CopterCommand.BRAKE, label);  // Stand still, Go on please
+            resumed = restarted(s, now);
+        }
+        c.stage = resumed;
+        c.activity = ProtocolActivity.ACTIVE;
+        return c.build();
+    }
+
+    // ---- helpers ----------------------------------------------------------------------------
+
+    /**
+     * Asks for the mission to be resumed; if the copter takes it, {@link #watchResume} checks
+     * from now on that it flies it. Returns true, as {@link Cycle#attempt} does.
+     */
+    private static boolean resume(Cycle c, String label) {
+        c.attempt(CopterCommand.RESUME, label);
+        c.resumeAskedAt = OptionalLong.of(c.now);
+        return true;
+    }
+
+    /** Returns when {@code s} began; Idle and Normal count from the first cycle. */
+    private static long since(Stage s) {
+        if (s instanceof Normal n) {
+            return n.since();
+        }
+        if (s instanceof StandStill x) {
+            return x.since();
+        }
+        if (s instanceof MovingAside x) {
+            return x.since();
+        }
+        if (s instanceof GoOnPlease x) {
+            return x.since();
+        }
+        if (s instanceof Overtaking x) {
+            return x.since();
+        }
+        if (s instanceof EmergencyLand x) {
+            return x.since();
+        }
+        throw new IllegalStateException("no timer in " + s);
+    }
+
+    /** Returns {@code s} as if it had begun at {@code now}. */
+    private static Stage restarted(Stage s, long now) {
+        if (s instanceof Normal n) {
+            return new Normal(now, n.partner());
+        }
+        if (s instanceof StandStill x) {
+            return new StandStill(now, x.partnerId(), x.partner());
+        }
+        if (s instanceof GoOnPlease x) {
+            return new GoOnPlease(now, x.partnerId(), x.partner());
+        }
+        if (s instanceof Overtaking x) {
+            return new Overtaking(now, x.partnerId(), x.partner());
+        }
+        return s;  // Idle: its timers start at the first cycle
+    }
+
+    /** Returns {@code s}, a stage with a partner, with the partner's newest beacon. */
+    private static Stage withPartner(Stage s, Optional<HeardBeacon> partner) {
+        if (s instanceof StandStill x) {
+            return new StandStill(x.since(), x.partnerId(), partner);
+        }
+        if (s instanceof MovingAside x) {
+            return new MovingAside(x.since(), x.partnerId(), partner, x.spot(), x.arrivedAt(),
+                    x.goToAskedAt());
+        }
+        if (s instanceof GoOnPlease x) {
+            return new GoOnPlease(x.since(), x.partnerId(), partner);
+        }
+        if (s instanceof Overtaking x) {
+            return new Overtaking(x.since(), x.partnerId(), partner);
+        }
+        throw new IllegalStateException("no partner in " + s);
+    }
+
+    private static MovingAside withGoToAskedAt(MovingAside m, OptionalLong at) {
+        return new MovingAside(m.since(), m.partnerId(), m.partner(), m.spot(), m.arrivedAt(),
+                at);
+    }
+
+    /** One step under way: the state it is making, and the effects so far. */
+    private final class Cycle {
+        final long now;
+        Stage stage;
+        int event;
+        Optional<DetectorState.Ignored> ignored;
+        final RiskMarks risks;
+        OptionalInt pathHiddenAt;
+        OptionalLong resumeAskedAt;
+        ProtocolActivity activity;
+        int risksDetected;
+        int deadlocksSolved;
+        int deadlocksFailed;
+        private final DetectorState from;
+        private List<Step.Effect> effects = List.of();
+
+        Cycle(DetectorState s, long now) {
+            this.now = now;
+            this.from = s;
+            this.stage = s.stage();
+            this.event = s.event();
+            this.ignored = s.ignored();
+            this.risks = new RiskMarks(s.risks());
+            this.pathHiddenAt = s.pathHiddenAt();
+            this.resumeAskedAt = s.resumeAskedAt();
+            this.activity = s.activity();
+            this.risksDetected = s.counts().risksDetected();
+            this.deadlocksSolved = s.counts().deadlocksSolved();
+            this.deadlocksFailed = s.counts().deadlocksFailed();
+        }
+
+        void report(ProtocolEvent e) {
+            add(new Step.Effect.Report(e));
+        }
+
+        void order(CopterCommand command, String label) {
+            add(new Step.Effect.Order(command, label));
+        }
+
+        /**
+         * Asks for {@code command} and returns true: what follows is what happens if the
+         * copter takes it; if it refuses, the node keeps the state as it is here.
+         */
+        boolean attempt(CopterCommand command, String label) {
+            add(new Step.Effect.Attempt(command, label, state()));
+            return true;
+        }
+
+        /** Moves to {@code to}, reporting the change (with {@code otherId}, and why). */
+        void changeState(Stage to, long otherId, String reason) {
+            report(new ProtocolEvent.StateChanged(now, myId, stage.published(), to.published(),
+                    otherId, reason));
+            stage = to;
+        }
+
+        DetectorState state() {
+            DetectorState.Counts counts = new DetectorState.Counts(risksDetected,
+                    deadlocksSolved, deadlocksFailed);
+            if (stage == from.stage() && event == from.event() && ignored == from.ignored()
+                    && !risks.changed() && pathHiddenAt == from.pathHiddenAt()
+                    && resumeAskedAt == from.resumeAskedAt() && activity == from.activity()
+                    && counts.equals(from.counts())) {
+                return from;
+            }
+            return new DetectorState(stage, event, ignored, risks.value(), pathHiddenAt,
+                    resumeAskedAt, activity, counts);
+        }
+
+        Step build() {
+            return new Step(state(), effects);
+        }
+
+        private void add(Step.Effect e) {
+            if (effects.isEmpty()) {
+                effects = new ArrayList<>(4);
+            }
+            effects.add(e);
+        }
+    }
+}
