@@ -8,13 +8,25 @@ deployment jar need it:
     MISSION_CURRENT on; HOME_POSITION on GET_HOME_POSITION / REQUEST_MESSAGE;
   * mission upload answered with MISSION_REQUEST (not MISSION_REQUEST_INT), with ArduPilot's
     1 s re-request and 8 s give-up; download answers both request kinds with MISSION_ITEM_INT;
-  * SET_MODE and DO_SET_MODE change custom_mode; commands get COMMAND_ACK.
+  * SET_MODE and DO_SET_MODE change custom_mode; commands get COMMAND_ACK;
+  * a booting ArduCopter's ways (arducopter-measured.md section 7): arming refused with
+    "PreArm: ..." STATUSTEXTs while it starts up, EKF_STATUS_REPORT and SYSTEM_TIME in the
+    EXTRA3 stream, its clock (time_boot_ms) running --clock-rate times the wall like a sped-up
+    SITL; DO_CHANGE_SPEED refused outside AUTO, GUIDED and RTL, as ArduCopter 4.x does;
+  * a crude flight: NAV_TAKEOFF in GUIDED climbs at 3 m/s, AUTO reaches one item a second
+    and lands after a final LAND or RTL, LAND descends and disarms on the ground.
 
 Driven by lines on stdin (one command a line):
   silent SECONDS   send nothing at all (no heartbeat, no telemetry) for that long
   reach SEQ        report MISSION_ITEM_REACHED SEQ and MISSION_CURRENT SEQ+1
   garbage N        write N random bytes (not MAVLink) between frames
   drop SEQ         ignore the first MISSION_ITEM_INT with that seq (forces a re-request)
+  prearm N TEXT    refuse the next N arms (COMMAND_ACK FAILED) with STATUSTEXT TEXT
+  ekf FLAGS        send EKF_STATUS_REPORT with these flags (decimal) from now on
+  refuse-speed     refuse every DO_CHANGE_SPEED
+  fly ALT MODE     be armed and flying ALT m above home in custom mode MODE
+  reboot           reboot: silent 1.5 s, then the clock from 0, disarmed, STABILIZE, on the
+                   ground, no streams
   quit             exit
 Reports one event a line on stdout, flushed, e.g. "EVENT ready", "EVENT uploaded 5 ...".
 """
@@ -55,6 +67,18 @@ class Vehicle:
         self.lock = threading.Lock()
         self.gcs_seen = False
         self.started = time.monotonic()
+        self.clock_rate = 1.0
+        self.rel_alt = 0.0
+        self.vz = 0.0
+        self.target_alt = None
+        self.refuse_arms = 0
+        self.refusal_text = ""
+        self.ekf_flags = None
+        self.refuse_speed = False
+        self.next_item_at = None
+        self.landing = False
+        self.landed_at = None
+        self.last_step = time.monotonic()
 
     # ---- sending -------------------------------------------------------------------------
     def silent(self):
@@ -73,14 +97,16 @@ class Vehicle:
                                 self.custom_mode, state)
 
     def boot_ms(self):
-        return int((time.monotonic() - self.started) * 1000) & 0xFFFFFFFF
+        return int((time.monotonic() - self.started) * 1000 * self.clock_rate) & 0xFFFFFFFF
 
     def send_message(self, msg_id):
         m = mavutil.mavlink
         if msg_id == m.MAVLINK_MSG_ID_GLOBAL_POSITION_INT:
             self.mav.global_position_int_send(self.boot_ms(), int(self.lat * 1e7),
-                                              int(self.lon * 1e7), int(self.alt * 1000), 0,
-                                              0, 0, 0, 65535)
+                                              int(self.lon * 1e7),
+                                              int((self.alt + self.rel_alt) * 1000),
+                                              int(self.rel_alt * 1000), 0, 0,
+                                              int(self.vz * 100), 65535)
         elif msg_id == m.MAVLINK_MSG_ID_GPS_RAW_INT:
             self.mav.gps_raw_int_send(int(time.time() * 1e6), 3, int(self.lat * 1e7),
                                       int(self.lon * 1e7), int(self.alt * 1000), 80, 120, 0,
@@ -89,6 +115,11 @@ class Vehicle:
             self.mav.sys_status_send(0, 0, 0, 200, 12600, 150, 87, 0, 0, 0, 0, 0, 0)
         elif msg_id == m.MAVLINK_MSG_ID_MISSION_CURRENT:
             self.mav.mission_current_send(self.current)
+        elif msg_id == m.MAVLINK_MSG_ID_SYSTEM_TIME:
+            self.mav.system_time_send(int(time.time() * 1e6), self.boot_ms())
+        elif msg_id == m.MAVLINK_MSG_ID_EKF_STATUS_REPORT:
+            if self.ekf_flags is not None:
+                self.mav.ekf_status_report_send(self.ekf_flags, 0.1, 0.1, 0.1, 0.1, 0.0)
         elif msg_id == m.MAVLINK_MSG_ID_HOME_POSITION:
             self.mav.home_position_send(int(self.lat * 1e7), int(self.lon * 1e7),
                                         int(self.alt * 1000), 0, 0, 0, [1, 0, 0, 0], 0, 0, 0)
@@ -113,7 +144,7 @@ class Vehicle:
         elif t == "REQUEST_DATA_STREAM":
             say("data_stream", msg.req_stream_id, msg.req_message_rate, msg.start_stop)
             rate = msg.req_message_rate if msg.start_stop else 0
-            ids = {6: [33], 2: [1, 24, 42]}.get(msg.req_stream_id, [])
+            ids = {6: [33], 2: [1, 24, 42], 12: [2, 193]}.get(msg.req_stream_id, [])
             for i in ids:
                 self.set_interval(i, 1.0 / rate if rate > 0 else None)
         elif t == "MISSION_COUNT":
@@ -158,14 +189,37 @@ class Vehicle:
             self.set_mode(int(msg.param2))
             self.ack(c)
         elif c == m.MAV_CMD_COMPONENT_ARM_DISARM:
+            if msg.param1 == 1 and self.refuse_arms > 0:
+                self.refuse_arms -= 1
+                self.mav.statustext_send(mavutil.mavlink.MAV_SEVERITY_CRITICAL,
+                                         self.refusal_text.encode()[:50])
+                say("arm_refused", self.refuse_arms)
+                self.ack(c, mavutil.mavlink.MAV_RESULT_FAILED)
+                return
             self.armed = msg.param1 == 1
-            say("armed", self.armed)
+            say("armed", self.armed, "alt", round(self.rel_alt, 1))
             self.ack(c)
+        elif c == m.MAV_CMD_NAV_TAKEOFF:
+            if self.armed and self.custom_mode == 4 and self.rel_alt < 1:
+                self.target_alt = msg.param7
+                say("takeoff", msg.param7)
+                self.ack(c)
+            else:
+                say("takeoff_refused")
+                self.ack(c, mavutil.mavlink.MAV_RESULT_FAILED)
+        elif c == m.MAV_CMD_DO_CHANGE_SPEED:
+            ok = not self.refuse_speed and self.custom_mode in (3, 4, 6)
+            result = 0 if ok else mavutil.mavlink.MAV_RESULT_FAILED
+            say("speed", msg.param2, result, MODES.get(self.custom_mode, self.custom_mode))
+            self.ack(c, result)
         else:
             say("command", c)
             self.ack(c)
 
     def set_mode(self, custom_mode):
+        if custom_mode == 3 and self.custom_mode != 3:
+            self.next_item_at = time.monotonic() + 1.0
+            self.current = max(self.current, 1)
         self.custom_mode = custom_mode
         say("mode", MODES.get(custom_mode, custom_mode))
 
@@ -206,8 +260,56 @@ class Vehicle:
             "rerequests", u["rerequests"], json.dumps(self.mission, separators=(",", ":")))
         self.upload = None
 
+    # ---- the crude flight -----------------------------------------------------------------
+    def fly(self, now):
+        dt = now - self.last_step
+        self.last_step = now
+        self.vz = 0.0
+        if not self.armed:
+            return
+        if self.custom_mode == 4 and self.target_alt is not None:
+            step = min(3.0 * dt, abs(self.target_alt - self.rel_alt))
+            sign = 1 if self.target_alt > self.rel_alt else -1
+            self.rel_alt += sign * step
+            self.vz = -sign * 3.0 if step > 0 else 0.0
+        if self.custom_mode == 3 and self.mission and not self.landing \
+                and self.next_item_at is not None and now >= self.next_item_at:
+            self.next_item_at = now + 1.0
+            seq = self.current
+            if seq < len(self.mission):
+                self.mav.mission_item_reached_send(seq)
+                say("reached", seq)
+                self.current = seq + 1
+                self.mav.mission_current_send(min(self.current, len(self.mission) - 1))
+                if seq == len(self.mission) - 1 and self.mission[seq]["command"] in (20, 21):
+                    self.landing = True
+        if self.custom_mode == 9 or self.landing:
+            self.rel_alt = max(0.0, self.rel_alt - 3.0 * dt)
+            self.vz = 3.0 if self.rel_alt > 0 else 0.0
+            if self.rel_alt == 0:
+                if self.landed_at is None:
+                    self.landed_at = now
+                elif now - self.landed_at > 1.0:
+                    self.armed = False
+                    self.landing = False
+                    self.target_alt = None
+                    say("landed_disarmed")
+
+    def reboot(self):
+        self.silent_until = time.monotonic() + 1.5
+        self.started = time.monotonic() + 1.5
+        self.armed = False
+        self.custom_mode = 0
+        self.rel_alt = 0.0
+        self.target_alt = None
+        self.landing = False
+        self.intervals.clear()
+        self.next_due.clear()
+        say("rebooted")
+
     # ---- the loop ------------------------------------------------------------------------
     def tick(self, now):
+        self.fly(now)
         if now >= self.next_heartbeat:
             self.next_heartbeat = now + 1.0
             self.heartbeat()
@@ -262,6 +364,23 @@ class Vehicle:
                 say("garbage", len(junk))
             elif words[0] == "drop":
                 self.drop.add(int(words[1]))
+            elif words[0] == "prearm":
+                self.refuse_arms = int(words[1])
+                self.refusal_text = " ".join(words[2:])
+                say("prearm", self.refuse_arms)
+            elif words[0] == "ekf":
+                self.ekf_flags = int(words[1])
+                say("ekf", self.ekf_flags)
+            elif words[0] == "refuse-speed":
+                self.refuse_speed = True
+                say("refusing_speed")
+            elif words[0] == "fly":
+                self.armed = True
+                self.rel_alt = float(words[1])
+                self.custom_mode = int(words[2])
+                say("flying", self.rel_alt, self.custom_mode)
+            elif words[0] == "reboot":
+                self.reboot()
             elif words[0] == "quit":
                 os._exit(0)
 
@@ -273,6 +392,8 @@ def main():
                         "or a serial device")
     p.add_argument("--baud", type=int, default=57600)
     p.add_argument("--home", default="39.482,-0.346,20.0")
+    p.add_argument("--clock-rate", type=float, default=1.0,
+                   help="time_boot_ms runs this many times the wall (a sped-up SITL)")
     a = p.parse_args()
     home = tuple(float(v) for v in a.home.split(","))
     conn = mavutil.mavlink_connection(a.connect, baud=a.baud, source_system=1,
@@ -281,6 +402,7 @@ def main():
     conn.mav.srcSystem = 1
     conn.mav.srcComponent = 1
     v = Vehicle(conn, home)
+    v.clock_rate = a.clock_rate
 
     def read_stdin():
         for line in sys.stdin:

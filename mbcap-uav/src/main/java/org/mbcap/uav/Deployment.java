@@ -37,6 +37,7 @@ import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
+import org.mbcap.uav.mavlink.AutopilotClock;
 import org.mbcap.uav.mavlink.CopterEvent;
 import org.mbcap.uav.mavlink.CopterStats;
 import org.mbcap.uav.mavlink.MavMissionItem;
@@ -47,17 +48,22 @@ import org.mbcap.uav.mavlink.UploadReport;
 /**
  * One flight of a deployed UAV, start to finish: open the logs and the beacon socket, connect
  * to the flight controller and wait for its heartbeat, home and GPS fix, fix the UTM plane
- * from the home, upload the mission (and check it by downloading it back), start the protocol
- * on its three threads, wait for the start, then GUIDED, arm, take off, AUTO, and fly until
- * the copter has landed and disarmed. A stop (SIGINT, SIGTERM) ends the wait at any point;
- * the logs are synced and closed either way. A stop in flight leaves the flight controller
- * flying its mission on its own.
+ * from the home, run the pre-flight checks ({@link PreflightCheck}: on the ground, disarmed,
+ * the mission near home), upload the mission (and check it by downloading it back), start the
+ * protocol on its three threads, wait for the start, then wait for the autopilot to say it
+ * can fly, GUIDED, arm, take off, AUTO, planned speed ({@link FlightSteps}, retried while a
+ * starting autopilot refuses), and fly until the copter has landed and disarmed. A stop
+ * (SIGINT, SIGTERM) ends the wait at any point; the logs are synced and closed either way. A
+ * stop in flight leaves the flight controller flying its mission on its own.
+ *
+ * <p>Time is the flight controller's ({@link AutopilotClock}): against a SITL sped up with
+ * {@code --speedup} every timeout and log time follows the SITL's clock.
  */
 public final class Deployment {
 
     private final DeploymentSettings settings;
     private final PrintWriter out;
-    private final Clock clock = Clock.system();
+    private final AutopilotClock clock = new AutopilotClock(Clock.system(), 1.0);
     private final Object stopLock = new Object();
     private volatile boolean stopRequested;
     private volatile String stopReason = "";
@@ -124,6 +130,7 @@ public final class Deployment {
                     settings.missionFile().toString(), "beacons", b.toString(), "id_source",
                     settings.idSource());
             copter = new MavlinkCopter(settings.fc(), settings.config().copter(), clock);
+            copter.addAutopilotTimeListener(ms -> clock.onAutopilotTime("fc", ms));
             FlightRecorder rec = recorder;
             copter.addEventListener(rec::onCopterEvent);
             copter.addEventListener(this::report);
@@ -184,12 +191,8 @@ public final class Deployment {
         Experiment experiment = new Experiment() {
             @Override
             public ActionResult setup() {
-                if (copter.telemetry().isEmpty()) {
-                    return ActionResult.refused("no telemetry from the flight controller");
-                }
-                return copter.telemetry().get().armed()
-                        ? ActionResult.refused("armed already: land and disarm first")
-                        : ActionResult.done("ready");
+                return PreflightCheck.onTheGround(copter).map(ActionResult::refused)
+                        .orElseGet(() -> ActionResult.done("ready"));
             }
 
             @Override
@@ -250,13 +253,20 @@ public final class Deployment {
     private void record(FlightRecorder recorder, CopterStats stats, int code, String outcome) {
         long now = clock.nanoTime();
         if (stats != null) {
+            double rate = clock.measuredRate().orElse(Double.NaN);
+            if (Math.abs(rate - 1) > 0.1) {
+                status(String.format(Locale.ROOT, "the flight controller's clock ran at %.2fx "
+                        + "the wall (a SITL with --speedup?); the jar's times followed it",
+                        rate));
+            }
             recorder.record(now, "link_stats", "messages", stats.link().messagesReceived(),
                     "bytes", stats.link().bytesReceived(), "skipped_bytes",
                     stats.link().bytesSkipped(), "crc_errors", stats.link().crcErrors(),
                     "unknown_messages", stats.link().unknownMessages(), "heartbeats",
                     stats.heartbeats(), "link_losses", stats.linkLosses(), "mode_retries",
                     stats.modeRetries(), "command_resends", stats.commandResends(),
-                    "bad_positions", stats.badPositions());
+                    "bad_positions", stats.badPositions(), "reboots", stats.reboots(),
+                    "fc_clock_rate", Double.isNaN(rate) ? "unknown" : rate);
         }
         recorder.record(now, "shutdown", "exit_code", code, "outcome", outcome, "stop_reason",
                 stopReason);
@@ -284,8 +294,11 @@ public final class Deployment {
             status("UAV " + settings.uavId() + " (" + settings.idSource() + "): connecting to "
                     + "the flight controller on " + settings.fc().text() + "; beacons to "
                     + settings.beacons());
-            if (!awaitReady()) {
-                return stoppedOr(ExitCodes.UNAVAILABLE, "flight controller not ready");
+            double startup = settings.config().startupTimeout();
+            Optional<String> notReady = steps.awaitConnected(copter, startup);
+            if (notReady.isPresent()) {
+                status(notReady.get());
+                return stoppedOr(ExitCodes.UNAVAILABLE, notReady.get());
             }
             GeoPoint home = copter.home().orElseThrow();
             UtmProjection projection = copter.projection().orElseThrow();
@@ -297,6 +310,10 @@ public final class Deployment {
             recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
                     "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
                     projection.toString());
+            Optional<String> refused = preflight(mission, home);
+            if (refused.isPresent()) {
+                return stoppedOr(ExitCodes.PREFLIGHT_REFUSED, refused.get());
+            }
             if (!upload(MissionItems.forUpload(mission, home))) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }
@@ -327,6 +344,13 @@ public final class Deployment {
             if (!await(controller::started, 0, () -> { })) {
                 return stoppedOr(ExitCodes.OK, "stopped before take-off");
             }
+            Optional<String> inTheAir = PreflightCheck.onTheGround(copter);
+            if (inTheAir.isPresent()) {
+                String why = "refused to take off: " + inTheAir.get();
+                status(why);
+                recorder.record(clock.nanoTime(), "preflight_refused", "reason", why);
+                return stoppedOr(ExitCodes.PREFLIGHT_REFUSED, why);
+            }
             recorder.record(clock.nanoTime(), "phase", "name", "takeoff");
             if (!takeOff(mission, plan, speed)) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
@@ -336,25 +360,25 @@ public final class Deployment {
             return flyUntilLanded(mission, plan);
         }
 
-        private boolean awaitReady() {
-            double timeout = settings.config().startupTimeout();
-            return await(() -> copter.linkUp() && copter.home().isPresent() && copter.gpsFix()
-                    && copter.telemetry().isPresent(), timeout, () -> status(
-                    "waiting for the flight controller: " + missing()));
-        }
-
-        private String missing() {
-            if (!copter.linkUp()) {
-                String err = copter.lastLinkError();
-                return "no heartbeat yet" + (err.isEmpty() ? "" : " (" + err + ")");
+        /**
+         * The pre-flight checks, before anything touches the flight controller's mission: on
+         * the ground and disarmed (never overridden), and the mission near home (--force).
+         */
+        private Optional<String> preflight(Mission mission, GeoPoint home) {
+            Optional<String> why = PreflightCheck.onTheGround(copter);
+            if (why.isEmpty()) {
+                why = PreflightCheck.nearHome(mission, home, settings.config().maxHomeDistance());
+                if (why.isPresent() && settings.force()) {
+                    status("warning (--force): " + why.get());
+                    recorder.record(clock.nanoTime(), "preflight_forced", "reason", why.get());
+                    why = Optional.empty();
+                }
             }
-            if (copter.home().isEmpty()) {
-                return "no home position yet";
-            }
-            if (!copter.gpsFix()) {
-                return "no 3-D GPS fix yet";
-            }
-            return "no position yet";
+            why.ifPresent(w -> {
+                status("refused to start: " + w);
+                recorder.record(clock.nanoTime(), "preflight_refused", "reason", w);
+            });
+            return why.map(w -> "refused to start: " + w);
         }
 
         private boolean upload(List<MavMissionItem> items) {
@@ -387,18 +411,29 @@ public final class Deployment {
         private boolean takeOff(Mission mission, FlightPlan plan, double speed) {
             double altitude = FlightSteps.takeoffAltitude(mission, plan,
                     settings.config().takeoffAltitude());
-            Optional<String> failed = steps.takeOff(copter, altitude, speed);
+            double startup = settings.config().startupTimeout();
+            Optional<String> failed = steps.awaitCanFly(copter, startup);
+            if (failed.isEmpty()) {
+                failed = steps.takeOff(copter, altitude, speed, startup);
+            } else {
+                status(failed.get());
+            }
             failed.ifPresent(f -> outcome = f);
             return failed.isEmpty();
         }
 
         private int flyUntilLanded(Mission mission, FlightPlan plan) {
-            if (!steps.flyUntilLanded(copter, mission, plan)) {
+            FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, plan);
+            if (end.end() == FlightSteps.End.STOPPED) {
                 status("stopped in flight: the flight controller goes on with its mission");
                 return stoppedOr(ExitCodes.OK, "stopped in flight");
             }
-            outcome = "landed and disarmed";
+            outcome = end.reason();
             status(outcome);
+            if (end.end() == FlightSteps.End.FAILED) {
+                recorder.record(clock.nanoTime(), "flight_failed", "reason", outcome);
+                return ExitCodes.FLIGHT_FAILED;
+            }
             return ExitCodes.OK;
         }
 
@@ -440,6 +475,12 @@ public final class Deployment {
             status("flight controller: " + s.text());
         } else if (e instanceof CopterEvent.ModeChanged m) {
             status("mode " + m.from() + " -> " + m.to());
+        } else if (e instanceof CopterEvent.Rebooted r) {
+            status(String.format(Locale.ROOT, "the flight controller REBOOTED (its clock went "
+                    + "from %.1f s back to %.1f s)", r.fromMillis() / 1e3, r.toMillis() / 1e3));
+        } else if (e instanceof CopterEvent.SpeedNotApplied n) {
+            status(String.format(Locale.ROOT, "the flight controller refused the planned "
+                    + "speed %.1f m/s after AUTO started (%s)", n.speed(), n.result()));
         }
     }
 
@@ -462,6 +503,8 @@ public final class Deployment {
         root.put("mission", settings.missionFile().toString());
         root.put("beacons", settings.beacons().toString());
         root.put("autostart", settings.autostart());
+        root.put("startupTimeout", settings.config().startupTimeout());
+        root.put("force", settings.force());
         root.set("protocol", MbcapParamsJson.toTree(settings.params()));
         root.putPOJO("commandLine", settings.commandLine());
         Files.writeString(settings.logDir().resolve("run.json"),

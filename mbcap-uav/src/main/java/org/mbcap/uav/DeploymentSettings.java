@@ -26,11 +26,13 @@ import org.mbcap.uav.mavlink.LinkSpec;
  *     empty with {@code --insecure} (bench tests, logged)
  * @param requireAuth whether beacons that are not properly signed are ignored
  * @param controlPort the UDP port of the control protocol
+ * @param force whether to fly a mission whose first waypoint is far from home (the one
+ *     pre-flight check {@code --force} overrides)
  */
 public record DeploymentSettings(LinkSpec fc, Path missionFile, Mission mission,
         BeaconTarget beacons, long uavId, String idSource, MbcapParams params, Path logDir,
         UavConfig config, boolean autostart, List<String> commandLine,
-        Optional<FleetKey> fleetKey, boolean requireAuth, int controlPort) {
+        Optional<FleetKey> fleetKey, boolean requireAuth, int controlPort, boolean force) {
 
     /** Copies the command line and checks that requiring signed beacons comes with a key. */
     public DeploymentSettings {

@@ -11,8 +11,23 @@ public final class ExitCodes {
     public static final int USAGE = 2;
     /** An input file (mission, configuration) is wrong; the message names it and the line. */
     public static final int BAD_INPUT = 3;
-    /** The flight controller or the network is unavailable or refused the set-up. */
+    /**
+     * The flight controller or the network is unavailable or refused the set-up: not ready,
+     * or it did not arm and take off within the start-up timeout, or it refused the planned
+     * speed after the take-off (then it was landed).
+     */
     public static final int UNAVAILABLE = 4;
+    /**
+     * The pre-flight checks refused to start (PreflightCheck): the copter is armed or in the
+     * air, or the mission's first waypoint is farther from its home than allowed ({@code
+     * --force} overrides that one). Nothing was sent to the flight controller's mission.
+     */
+    public static final int PREFLIGHT_REFUSED = 5;
+    /**
+     * The flight did not end as planned: the flight controller rebooted or disarmed in the
+     * air, or came back disarmed after losing its link in flight (not "landed and disarmed").
+     */
+    public static final int FLIGHT_FAILED = 6;
     /** Stopped by a signal (SIGINT 130, SIGTERM 143, set by the JVM); logs are flushed. */
     public static final int INTERRUPTED = 130;
 

@@ -2,16 +2,14 @@ package org.mbcap.uav;
 
 import java.io.BufferedWriter;
 import java.io.Closeable;
+import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.OutputStreamWriter;
 import java.io.UncheckedIOException;
 import java.io.Writer;
-import java.nio.channels.Channels;
-import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.Locale;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
@@ -29,6 +27,12 @@ import org.mbcap.uav.mavlink.CopterEvent;
  * background thread forces both files to the storage device every second, so a power cut loses
  * at most the last second (a plain flush would leave up to half a minute in the page cache).
  * Thread-safe.
+ *
+ * <p>The files are plain {@link FileOutputStream}s synced through their descriptors, not
+ * {@code FileChannel}s: a channel is closed for good when the thread writing to it is
+ * interrupted, and the MAVLink reader thread that writes {@code path.csv} is interrupted when
+ * the link closes (issue 17: "ClosedByInterruptException ... cannot write path.csv" and
+ * "cannot close the logs: null" on a clean landing).
  */
 public final class FlightRecorder implements ProtocolListener, Closeable {
 
@@ -38,8 +42,8 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
 
     private final long uavId;
     private final long originNanos;
-    private final FileChannel eventsChannel;
-    private final FileChannel pathChannel;
+    private final FileOutputStream eventsFile;
+    private final FileOutputStream pathFile;
     private final JsonlEventLog events;
     private final Writer path;
     private final ScheduledExecutorService syncer;
@@ -48,12 +52,12 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
     private FlightRecorder(long uavId, long originNanos, Path dir) throws IOException {
         this.uavId = uavId;
         this.originNanos = originNanos;
-        this.eventsChannel = open(dir.resolve("events.jsonl"));
-        this.pathChannel = open(dir.resolve("path.csv"));
-        this.events = new JsonlEventLog(Channels.newOutputStream(eventsChannel), originNanos,
+        this.eventsFile = new FileOutputStream(dir.resolve("events.jsonl").toFile());
+        this.pathFile = new FileOutputStream(dir.resolve("path.csv").toFile());
+        this.events = new JsonlEventLog(eventsFile, originNanos,
                 JsonlEventLog.Flush.EVERY_LINE);
-        this.path = new BufferedWriter(new OutputStreamWriter(
-                Channels.newOutputStream(pathChannel), StandardCharsets.UTF_8));
+        this.path = new BufferedWriter(new OutputStreamWriter(pathFile,
+                StandardCharsets.UTF_8));
         this.path.write(PATH_HEADER + "\n");
         this.path.flush();
         this.syncer = Executors.newSingleThreadScheduledExecutor(r -> {
@@ -100,6 +104,12 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
             record(r.timeNanos(), "reached", "seq", r.seq());
         } else if (e instanceof CopterEvent.StatusText s) {
             record(s.timeNanos(), "statustext", "severity", s.severity(), "text", s.text());
+        } else if (e instanceof CopterEvent.Rebooted r) {
+            record(r.timeNanos(), "fc_rebooted", "from_ms", r.fromMillis(), "to_ms",
+                    r.toMillis());
+        } else if (e instanceof CopterEvent.SpeedNotApplied n) {
+            record(n.timeNanos(), "speed_not_applied", "speed", n.speed(), "result",
+                    n.result().name());
         }
     }
 
@@ -129,8 +139,13 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
             path.flush();
         }
         events.flush();
-        eventsChannel.force(false);
-        pathChannel.force(false);
+        synchronized (this) {
+            if (closed) {
+                return;
+            }
+            eventsFile.getFD().sync();
+            pathFile.getFD().sync();
+        }
     }
 
     /** Syncs and closes both files. */
@@ -146,7 +161,7 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
             path.close();
         }
         events.close();
-        eventsChannel.close();
+        eventsFile.close();
     }
 
     private void syncQuietly() {
@@ -155,10 +170,5 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
         } catch (IOException | RuntimeException e) {
             // The next second tries again; the lines are with the operating system already.
         }
-    }
-
-    private static FileChannel open(Path file) throws IOException {
-        return FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE,
-                StandardOpenOption.TRUNCATE_EXISTING);
     }
 }

@@ -25,7 +25,11 @@ import org.mbcap.uav.mavlink.MavlinkCopterConfig;
  *   "plannedSpeed": 5.0,                m/s, when the mission file has none
  *   "takeoffAltitude": 10.0,            m above home, when the mission has no take-off item
  *   "rtlAltitude": 15.0,                m, ArduCopter RTL_ALT, for a final RTL item
- *   "startupTimeout": 0,                s to wait for heartbeat, home and GPS; 0 = forever
+ *   "startupTimeout": 120,              s of vehicle time to wait for the flight controller to
+ *                                       be ready, and again for it to arm and take off once
+ *                                       started; 0 = for ever (--startup-timeout)
+ *   "maxHomeDistance": 1000,            m: refuse a mission whose first waypoint is farther
+ *                                       from the flight controller's home (--force flies it)
  *   "heartbeatTimeout": 3.0,            s without a heartbeat before the link counts as lost
  *   "gcsSystemId": 255, "gcsComponentId": 190, "vehicleSystemId": 0,
  *   "positionRate": 4.0,                Hz of GLOBAL_POSITION_INT
@@ -38,20 +42,29 @@ import org.mbcap.uav.mavlink.MavlinkCopterConfig;
  * @param takeoffAltitude take-off altitude when the mission has no take-off item [m], or empty
  *     for the first waypoint's altitude
  * @param rtlAltitude ArduCopter's RTL_ALT [m]
- * @param startupTimeout longest wait for the flight controller to be ready [s], 0 for ever
+ * @param startupTimeout longest wait for the flight controller to be ready, and again for it
+ *     to arm and take off once started [s of vehicle time], 0 for ever
+ * @param maxHomeDistance the largest distance from the flight controller's home to the
+ *     mission's first waypoint [m]
  * @param copter how the MAVLink copter talks to the flight controller
  */
 public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpeed,
         Optional<Double> takeoffAltitude, double rtlAltitude, double startupTimeout,
-        MavlinkCopterConfig copter) {
+        double maxHomeDistance, MavlinkCopterConfig copter) {
 
-    /** The defaults: 5 m/s, RTL at 15 m, wait for ever, ArduPilot's MAVLink defaults. */
+    /**
+     * The defaults: 5 m/s, RTL at 15 m, 120 s for the start-up (a real ArduCopter arms after
+     * about 41 s, arducopter-measured.md §7), missions within 1 km of home, ArduPilot's MAVLink
+     * defaults.
+     */
     public static final UavConfig DEFAULTS = new UavConfig(Optional.empty(), 5.0,
-            Optional.empty(), 15.0, 0, MavlinkCopterConfig.DEFAULTS);
+            Optional.empty(), 15.0, FlightSteps.STARTUP_TIMEOUT, PreflightCheck.MAX_HOME_DISTANCE,
+            MavlinkCopterConfig.DEFAULTS);
 
     private static final ObjectMapper JSON = new ObjectMapper();
     private static final Set<String> FIELDS = Set.of("protocol", "plannedSpeed",
-            "takeoffAltitude", "rtlAltitude", "startupTimeout", "heartbeatTimeout",
+            "takeoffAltitude", "rtlAltitude", "startupTimeout", "maxHomeDistance",
+            "heartbeatTimeout",
             "gcsSystemId", "gcsComponentId", "vehicleSystemId", "positionRate", "utmZone",
             "utmNorth");
 
@@ -62,6 +75,15 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
             throw new IllegalArgumentException("plannedSpeed, rtlAltitude and takeoffAltitude "
                     + "must be > 0 and startupTimeout >= 0");
         }
+        if (!(maxHomeDistance > 0)) {
+            throw new IllegalArgumentException("maxHomeDistance must be > 0 m");
+        }
+    }
+
+    /** Returns this config with {@code seconds} as the start-up timeout (0 for ever). */
+    public UavConfig withStartupTimeout(double seconds) {
+        return new UavConfig(protocolOverrides, plannedSpeed, takeoffAltitude, rtlAltitude,
+                seconds, maxHomeDistance, copter);
     }
 
     /** Returns the preset {@code base} with this config's overrides applied. */
@@ -114,6 +136,8 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
                 integer(tree, "gcsComponentId", c.gcsComponentId()),
                 integer(tree, "vehicleSystemId", c.vehicleSystemId()),
                 number(tree, "heartbeatTimeout", c.heartbeatTimeout()),
+                Math.max(c.bootHeartbeatTimeout(), number(tree, "heartbeatTimeout",
+                        c.heartbeatTimeout())),
                 Math.max(2 * number(tree, "heartbeatTimeout", c.heartbeatTimeout()),
                         c.reopenAfter()),
                 number(tree, "positionRate", c.positionRate()),
@@ -124,7 +148,8 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
                 ? Optional.of(number(tree, "takeoffAltitude", 0)) : Optional.empty();
         return new UavConfig(overrides, number(tree, "plannedSpeed", d.plannedSpeed()),
                 takeoff, number(tree, "rtlAltitude", d.rtlAltitude()),
-                number(tree, "startupTimeout", d.startupTimeout()), copter);
+                number(tree, "startupTimeout", d.startupTimeout()),
+                number(tree, "maxHomeDistance", d.maxHomeDistance()), copter);
     }
 
     private static double number(JsonNode tree, String name, double fallback) {

@@ -34,15 +34,23 @@ import picocli.CommandLine.Spec;
         header = "Flies a mission on a real UAV under MBCAP, driving its flight controller "
                 + "over MAVLink and beaconing over UDP broadcast.",
         description = {"Connects to the flight controller (--fc), waits for its heartbeat, home "
-                + "and GPS fix, uploads the mission, starts the protocol and, once started "
-                + "(--autostart), switches to GUIDED, arms, takes off and flies the mission in "
-                + "AUTO until it has landed and disarmed. Logs (run.json, events.jsonl, "
-                + "path.csv) are synced every second. SIGINT/SIGTERM stop it cleanly; in the "
-                + "air the flight controller goes on with its mission.", ""},
+                + "and GPS fix, checks that the copter is disarmed on the ground and the "
+                + "mission starts near its home, uploads the mission, starts the protocol and, "
+                + "once started (--autostart), waits for the autopilot to say it can fly "
+                + "(retrying a refused arm every 2 s, showing its PreArm reason), switches to "
+                + "GUIDED, arms, takes off and flies the mission in AUTO at the planned speed "
+                + "until it has landed and disarmed. Logs (run.json, events.jsonl, path.csv) "
+                + "are synced every second. SIGINT/SIGTERM stop it cleanly; in the air the "
+                + "flight controller goes on with its mission.", ""},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:landed and disarmed (or stopped before take-off)",
             "1:internal error", "2:bad command line", "3:bad mission or configuration file",
-            "4:flight controller or network unavailable, or set-up refused",
+            "4:flight controller or network unavailable, or set-up refused (not ready, or not "
+                + "armed and off the ground within --startup-timeout)",
+            "5:pre-flight check refused: the copter is armed or in the air, or the mission "
+                + "starts farther than maxHomeDistance from its home (--force)",
+            "6:the flight did not end as planned: the flight controller rebooted or disarmed "
+                + "in the air, or came back disarmed after a lost link",
             "130/143:stopped by SIGINT/SIGTERM (logs flushed)"})
 public final class UavMain implements Callable<Integer> {
 
@@ -107,6 +115,17 @@ public final class UavMain implements Callable<Integer> {
     @Option(names = "--control-port", paramLabel = "PORT", defaultValue = "14655",
             description = "UDP port of the control protocol (default ${DEFAULT-VALUE}).")
     private int controlPort;
+
+    @Option(names = "--startup-timeout", paramLabel = "SECONDS", description = "How long to "
+            + "wait for the flight controller to be ready, and again, once started, for it to "
+            + "arm and take off, in seconds of its own clock; 0 waits for ever (default: "
+            + "uav.json's startupTimeout, else 120).")
+    private Double startupTimeout;
+
+    @Option(names = "--force", description = "Fly a mission whose first waypoint is farther "
+            + "from the flight controller's home than maxHomeDistance (default 1 km). An "
+            + "armed or flying copter is refused all the same.")
+    private boolean force;
 
     /** Runs the command line and exits with its code. */
     public static void main(String[] args) {
@@ -189,12 +208,20 @@ public final class UavMain implements Callable<Integer> {
             err.println("mbcap-uav: --config " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         }
+        if (startupTimeout != null) {
+            if (!(startupTimeout >= 0) || startupTimeout.isInfinite()) {
+                err.println("mbcap-uav: --startup-timeout must be a number of seconds >= 0 "
+                        + "(0 for ever): " + startupTimeout);
+                return ExitCodes.USAGE;
+            }
+            settings = settings.withStartupTimeout(startupTimeout);
+        }
         Path dir = log != null ? log : Path.of("mbcap-logs", LocalDateTime.now().format(
                 DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss", Locale.ROOT)));
         List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
         Deployment deployment = new Deployment(new DeploymentSettings(link, mission, read,
                 target, uavId, idSource, params, dir, settings, autostart, args, key,
-                requireAuth, controlPort),
+                requireAuth, controlPort, force),
                 spec.commandLine().getOut());
         Thread hook = new Thread(() -> stopAndWait(deployment), "mbcap-uav-stop");
         Runtime.getRuntime().addShutdownHook(hook);

@@ -177,17 +177,21 @@ final class MavlinkFlight {
         recorder.record(now, setup.id(), "takeoff");
         double altitude = FlightSteps.takeoffAltitude(mission, setup.flightPlan(),
                 Optional.empty());
-        Optional<String> failed = steps.takeOff(copter, altitude, setup.speed());
+        Optional<String> failed = steps.takeOff(copter, altitude, setup.speed(),
+                ViaMavlinkSimulation.READY_TIMEOUT);
         if (failed.isPresent()) {
             failure = failed.get();
             return;
         }
         flown = true;
-        if (steps.flyUntilLanded(copter, mission, setup.flightPlan())) {
-            long end = clock.nanoTime();
-            uav.finished(recorder.seconds(end));
-            recorder.record(end, setup.id(), "finished");
+        FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, setup.flightPlan());
+        if (end.end() == FlightSteps.End.LANDED) {
+            long at = clock.nanoTime();
+            uav.finished(recorder.seconds(at));
+            recorder.record(at, setup.id(), "finished");
             log.accept(who + "landed and disarmed");
+        } else if (end.end() == FlightSteps.End.FAILED) {
+            failure = end.reason();
         }
     }
 

@@ -36,4 +36,19 @@ public sealed interface CopterEvent {
     /** A STATUSTEXT from the flight controller ("PreArm: ...", "Reached command #2"). */
     record StatusText(long timeNanos, int severity, String text) implements CopterEvent {
     }
+
+    /**
+     * The flight controller rebooted: its clock (SYSTEM_TIME time_boot_ms) went back from
+     * {@code fromMillis} to {@code toMillis}. It has forgotten its streams, mode and arming.
+     */
+    record Rebooted(long timeNanos, long fromMillis, long toMillis) implements CopterEvent {
+    }
+
+    /**
+     * The planned speed could not be applied after the copter entered AUTO: every
+     * DO_CHANGE_SPEED was answered {@code result}, so it flies WPNAV_SPEED instead.
+     */
+    record SpeedNotApplied(long timeNanos, double speed, CommandResult result)
+            implements CopterEvent {
+    }
 }

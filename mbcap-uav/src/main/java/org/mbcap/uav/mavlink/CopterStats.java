@@ -11,7 +11,9 @@ package org.mbcap.uav.mavlink;
  * @param commandResends COMMAND_LONGs sent again for want of an ACK
  * @param streamRequests times the telemetry streams were (re)requested
  * @param badPositions positions dropped because the run's UTM zone cannot hold them
+ * @param reboots times the flight controller's clock (SYSTEM_TIME) started again
  */
 public record CopterStats(LinkStats link, long heartbeats, long linkLosses, long reopens,
-        long modeRetries, long commandResends, long streamRequests, long badPositions) {
+        long modeRetries, long commandResends, long streamRequests, long badPositions,
+        long reboots) {
 }

@@ -1,5 +1,6 @@
 package org.mbcap.uav.mavlink;
 
+import io.dronefleet.mavlink.ardupilotmega.EkfStatusReport;
 import io.dronefleet.mavlink.common.CommandAck;
 import io.dronefleet.mavlink.common.GlobalPositionInt;
 import io.dronefleet.mavlink.common.GpsRawInt;
@@ -16,6 +17,7 @@ import io.dronefleet.mavlink.common.RequestDataStream;
 import io.dronefleet.mavlink.common.SetPositionTargetGlobalInt;
 import io.dronefleet.mavlink.common.Statustext;
 import io.dronefleet.mavlink.common.SysStatus;
+import io.dronefleet.mavlink.common.SystemTime;
 import io.dronefleet.mavlink.minimal.Heartbeat;
 import io.dronefleet.mavlink.minimal.MavAutopilot;
 import io.dronefleet.mavlink.minimal.MavState;
@@ -31,6 +33,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
+import java.util.function.LongConsumer;
 import org.mbcap.copter.Copter;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
@@ -47,19 +50,31 @@ import org.mbcap.runtime.Clock;
  * <li>sends a 1 Hz GCS heartbeat, and takes the first autopilot heartbeat it hears (or the
  *     configured system id) as the flight controller;</li>
  * <li>asks for its telemetry, which ArduCopter does not send unasked (§2.3): SET_MESSAGE_INTERVAL
- *     for GLOBAL_POSITION_INT, GPS_RAW_INT, SYS_STATUS, MISSION_CURRENT and HOME_POSITION, and
- *     REQUEST_DATA_STREAM for the POSITION and EXTENDED_STATUS groups, again when the position
- *     stops coming or the link returns; GET_HOME_POSITION until the home is known;</li>
+ *     for GLOBAL_POSITION_INT, GPS_RAW_INT, SYS_STATUS, MISSION_CURRENT, HOME_POSITION,
+ *     SYSTEM_TIME and EKF_STATUS_REPORT (4.x), and REQUEST_DATA_STREAM for the POSITION,
+ *     EXTENDED_STATUS and EXTRA3 groups (3.5.7 ignores SET_MESSAGE_INTERVAL;
+ *     arducopter-measured.md §7), again when the position stops coming or the link returns;
+ *     GET_HOME_POSITION and REQUEST_MESSAGE until the home is known (3.5.7 answers the first
+ *     FAILED until it has one, 4.7 only the second);</li>
+ * <li>keeps what says whether the autopilot can fly: the EKF_STATUS_REPORT flags and the last
+ *     "PreArm:" or "Arm:" STATUSTEXT; and its clock (SYSTEM_TIME time_boot_ms), for listeners
+ *     such as {@link AutopilotClock}; a clock that starts again is a reboot
+ *     ({@link CopterEvent.Rebooted});</li>
  * <li>turns GLOBAL_POSITION_INT into {@link Telemetry} in the UTM plane fixed from the home
  *     (or configured), with the altitude above home as z;</li>
  * <li>changes modes until the heartbeat confirms them ({@link ModeChanger}), retries commands
  *     until their COMMAND_ACK ({@link PendingCommands}), uploads and downloads missions
  *     ({@link MissionUpload}, {@link MissionDownload}), and tracks MISSION_CURRENT and
  *     MISSION_ITEM_REACHED;</li>
- * <li>declares the link lost after {@code heartbeatTimeout} without a heartbeat: it reports a
- *     {@link CopterEvent.LinkChanged}, {@link #linkUp()} turns false so the protocol stops
- *     commanding, every command is refused, and a silent TCP link is reopened; the link is up
- *     again with the next heartbeat.</li>
+ * <li>declares the link lost after {@code heartbeatTimeout} without a heartbeat once it is
+ *     steady (five heartbeats in a row, none more than 2 s after the one before), and after
+ *     {@code bootHeartbeatTimeout} before: a booting ArduCopter 3.5.7 is silent for 3.2 s.
+ *     Then it reports a {@link CopterEvent.LinkChanged}, {@link #linkUp()} turns false so the
+ *     protocol stops commanding, every command is refused, and a silent TCP link is reopened;
+ *     the link is up again with the next heartbeat;</li>
+ * <li>keeps the planned speed: after every switch into AUTO it sends DO_CHANGE_SPEED again
+ *     (ArduCopter 4.x resets the speed to WPNAV_SPEED when AUTO starts and refuses the command
+ *     outside AUTO, GUIDED and RTL), retried on a refusal.</li>
  * </ul>
  *
  * <p>Commands never block: they return whether the message was queued for the flight
@@ -77,6 +92,13 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     /** ArduCopter's type mask for "position only" (mavlink-notes §1.3, §2.5). */
     private static final int POSITION_ONLY = 3576;
     private static final int GUIDED_TARGET_SENDS = 3;
+    /** Heartbeats in a row, each within {@link #STEADY_GAP} of the last, for a steady link. */
+    static final int STEADY_HEARTBEATS = 5;
+    private static final long STEADY_GAP = 2 * SECOND;
+    private static final int SPEED_TRIES = 3;
+    /** EKF_STATUS_REPORT flags: EKF_POS_HORIZ_ABS and EKF_CONST_POS_MODE. */
+    private static final int EKF_POS_HORIZ_ABS = 16;
+    private static final int EKF_CONST_POS_MODE = 128;
 
     private static final int CMD_TAKEOFF = 22;
     private static final int CMD_CHANGE_SPEED = 178;
@@ -87,21 +109,26 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     private static final int CMD_REQUEST_MESSAGE = 512;
 
     private static final int MSG_SYS_STATUS = 1;
+    private static final int MSG_SYSTEM_TIME = 2;
+    private static final int MSG_EKF_STATUS_REPORT = 193;
     private static final int MSG_GPS_RAW_INT = 24;
     private static final int MSG_GLOBAL_POSITION_INT = 33;
     private static final int MSG_MISSION_CURRENT = 42;
     private static final int MSG_HOME_POSITION = 242;
     private static final int STREAM_EXTENDED_STATUS = 2;
     private static final int STREAM_POSITION = 6;
+    private static final int STREAM_EXTRA3 = 12;
 
     private final MavlinkCopterConfig config;
     private final Clock clock;
     private final MavlinkLink link;
     private final long heartbeatTimeout;
+    private final long bootHeartbeatTimeout;
     private final long reopenAfter;
     private final long positionPeriod;
     private final List<Consumer<Telemetry>> telemetryListeners = new CopyOnWriteArrayList<>();
     private final List<Consumer<CopterEvent>> eventListeners = new CopyOnWriteArrayList<>();
+    private final List<LongConsumer> timeListeners = new CopyOnWriteArrayList<>();
     private final Object lock = new Object();
     private final PendingCommands commands;
     private final ModeChanger modes;
@@ -134,12 +161,24 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     private long reopens;
     private long streamRequests;
     private long badPositions;
+    private int steadyHeartbeats;
+    private boolean steady;
+    private int ekfFlags = -1;
+    private String lastArmingText = "";
+    private long lastBootMillis = Long.MIN_VALUE;
+    private long reboots;
+    private double plannedSpeed = Double.NaN;
+    private int speedTries;
+    private long speedDueAt = Long.MAX_VALUE;
+    private CompletableFuture<CommandResult> speedSent;
+    private CommandResult speedOutcome;
 
     /** Prepares the copter on {@code spec}; {@link #start()} opens the link. */
     public MavlinkCopter(LinkSpec spec, MavlinkCopterConfig config, Clock clock) {
         this.config = config;
         this.clock = clock;
         this.heartbeatTimeout = Math.round(config.heartbeatTimeout() * SECOND);
+        this.bootHeartbeatTimeout = Math.round(config.bootHeartbeatTimeout() * SECOND);
         this.reopenAfter = Math.round(config.reopenAfter() * SECOND);
         this.positionPeriod = Math.round(SECOND / config.positionRate());
         this.projection = config.projection().orElse(null);
@@ -167,6 +206,14 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     /** Registers {@code listener} for link, mode, command, mission and status-text events. */
     public void addEventListener(Consumer<CopterEvent> listener) {
         eventListeners.add(listener);
+    }
+
+    /**
+     * Registers {@code listener} for the flight controller's clock: told its SYSTEM_TIME
+     * time_boot_ms [ms] as each arrives, on the link's thread.
+     */
+    public void addAutopilotTimeListener(LongConsumer listener) {
+        timeListeners.add(listener);
     }
 
     @Override
@@ -209,6 +256,61 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         }
     }
 
+    /**
+     * Tells whether the link is steady: five heartbeats in a row, none more than 2 s after the
+     * one before, since it came up. Until then a silence counts as a loss only after {@code
+     * bootHeartbeatTimeout}.
+     */
+    public boolean linkSteady() {
+        synchronized (lock) {
+            return linkUp && steady;
+        }
+    }
+
+    /** Returns the flags of the last EKF_STATUS_REPORT, empty if none has come. */
+    public Optional<Integer> ekfFlags() {
+        synchronized (lock) {
+            return ekfFlags < 0 ? Optional.empty() : Optional.of(ekfFlags);
+        }
+    }
+
+    /**
+     * Tells whether the last EKF_STATUS_REPORT says the autopilot can navigate: an absolute
+     * horizontal position (EKF_POS_HORIZ_ABS) and not the constant-position mode it holds
+     * while waiting for GPS (ArduCopter's {@code ekf_position_ok()} once armed).
+     */
+    public boolean ekfPositionOk() {
+        synchronized (lock) {
+            return ekfFlags >= 0 && (ekfFlags & EKF_POS_HORIZ_ABS) != 0
+                    && (ekfFlags & EKF_CONST_POS_MODE) == 0;
+        }
+    }
+
+    /** Returns the last "PreArm: ..." or "Arm: ..." STATUSTEXT, or "" if none came. */
+    public String lastArmingText() {
+        synchronized (lock) {
+            return lastArmingText;
+        }
+    }
+
+    /**
+     * Returns how the planned speed went since the copter last entered AUTO: ACCEPTED, the
+     * last refusal after every try, or empty while it is still being sent (or nothing was
+     * planned).
+     */
+    public Optional<CommandResult> speedOutcome() {
+        synchronized (lock) {
+            return Optional.ofNullable(speedOutcome);
+        }
+    }
+
+    /** Returns the planned speed set with {@link #setSpeed}, or NaN. */
+    public double plannedSpeed() {
+        synchronized (lock) {
+            return plannedSpeed;
+        }
+    }
+
     /** Returns the flight mode of the last heartbeat. */
     public FlightMode mode() {
         synchronized (lock) {
@@ -248,7 +350,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     public CopterStats stats() {
         synchronized (lock) {
             return new CopterStats(link.stats(), heartbeats, linkLosses, reopens,
-                    modes.retries(), commands.resends(), streamRequests, badPositions);
+                    modes.retries(), commands.resends(), streamRequests, badPositions, reboots);
         }
     }
 
@@ -318,12 +420,39 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         return handed(command(CMD_MISSION_START, 0, 0));
     }
 
+    /**
+     * Plans {@code speed} [m/s]: sent at once in AUTO, GUIDED or RTL (the modes ArduCopter 4.x
+     * takes DO_CHANGE_SPEED in), and again after every switch into AUTO, which in 4.x starts
+     * at WPNAV_SPEED. Returns false for a speed ArduCopter denies or while the link is down.
+     */
     @Override
     public boolean setSpeed(double speed) {
         if (!(speed > 0) || !Double.isFinite(speed)) {
             return false;  // ArduCopter denies a speed <= 0 (notes §2.4)
         }
-        return handed(command(CMD_CHANGE_SPEED, 1, (float) speed, -1, 0));
+        FlightMode now;
+        synchronized (lock) {
+            if (!linkUp) {
+                return false;
+            }
+            plannedSpeed = speed;
+            now = mode;
+        }
+        if (now == FlightMode.AUTO || now == FlightMode.GUIDED || now == FlightMode.RTL) {
+            return handed(applySpeed(speed));
+        }
+        return true;
+    }
+
+    /**
+     * Plans {@code speed} [m/s] and sends DO_CHANGE_SPEED now, with its result: ACCEPTED only
+     * in a mode that takes it (AUTO, GUIDED, RTL in ArduCopter 4.x; any mode in 3.5.7).
+     */
+    public CompletableFuture<CommandResult> applySpeed(double speed) {
+        synchronized (lock) {
+            plannedSpeed = speed;
+        }
+        return command(CMD_CHANGE_SPEED, 1, (float) speed, -1, 0);
     }
 
     /**
@@ -550,6 +679,9 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
             return;
         }
         heartbeats++;
+        steadyHeartbeats = linkUp && now - lastHeartbeat <= STEADY_GAP
+                ? steadyHeartbeats + 1 : 1;
+        steady |= steadyHeartbeats >= STEADY_HEARTBEATS;
         lastHeartbeat = now;
         silentSince = now;
         FlightMode newMode = FlightMode.fromCustomMode(hb.customMode());
@@ -557,6 +689,13 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         if (newMode != mode) {
             CopterEvent e = new CopterEvent.ModeChanged(now, mode, newMode);
             after.add(() -> emit(e));
+            if (newMode == FlightMode.AUTO && !Double.isNaN(plannedSpeed)) {
+                speedTries = 0;
+                speedOutcome = null;
+                speedDueAt = now;  // ArduCopter 4.x starts AUTO at WPNAV_SPEED
+            } else if (newMode != FlightMode.AUTO) {
+                speedDueAt = Long.MAX_VALUE;
+            }
             mode = newMode;
         }
         List<ModeChanger.Outcome> done = new ArrayList<>();
@@ -604,8 +743,16 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
             CopterEvent e = new CopterEvent.ItemReached(now, r.seq());
             after.add(() -> emit(e));
         } else if (p instanceof Statustext s) {
-            CopterEvent e = new CopterEvent.StatusText(now, Enums.value(s.severity()), s.text());
+            String text = s.text() == null ? "" : s.text().trim();
+            if (text.startsWith("PreArm:") || text.startsWith("Arm:")) {
+                lastArmingText = text;
+            }
+            CopterEvent e = new CopterEvent.StatusText(now, Enums.value(s.severity()), text);
             after.add(() -> emit(e));
+        } else if (p instanceof EkfStatusReport r) {
+            ekfFlags = Enums.value(r.flags(), 0);
+        } else if (p instanceof SystemTime t) {
+            onAutopilotTime(t.timeBootMs(), now, after);
         } else if (p instanceof MissionRequest || p instanceof MissionRequestInt
                 || p instanceof MissionAck || p instanceof MissionCount
                 || p instanceof MissionItemInt) {
@@ -614,6 +761,23 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
             }
         }
         return null;
+    }
+
+    private void onAutopilotTime(long bootMillis, long now, List<Runnable> after) {
+        if (lastBootMillis != Long.MIN_VALUE
+                && bootMillis < lastBootMillis - AutopilotClock.REBOOT_STEP_MILLIS) {
+            reboots++;
+            CopterEvent e = new CopterEvent.Rebooted(now, lastBootMillis, bootMillis);
+            after.add(() -> emit(e));
+            ekfFlags = -1;  // what it knew went with the reboot
+            requestStreams(now);
+        }
+        lastBootMillis = bootMillis;
+        after.add(() -> {
+            for (LongConsumer l : timeListeners) {
+                l.accept(bootMillis);
+            }
+        });
     }
 
     private void onHome(HomePosition h) {
@@ -664,8 +828,9 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         streamRequests++;
         long positionUs = Math.round(positionPeriod / 1000.0);
         int[] ids = {MSG_GLOBAL_POSITION_INT, MSG_GPS_RAW_INT, MSG_SYS_STATUS,
-            MSG_MISSION_CURRENT, MSG_HOME_POSITION};
-        long[] intervalsUs = {positionUs, 1_000_000, 1_000_000, 1_000_000, 5_000_000};
+            MSG_MISSION_CURRENT, MSG_HOME_POSITION, MSG_SYSTEM_TIME, MSG_EKF_STATUS_REPORT};
+        long[] intervalsUs = {positionUs, 1_000_000, 1_000_000, 1_000_000, 5_000_000,
+            1_000_000, 1_000_000};
         for (int i = 0; i < ids.length; i++) {
             link.send(PendingCommands.commandLong(vehicle, CMD_SET_MESSAGE_INTERVAL, 0, ids[i],
                     intervalsUs[i]));
@@ -674,6 +839,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         int rate = (int) Math.max(1, Math.round(config.positionRate()));
         link.send(dataStream(STREAM_POSITION, rate));
         link.send(dataStream(STREAM_EXTENDED_STATUS, 1));
+        link.send(dataStream(STREAM_EXTRA3, 1));  // SYSTEM_TIME and EKF_STATUS_REPORT
     }
 
     private RequestDataStream dataStream(int stream, int rate) {
@@ -715,7 +881,8 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
                         .mavlinkVersion(3)
                         .build());
             }
-            if (linkUp && now - lastHeartbeat > heartbeatTimeout) {
+            long timeout = steady ? heartbeatTimeout : bootHeartbeatTimeout;
+            if (linkUp && now - lastHeartbeat > timeout) {
                 loseLink(now, String.format(java.util.Locale.ROOT, "no heartbeat for %.1f s",
                         (now - lastHeartbeat) / 1e9), after, commandsDone);
             }
@@ -736,10 +903,41 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
                 if (home == null && now - homeRequestedAt > 2 * SECOND) {
                     requestHome(now);
                 }
+                keepSpeed(now, commandsDone);
             }
         }
         finishCommands(commandsDone);
         after.forEach(Runnable::run);
+    }
+
+    /** Sends the planned speed when AUTO has started, again after a refusal (3 tries). */
+    private void keepSpeed(long now, List<PendingCommands.Done> commandsDone) {
+        if (now < speedDueAt || mode != FlightMode.AUTO || Double.isNaN(plannedSpeed)
+                || (speedSent != null && !speedSent.isDone())) {
+            return;
+        }
+        speedTries++;
+        speedDueAt = now + SECOND;
+        double speed = plannedSpeed;
+        CompletableFuture<CommandResult> f = commands.send(vehicle, CMD_CHANGE_SPEED,
+                new float[] {1, (float) speed, -1, 0}, now, commandsDone);
+        speedSent = f;
+        f.thenAccept(r -> {
+            CopterEvent refused = null;
+            synchronized (lock) {
+                if (r == CommandResult.ACCEPTED) {
+                    speedDueAt = Long.MAX_VALUE;
+                    speedOutcome = r;
+                } else if (speedTries >= SPEED_TRIES) {
+                    speedDueAt = Long.MAX_VALUE;
+                    speedOutcome = r;
+                    refused = new CopterEvent.SpeedNotApplied(clock.nanoTime(), speed, r);
+                }
+            }
+            if (refused != null) {
+                emit(refused);
+            }
+        });
     }
 
     private void reopenIfSilent(long now) {
@@ -755,6 +953,8 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     private void loseLink(long now, String reason, List<Runnable> after,
             List<PendingCommands.Done> commandsDone) {
         linkUp = false;
+        steady = false;
+        steadyHeartbeats = 0;
         linkLosses++;
         CopterEvent e = new CopterEvent.LinkChanged(now, false, reason);
         after.add(() -> emit(e));

@@ -247,6 +247,9 @@ class MavlinkCopterTest {
     @Test
     void aLostHeartbeatIsReportedInThreeSecondsAndCommandsAreRefused() throws Exception {
         connect(MavlinkCopterConfig.DEFAULTS);
+        // Three seconds once the link is steady (five heartbeats); a boot gap before that is
+        // given 5 s (AutopilotStartupTest).
+        assertThat(TestVehicle.await(8, copter::linkSteady)).isTrue();
         vehicle.silent(true);
         long silentAt = System.nanoTime();
         assertThat(TestVehicle.await(6, () -> !copter.linkUp())).isTrue();
@@ -279,6 +282,7 @@ class MavlinkCopterTest {
     @Test
     void aSilentTcpLinkIsReopened() throws Exception {
         connect(MavlinkCopterConfig.DEFAULTS.withTimeouts(1.0, 2.0));
+        assertThat(TestVehicle.await(8, copter::linkSteady)).isTrue();
         vehicle.silent(true);
         assertThat(TestVehicle.await(6, () -> copter.stats().reopens() >= 1)).isTrue();
         vehicle.silent(false);

@@ -193,6 +193,9 @@ class PymavlinkVehicleTest {
         int port = ScriptedVehicle.freeTcpPort();
         vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + port, HOME_ARG);
         connect("tcp:127.0.0.1:" + port);
+        // The 3 s count once the link is steady (five heartbeats in a row); before, a boot
+        // gap is given 5 s (AutopilotStartupTest).
+        assertThat(TestVehicle.await(8, copter::linkSteady)).isTrue();
         // The silence starts between sentAt and silentAt (the peer's line reaches us late on
         // a loaded host): lower bounds count from the first, upper bounds from the second.
         long sentAt = System.nanoTime();

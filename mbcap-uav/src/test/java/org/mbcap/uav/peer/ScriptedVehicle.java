@@ -78,12 +78,22 @@ public final class ScriptedVehicle implements AutoCloseable {
      */
     public static ScriptedVehicle start(String connect, String home) throws IOException,
             InterruptedException {
+        return start(connect, home, 1.0);
+    }
+
+    /**
+     * Starts the vehicle as {@link #start(String, String)} does, its clock (time_boot_ms)
+     * running {@code clockRate} times the wall, as a SITL sped up that much.
+     */
+    public static ScriptedVehicle start(String connect, String home, double clockRate)
+            throws IOException, InterruptedException {
         Path module = moduleDir();
         Path logDir = Files.createDirectories(module.resolve("target"));
         Path log = Files.createTempFile(logDir, "scripted-vehicle-", ".log");
         ProcessBuilder pb = new ProcessBuilder(python().toString(), "-u",
                 module.resolve("src/test/resources/pymavlink/scripted_vehicle.py").toString(),
-                "--connect", connect, "--home", home)
+                "--connect", connect, "--home", home, "--clock-rate",
+                Double.toString(clockRate))
                 .redirectError(log.toFile());
         pb.environment().put("MAVLINK20", "1");
         ScriptedVehicle v = new ScriptedVehicle(pb.start(), log);
@@ -109,7 +119,10 @@ public final class ScriptedVehicle implements AutoCloseable {
         }
     }
 
-    /** Sends one command line (see the script: silent, reach, garbage, drop, quit). */
+    /**
+     * Sends one command line (see the script: silent, reach, garbage, drop, prearm, ekf,
+     * refuse-speed, fly, reboot, quit).
+     */
     public void send(String line) {
         stdin.println(line);
     }
