@@ -19,6 +19,7 @@ import org.mbcap.log.JsonlEventLog;
 import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.uav.mavlink.CopterEvent;
+import org.mbcap.uav.mavlink.CopterEventRecord;
 
 /**
  * What a deployed UAV writes to its log folder: {@code events.jsonl} (protocol events, copter
@@ -88,29 +89,9 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
         events.onEvent(event);
     }
 
-    /** Writes a copter event (link, mode, command, mission item, status text). */
+    /** Writes a copter event (link, mode, command, mission item, status text, reboot). */
     public void onCopterEvent(CopterEvent e) {
-        if (e instanceof CopterEvent.LinkChanged l) {
-            record(l.timeNanos(), l.up() ? "link_up" : "link_lost", "reason", l.reason());
-        } else if (e instanceof CopterEvent.ModeChanged m) {
-            record(m.timeNanos(), "mode", "from", m.from().name(), "to", m.to().name());
-        } else if (e instanceof CopterEvent.ModeNotConfirmed m) {
-            record(m.timeNanos(), "mode_not_confirmed", "wanted", m.wanted().name(), "reason",
-                    m.reason());
-        } else if (e instanceof CopterEvent.CommandDone c) {
-            record(c.timeNanos(), "command_done", "command", c.command(), "result",
-                    c.result().name());
-        } else if (e instanceof CopterEvent.ItemReached r) {
-            record(r.timeNanos(), "reached", "seq", r.seq());
-        } else if (e instanceof CopterEvent.StatusText s) {
-            record(s.timeNanos(), "statustext", "severity", s.severity(), "text", s.text());
-        } else if (e instanceof CopterEvent.Rebooted r) {
-            record(r.timeNanos(), "fc_rebooted", "from_ms", r.fromMillis(), "to_ms",
-                    r.toMillis());
-        } else if (e instanceof CopterEvent.SpeedNotApplied n) {
-            record(n.timeNanos(), "speed_not_applied", "speed", n.speed(), "result",
-                    n.result().name());
-        }
+        CopterEventRecord.write(e, this::record);
     }
 
     /** Writes one line of {@code path.csv}. */

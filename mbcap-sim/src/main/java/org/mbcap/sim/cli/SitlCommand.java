@@ -7,10 +7,14 @@ import java.net.UnknownHostException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.runtime.Clock;
+import org.mbcap.sim.sitl.BootTimeline;
+import org.mbcap.sim.sitl.FirmwareProfile;
 import org.mbcap.sim.sitl.HomeLocation;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlServer;
@@ -27,8 +31,12 @@ import picocli.CommandLine.Spec;
         versionProvider = VersionProvider.class,
         header = "Serves virtual copters over MAVLink, the way ArduPilot SITL does.",
         description = {"Copter i (from 0) listens on TCP port BASE + 10*i as sysid i+1, "
-                + "compid 1, MAVLink2, and answers as ArduCopter 4.x: heartbeat at 1 Hz, "
-                + "telemetry once requested, commands, modes, missions, parameters. Runs "
+                + "compid 1, and answers as ArduCopter 3.5.7 (--vehicle arducopter-3.5, the "
+                + "default: MAVLink1) or 4.x (--vehicle arducopter-4: MAVLink2): heartbeat at "
+                + "1 Hz, telemetry once requested, commands, modes, missions, parameters. Like "
+                + "SITL, a copter boots when its first client connects, and starts up as the "
+                + "real one does: armable after about 41 s, arming refused with PreArm texts "
+                + "until then (--boot-scale 0.1 is ten times quicker, 0 ready at once). Runs "
                 + "until Ctrl-C, or for --duration seconds. See docs/sitl.md.", ""},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:stopped after --duration", "1:internal error", "2:bad command line",
@@ -69,6 +77,23 @@ public final class SitlCommand implements Callable<Integer> {
                     + "${DEFAULT-VALUE}).")
     private String bind;
 
+    @Option(names = "--vehicle", paramLabel = "NAME", defaultValue = "arducopter-3.5",
+            description = "The flight controller's behaviour: arducopter-3.5 (ArduCopter "
+                    + "3.5.7, the paper's; default) or arducopter-4 (start-up, MAVLink version, "
+                    + "acks and speed rules as measured, docs/sitl.md).")
+    private String vehicle;
+
+    @Option(names = "--boot-scale", paramLabel = "F", defaultValue = "1",
+            description = "Every start-up time times F, in [0, 1]: 1 as measured (armable "
+                    + "after about 41 s), 0.1 ten times quicker, 0 ready at once (default: "
+                    + "${DEFAULT-VALUE}).")
+    private double bootScale;
+
+    @Option(names = "--unarmable", paramLabel = "N", description = "Copter N (from 1) refuses "
+            + "to arm for ever (\"" + FirmwareProfile.UNARMABLE_TEXT + "\"), to try what a "
+            + "client does then; repeatable.")
+    private List<Integer> unarmable = new ArrayList<>();
+
     @Option(names = "--duration", paramLabel = "SECONDS",
             description = "Stop after this many wall-clock seconds (default: run until "
                     + "Ctrl-C).")
@@ -100,9 +125,13 @@ public final class SitlCommand implements Callable<Integer> {
             stopped.countDown();
         }, "mbcap-sim-sitl-shutdown");
         Runtime.getRuntime().addShutdownHook(hook);
-        out.printf(Locale.ROOT, "mbcap-sim %s sitl: %d virtual cop%s, speedup %s, MAVLink2%n",
-                VersionProvider.version(), server.count(), server.count() == 1 ? "ter" : "ters",
-                trim(speedup));
+        BootTimeline boot = options.bootTimeline();
+        out.printf(Locale.ROOT, "mbcap-sim %s sitl: %d virtual cop%s, speedup %s, %s (%s), "
+                + "armable %s after its first connection%n", VersionProvider.version(),
+                server.count(), server.count() == 1 ? "ter" : "ters", trim(speedup),
+                options.firmware().id(), options.firmware().mavlink1() ? "MAVLink1" : "MAVLink2",
+                boot.armable() == 0 ? "at once" : String.format(Locale.ROOT, "%.1f s",
+                        boot.armable()));
         for (int i = 0; i < server.count(); i++) {
             out.printf(Locale.ROOT, "copter %d: tcp:%s:%d sysid %d compid 1 home %s%n", i + 1,
                     options.bind().getHostAddress(), server.port(i), i + 1,
@@ -146,13 +175,18 @@ public final class SitlCommand implements Callable<Integer> {
         } catch (UnknownHostException e) {
             throw new IllegalArgumentException("--bind: unknown address '" + bind + "'");
         }
+        FirmwareProfile firmware = FirmwareProfile.byName(vehicle);
+        Set<Integer> refusing = new TreeSet<>();
+        for (int n : unarmable) {
+            refusing.add(n - 1);
+        }
         Object lock = new Object();
         return new SitlOptions(count, parsed, spacing, speedup, address, basePort, line -> {
             synchronized (lock) {
                 err.println(line);
                 err.flush();
             }
-        });
+        }, firmware, bootScale, refusing);
     }
 
     private static String trim(double v) {

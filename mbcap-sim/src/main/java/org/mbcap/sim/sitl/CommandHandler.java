@@ -20,6 +20,10 @@ import org.mbcap.geo.UtmPoint;
  * current item, reposition, yaw, message intervals and one-off messages (HOME_POSITION,
  * AUTOPILOT_VERSION, the streamed ones). Anything else is UNSUPPORTED. Commands that send a
  * message send it before the ACK, as ArduPilot queues it.
+ *
+ * <p>As the copter's firmware ({@link FirmwareProfile}) does: ArduCopter 3.5.7 has no
+ * DO_SET_MODE, SET/GET_MESSAGE_INTERVAL or REQUEST_MESSAGE (UNSUPPORTED); both FAIL
+ * GET_HOME_POSITION until home is set (arducopter-measured.md §8).
  */
 final class CommandHandler {
 
@@ -64,6 +68,11 @@ final class CommandHandler {
 
     private MavResult common(int cmd, float p1, float p2, float p3, float p4, float p7,
             long now) {
+        FirmwareProfile firmware = copter.firmware();
+        if ((cmd == 176 && !firmware.doSetMode())
+                || ((cmd == 510 || cmd == 511 || cmd == 512) && !firmware.messageIntervals())) {
+            return MavResult.MAV_RESULT_UNSUPPORTED;
+        }
         return switch (cmd) {
             case 400 -> armDisarm(p1, p2);
             case 22 -> copter.takeoff(p7);                                  // NAV_TAKEOFF
@@ -80,7 +89,9 @@ final class CommandHandler {
             case 511 -> setInterval((long) p1, (long) p2, now);             // SET_MESSAGE_INTERVAL
             case 510 -> getInterval((long) p1);                             // GET_MESSAGE_INTERVAL
             case 512 -> requestMessage((long) p1);                          // REQUEST_MESSAGE
-            case 410 -> requestMessage(StreamedMessage.HOME_POSITION.messageId()); // GET_HOME_POS.
+            case 410 -> copter.homeSet()                                    // GET_HOME_POSITION
+                    ? requestMessage(StreamedMessage.HOME_POSITION.messageId())
+                    : MavResult.MAV_RESULT_FAILED;
             case 520 -> requestMessage(148);                    // REQUEST_AUTOPILOT_CAPABILITIES
             default -> MavResult.MAV_RESULT_UNSUPPORTED;
         };
@@ -119,7 +130,7 @@ final class CommandHandler {
 
     private MavResult requestMessage(long messageId) {
         if (messageId == 148) {
-            link.send(VehicleIdentity.autopilotVersion(copter.systemId()));
+            link.send(VehicleIdentity.autopilotVersion(copter.systemId(), copter.firmware()));
             return MavResult.MAV_RESULT_ACCEPTED;
         }
         if (messageId == 0) {
@@ -130,7 +141,10 @@ final class CommandHandler {
         if (m.isEmpty()) {
             return MavResult.MAV_RESULT_FAILED;
         }
-        link.send(TelemetryMessages.encode(m.get(), copter.state()));
+        Object message = TelemetryMessages.encode(m.get(), copter.state(), copter.firmware());
+        if (message != null) {
+            link.send(message);  // no HOME_POSITION before home is set: ACCEPTED all the same
+        }
         return MavResult.MAV_RESULT_ACCEPTED;
     }
 

@@ -46,6 +46,10 @@ import org.mbcap.runtime.Clock;
  * keeps rates per link). Bad input (garbage, truncated frames, unknown ids, bad CRCs) is skipped
  * and counted in {@link LinkStats}; a message that cannot be handled is counted and logged in
  * one line; neither ends the session. It ends when the peer closes or the server stops.
+ *
+ * <p>As the copter's firmware does ({@link FirmwareProfile}): frames in MAVLink1 or 2, nothing
+ * at all while the copter boots or is in its boot's silence (what comes in then is not
+ * answered), the banner with the first heartbeat, and SET_MODE acknowledged or not.
  */
 public final class MavlinkSession implements Link, AutoCloseable {
 
@@ -70,12 +74,14 @@ public final class MavlinkSession implements Link, AutoCloseable {
     private final CommandHandler commands;
     private final BlockingQueue<Object> outbox = new ArrayBlockingQueue<>(QUEUE_CAPACITY);
     private final MavlinkConnection connection;
+    private final FrameWriter frames;
     private final Thread reader;
     private final Thread writer;
     private final AtomicBoolean closed = new AtomicBoolean();
     private long nextHeartbeat = Long.MIN_VALUE;
     private boolean warnedRequest;
     private boolean warnedItem;
+    private boolean bannered;
 
     /**
      * Wraps a connected socket; {@link #start} begins the exchange.
@@ -98,6 +104,8 @@ public final class MavlinkSession implements Link, AutoCloseable {
         this.connection = MavlinkConnection.builder(new CountingInputStream(
                 new BufferedInputStream(socket.getInputStream()), stats),
                 socket.getOutputStream()).defaultDialect(new ArdupilotmegaDialect()).build();
+        this.frames = new FrameWriter(connection, socket.getOutputStream(),
+                copter.firmware().mavlink1());
         this.commands = new CommandHandler(copter, streams, this);
         this.reader = new Thread(this::readLoop, "sitl-" + copter.systemId() + "-read-"
                 + socket.getPort());
@@ -107,9 +115,9 @@ public final class MavlinkSession implements Link, AutoCloseable {
         writer.setDaemon(true);
     }
 
-    /** Sends the boot banner and starts reading and writing. */
+    /** Starts reading and writing; the first connection starts the copter's boot. */
     public void start() {
-        VehicleIdentity.banner().forEach(this::send);
+        copter.connected(clock.nanoTime());
         copter.attach(this);
         writer.start();
         reader.start();
@@ -142,6 +150,13 @@ public final class MavlinkSession implements Link, AutoCloseable {
      */
     public void tick(long now) {
         List<StreamedMessage> due = streams.due(now);
+        if (copter.silent(now)) {
+            return;  // booting, or the boot's silence: nothing at all (arducopter-measured §7)
+        }
+        if (!bannered) {
+            bannered = true;
+            VehicleIdentity.banner(copter.firmware(), copter.usingGps()).forEach(this::send);
+        }
         boolean heartbeat = now >= nextHeartbeat;
         if (heartbeat) {
             // Keep the 1 Hz cadence; after a held-up tick, one heartbeat, not a burst.
@@ -157,7 +172,10 @@ public final class MavlinkSession implements Link, AutoCloseable {
             send(TelemetryMessages.heartbeat(s));
         }
         for (StreamedMessage m : due) {
-            send(TelemetryMessages.encode(m, s));
+            Object message = TelemetryMessages.encode(m, s, copter.firmware());
+            if (message != null) {
+                send(message);
+            }
         }
     }
 
@@ -183,7 +201,7 @@ public final class MavlinkSession implements Link, AutoCloseable {
         try {
             while (!closed.get()) {
                 Object payload = outbox.take();
-                connection.send2(copter.systemId(), COMPONENT_ID, payload);
+                frames.send(copter.systemId(), COMPONENT_ID, payload);
                 stats.countSent();
             }
         } catch (InterruptedException e) {
@@ -231,7 +249,7 @@ public final class MavlinkSession implements Link, AutoCloseable {
         Object p = m.getPayload();
         Sender from = new Sender(this, m.getOriginSystemId(), m.getOriginComponentId());
         long now = clock.nanoTime();
-        if (p instanceof Heartbeat) {
+        if (p instanceof Heartbeat || copter.silent(now)) {
             return;
         }
         if (p instanceof CommandLong c) {
@@ -251,7 +269,9 @@ public final class MavlinkSession implements Link, AutoCloseable {
             if (forUs(s.targetSystem(), 0)) {
                 MavResult r = (value(s.baseMode()) & ModeRules.CUSTOM_MODE_ENABLED) != 0
                         ? copter.setMode(s.customMode()) : MavResult.MAV_RESULT_UNSUPPORTED;
-                send(CommandHandler.ack(from, 11, r));
+                if (copter.firmware().acksSetMode()) {
+                    send(CommandHandler.ack(from, 11, r));  // 3.5.7 acknowledges, 4.7 does not
+                }
             }
         } else if (p instanceof ParamRequestList r) {
             if (forUs(r.targetSystem(), r.targetComponent())) {

@@ -30,6 +30,10 @@ import org.mbcap.sim.copter.Wind;
  * it; every method takes its lock, and messages go out through {@link Link#send}, which never
  * blocks.
  *
+ * <p>Its firmware ({@link FirmwareProfile}) decides what differs between ArduCopter versions:
+ * the start-up counted from the first connection ({@link BootSequence}: silence, fix, home,
+ * EKF, arming refused with PreArm texts until armable), and the speed rules.
+ *
  * <p>Differs from ArduCopter: no RC, so AUTO entered on the ground waits for a throttle that
  * never comes (as SITL with the throttle low) unless MISSION_START or AUTO_OPTIONS bit 1 start
  * it; DO_* mission items are stored and downloaded but not executed; STABILIZE, CIRCLE and
@@ -48,6 +52,8 @@ public final class SitlCopter {
     private static final int HOVER_THROTTLE = 36;
 
     private final int systemId;
+    private final FirmwareProfile firmware;
+    private final BootSequence startup;
     private final GeoFrame geo;
     private final LocalFrame ekf;
     private final long bootNanos;
@@ -74,6 +80,7 @@ public final class SitlCopter {
     private int lastCurrent = -1;
     private UtmPoint guidedTarget;
     private boolean warnedTargets;
+    private FlightMode announcedMode;
 
     /**
      * Boots a copter standing at {@code home}.
@@ -83,10 +90,16 @@ public final class SitlCopter {
      * @param geo the server's plane
      * @param bootNanos the vehicle time it boots at [ns]
      * @param bootUnixMicros the UTC time it boots at [µs since 1970]
+     * @param firmware how its flight controller behaves
+     * @param timeline its start-up (the firmware's, maybe scaled)
+     * @param unarmable whether it refuses to arm for ever (a fault to try a run with)
      */
     public SitlCopter(int systemId, HomeLocation home, GeoFrame geo, long bootNanos,
-            long bootUnixMicros) {
+            long bootUnixMicros, FirmwareProfile firmware, BootTimeline timeline,
+            boolean unarmable) {
         this.systemId = systemId;
+        this.firmware = firmware;
+        this.startup = new BootSequence(firmware, timeline, unarmable);
         this.geo = geo;
         this.home = home;
         this.homePlane = geo.toPlane(home.point());
@@ -109,6 +122,35 @@ public final class SitlCopter {
     /** Returns the MAVLink sysid. */
     public int systemId() {
         return systemId;
+    }
+
+    /** Returns how its flight controller behaves. */
+    public FirmwareProfile firmware() {
+        return firmware;
+    }
+
+    /**
+     * A link connected at vehicle time {@code now}: the first starts the boot, as SITL waits
+     * for its TCP client before it starts.
+     */
+    public synchronized void connected(long now) {
+        startup.connected(now);
+    }
+
+    /** Tells whether the copter sends nothing now: booting before its first heartbeat, or in
+     *  the boot's silence (ArduCopter 3.5.7: 3.2 s, 3.6 s after the connect). */
+    public synchronized boolean silent(long now) {
+        return startup.silent(now);
+    }
+
+    /** Tells whether home is known yet (GET_HOME_POSITION FAILs before). */
+    public synchronized boolean homeSet() {
+        return startup.home(now);
+    }
+
+    /** Tells whether the EKF uses GPS yet. */
+    public synchronized boolean usingGps() {
+        return startup.usingGps(now);
     }
 
     /** Adds a link that hears this copter's broadcasts. */
@@ -151,6 +193,16 @@ public final class SitlCopter {
             broadcast(MissionItemReached.builder().seq(seq).build());
         }
         reachedNow.clear();
+        for (String text : startup.dueTexts(now)) {
+            broadcastText(MavSeverity.MAV_SEVERITY_INFO, text);
+        }
+        FlightMode shown = reportedMode();
+        if (shown != announcedMode) {
+            if (announcedMode != null && firmware.heartbeatOnModeChange() && !startup.silent(now)) {
+                broadcast(TelemetryMessages.heartbeat(stateLocked()));  // 4.x: at once
+            }
+            announcedMode = shown;
+        }
         int current = currentSeq();
         if (current != lastCurrent) {
             if (missionStarted && current > 0 && model.mode() == FlightMode.AUTO
@@ -206,7 +258,8 @@ public final class SitlCopter {
         return new VehicleState(boot / 1_000_000, bootUnixMicros + boot / 1000, g,
                 p.z() - homePlane.z(), ekf.toNed(p), ekf.vectorToNed(vx, vy, vz), heading, roll,
                 pitch, throttle, reportedMode(), model.armed(), landed, currentSeq(),
-                store.count() - 1, missionState(), home.point(), ekf.toNed(homePlane));
+                store.count() - 1, missionState(), home.point(), ekf.toNed(homePlane),
+                startup.fix(now), startup.home(now), startup.ekfFlags(now), startup.armable(now));
     }
 
     /** Returns the flight mode the copter reports. */
@@ -337,11 +390,17 @@ public final class SitlCopter {
         }
         holdAs = null;
         if (model.willFly()) {
+            if (!firmware.speedInAnyMode() && reportedMode() != FlightMode.AUTO) {
+                resetSpeed();  // 4.x ModeAuto::init: AUTO starts at WPNAV_SPEED
+            }
             if (!model.resumeMission()) {
                 return modeFailed("AUTO", "init failed");
             }
             missionStarted = true;
             return MavResult.MAV_RESULT_ACCEPTED;
+        }
+        if (!firmware.speedInAnyMode() && reportedMode() != FlightMode.AUTO) {
+            resetSpeed();  // 4.x ModeAuto::init: AUTO starts at WPNAV_SPEED
         }
         boolean armed = model.willBeArmed();
         if (armed && !model.mission().startsWithTakeoff()) {
@@ -355,6 +414,10 @@ public final class SitlCopter {
             missionStarted = true;
         }
         return MavResult.MAV_RESULT_ACCEPTED;
+    }
+
+    private void resetSpeed() {
+        model.setSpeed(Math.max(1, Math.min(15, params.value("WPNAV_SPEED") / 100.0)));
     }
 
     /**
@@ -386,6 +449,13 @@ public final class SitlCopter {
     public synchronized MavResult arm() {
         if (model.willBeArmed()) {
             return MavResult.MAV_RESULT_ACCEPTED;
+        }
+        if (!startup.armable(now)) {
+            // The pre-arm checks of a starting autopilot (arducopter-measured.md §7).
+            for (String text : startup.refusal(now)) {
+                broadcastText(MavSeverity.MAV_SEVERITY_CRITICAL, text);
+            }
+            return MavResult.MAV_RESULT_FAILED;
         }
         FlightMode m = reportedMode();
         int autoOptions = (int) params.value("AUTO_OPTIONS");
@@ -446,17 +516,20 @@ public final class SitlCopter {
 
     /**
      * MAV_CMD_DO_CHANGE_SPEED: speed type 0 or 1 (ground) sets the planned horizontal speed
-     * (clamped to the model's 1-15 m/s), 2 and 3 the climb and descent speeds, in AUTO, GUIDED
-     * and RTL; speeds not above 0 are DENIED; WPNAV_SPEED itself is unchanged, as in ArduPilot.
+     * (clamped to the model's 1-15 m/s), 2 and 3 the climb and descent speeds. ArduCopter 4.x
+     * takes it in AUTO, GUIDED and RTL only, DENIES a speed not above 0, and starts AUTO at
+     * WPNAV_SPEED again; 3.5.7 takes it in any mode and keeps it, and FAILs a speed not
+     * above 0. The WPNAV_SPEED parameter itself is unchanged.
      */
     public synchronized MavResult changeSpeed(float type, float speed) {
         if (!(speed > 0)) {
-            return MavResult.MAV_RESULT_DENIED;
+            return firmware.speedInAnyMode() ? MavResult.MAV_RESULT_FAILED
+                    : MavResult.MAV_RESULT_DENIED;
         }
         FlightMode m = reportedMode();
         boolean navigates = m == FlightMode.AUTO || m == FlightMode.GUIDED || m == FlightMode.RTL;
-        if (!navigates) {
-            return MavResult.MAV_RESULT_FAILED;
+        if (!navigates && !firmware.speedInAnyMode()) {
+            return MavResult.MAV_RESULT_FAILED;  // 4.x: Mode::set_speed_xy_cms is false
         }
         int t = (int) type;
         boolean ok;

@@ -2,6 +2,7 @@ package org.mbcap.sim.sitl;
 
 import java.net.InetAddress;
 import java.util.List;
+import java.util.Set;
 import java.util.function.Consumer;
 
 /**
@@ -16,14 +17,27 @@ import java.util.function.Consumer;
  * @param basePort copter i listens on basePort + 10·i (SITL's layout from 5760); 0 gives each
  *     copter a free port, for tests
  * @param log where one-line reports go (connections, bad input, errors)
+ * @param firmware how the copters' flight controllers behave ({@code --vehicle}; ArduCopter
+ *     3.5.7's start-up and MAVLink by default)
+ * @param bootScale every start-up time times this, in [0, 1] ({@code --boot-scale}): 1 as
+ *     measured (armable after about 41 s), 0.1 ten times quicker, 0 ready at once
+ * @param unarmable the copters (from 0) that refuse to arm for ever ({@code --unarmable})
  */
 public record SitlOptions(int count, List<HomeLocation> homes, double spacing, double speedup,
-        InetAddress bind, int basePort, Consumer<String> log) {
+        InetAddress bind, int basePort, Consumer<String> log, FirmwareProfile firmware,
+        double bootScale, Set<Integer> unarmable) {
 
     /** SITL's first MAVLink port (SERIAL0, {@code tcp:0}). */
     public static final int SITL_BASE_PORT = 5760;
     /** The most copters: sysids 1..254. */
     public static final int MAX_COUNT = 254;
+
+    /** Options with the default firmware (ArduCopter 3.5.7) and its measured start-up. */
+    public SitlOptions(int count, List<HomeLocation> homes, double spacing, double speedup,
+            InetAddress bind, int basePort, Consumer<String> log) {
+        this(count, homes, spacing, speedup, bind, basePort, log, FirmwareProfile.defaults(), 1,
+                Set.of());
+    }
 
     /** Checks the numbers, each error naming the option. */
     public SitlOptions {
@@ -45,9 +59,36 @@ public record SitlOptions(int count, List<HomeLocation> homes, double spacing, d
             throw new IllegalArgumentException("--base-port " + basePort + " leaves no room for "
                     + count + " copters 10 ports apart (the last must be <= 65535)");
         }
-        if (bind == null || log == null) {
-            throw new IllegalArgumentException("bind address and log are required");
+        if (bind == null || log == null || firmware == null) {
+            throw new IllegalArgumentException("bind address, log and firmware are required");
         }
+        if (!(bootScale >= 0 && bootScale <= 1)) {
+            throw new IllegalArgumentException("--boot-scale must be in [0, 1]: " + bootScale);
+        }
+        unarmable = Set.copyOf(unarmable);
+        for (int i : unarmable) {
+            if (i < 0 || i >= count) {
+                throw new IllegalArgumentException("--unarmable " + (i + 1) + ": there are "
+                        + count + " copters");
+            }
+        }
+    }
+
+    /** Returns these options with {@code newFirmware}, its start-up times {@code scale}. */
+    public SitlOptions withFirmware(FirmwareProfile newFirmware, double scale) {
+        return new SitlOptions(count, homes, spacing, speedup, bind, basePort, log,
+                newFirmware, scale, unarmable);
+    }
+
+    /** Returns these options with copters {@code indices} (from 0) unable to arm. */
+    public SitlOptions withUnarmable(Set<Integer> indices) {
+        return new SitlOptions(count, homes, spacing, speedup, bind, basePort, log, firmware,
+                bootScale, indices);
+    }
+
+    /** Returns the start-up every copter goes through: the firmware's, scaled. */
+    public BootTimeline bootTimeline() {
+        return firmware.boot().scaled(bootScale);
     }
 
     /** Returns the port copter {@code i} asks for (0 for any free one). */

@@ -16,8 +16,9 @@ import org.mbcap.runtime.Clock;
 
 /**
  * Serves virtual copters the way ArduPilot's SITL does (mavlink-notes §2.2): copter i on TCP
- * port 5760 + 10·i, sysid i + 1, compid 1, MAVLink2, any number of ground-station connections
- * per port, each a {@link MavlinkSession}; a client may disconnect and come back. One
+ * port 5760 + 10·i, sysid i + 1, compid 1, MAVLink1 or 2 as the firmware speaks
+ * ({@link FirmwareProfile}), booting from the first connection, any number of ground-station
+ * connections per port, each a {@link MavlinkSession}; a client may disconnect and come back. One
  * scheduler thread steps every copter's physics on the {@link VehicleClock} and queues each
  * link's heartbeat and telemetry, so no slow client can stall the copters (each link writes on
  * its own thread and drops what it cannot send).
@@ -81,7 +82,8 @@ public final class SitlServer implements AutoCloseable {
     private void boot(long unixMicros) {
         long now = clock.nanoTime();
         for (int i = 0; i < options.count(); i++) {
-            SitlCopter c = new SitlCopter(i + 1, homeOf(i), geo, now, unixMicros);
+            SitlCopter c = new SitlCopter(i + 1, homeOf(i), geo, now, unixMicros,
+                    options.firmware(), options.bootTimeline(), options.unarmable().contains(i));
             copters.add(c);
             sessions.add(new CopyOnWriteArrayList<>());
             int index = i;

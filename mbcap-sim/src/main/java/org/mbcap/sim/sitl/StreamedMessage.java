@@ -24,6 +24,8 @@ public enum StreamedMessage {
     MISSION_CURRENT(42, 2),
     /** VFR_HUD, in EXTRA2. */
     VFR_HUD(74, 11),
+    /** EKF_STATUS_REPORT (ardupilotmega), in EXTRA3. */
+    EKF_STATUS_REPORT(193, 12),
     /** HOME_POSITION, in no group: SET_MESSAGE_INTERVAL or REQUEST_MESSAGE only. */
     HOME_POSITION(242, -1),
     /** EXTENDED_SYS_STATE (landed state), in no group. */

@@ -1,5 +1,7 @@
 package org.mbcap.sim.sitl;
 
+import io.dronefleet.mavlink.ardupilotmega.EkfStatusFlags;
+import io.dronefleet.mavlink.ardupilotmega.EkfStatusReport;
 import io.dronefleet.mavlink.common.Attitude;
 import io.dronefleet.mavlink.common.ExtendedSysState;
 import io.dronefleet.mavlink.common.GlobalPositionInt;
@@ -35,6 +37,8 @@ public final class TelemetryMessages {
     private static final int SENSORS = 1 | 2 | 4 | 8 | 32 | 1024 | 2048 | 4096 | 8192 | 16384
             | 32768 | 65536 | (1 << 20) | (1 << 21) | (1 << 25) | (1 << 28);
     private static final int GEOFENCE = 1 << 20;
+    /** MAV_SYS_STATUS_PREARM_CHECK: 4.x reports it healthy once the pre-arm checks pass. */
+    private static final int PREARM_CHECK = 1 << 28;
 
     private TelemetryMessages() {
     }
@@ -49,10 +53,13 @@ public final class TelemetryMessages {
                 .mavlinkVersion(3).build();
     }
 
-    /** Returns the message {@code m} for state {@code s}. */
-    public static Object encode(StreamedMessage m, VehicleState s) {
+    /**
+     * Returns the message {@code m} for state {@code s} as {@code firmware} sends it, or null
+     * when it sends none yet (HOME_POSITION before home is set).
+     */
+    public static Object encode(StreamedMessage m, VehicleState s, FirmwareProfile firmware) {
         return switch (m) {
-            case SYS_STATUS -> sysStatus();
+            case SYS_STATUS -> sysStatus(s, firmware);
             case SYSTEM_TIME -> SystemTime.builder()
                     .timeUnixUsec(BigInteger.valueOf(s.unixMicros())).timeBootMs(s.timeBootMs())
                     .build();
@@ -69,7 +76,11 @@ public final class TelemetryMessages {
                     .groundspeed((float) s.groundSpeed()).heading(degrees(s.heading()))
                     .throttle(s.throttle()).alt((float) s.position().altitude())
                     .climb((float) s.climbRate()).build();
-            case HOME_POSITION -> homePosition(s);
+            case HOME_POSITION -> s.homeSet() ? homePosition(s) : null;
+            case EKF_STATUS_REPORT -> EkfStatusReport.builder()
+                    .flags(EnumValue.<EkfStatusFlags>create(s.ekfFlags()))
+                    .velocityVariance(0.02f).posHorizVariance(0.01f).posVertVariance(0.01f)
+                    .compassVariance(0.02f).terrainAltVariance(0).build();
             case EXTENDED_SYS_STATE -> ExtendedSysState.builder()
                     .landedState(s.landed() ? MavLandedState.MAV_LANDED_STATE_ON_GROUND
                             : MavLandedState.MAV_LANDED_STATE_IN_AIR).build();
@@ -93,15 +104,24 @@ public final class TelemetryMessages {
                 .timeUsec(BigInteger.valueOf(s.unixMicros())).build();
     }
 
-    private static SysStatus sysStatus() {
-        return SysStatus.builder().onboardControlSensorsPresent(EnumValue.create(SENSORS))
+    private static SysStatus sysStatus(VehicleState s, FirmwareProfile firmware) {
+        // 3.5.7 has no pre-arm bit (MAV_SYS_STATUS_PREARM_CHECK came with 4.x).
+        int present = firmware == FirmwareProfile.ARDUCOPTER_3_5 ? SENSORS & ~PREARM_CHECK
+                : SENSORS;
+        int health = s.prearmOk() ? present : present & ~PREARM_CHECK;
+        return SysStatus.builder().onboardControlSensorsPresent(EnumValue.create(present))
                 .onboardControlSensorsEnabled(EnumValue.<MavSysStatusSensor>create(
-                        SENSORS & ~GEOFENCE))
-                .onboardControlSensorsHealth(EnumValue.create(SENSORS)).load(100)
+                        present & ~GEOFENCE))
+                .onboardControlSensorsHealth(EnumValue.create(health)).load(100)
                 .voltageBattery(0).currentBattery(-1).batteryRemaining(-1).build();
     }
 
     private static GpsRawInt gpsRaw(VehicleState s) {
+        if (!s.gpsFix()) {
+            return GpsRawInt.builder().timeUsec(BigInteger.valueOf(s.unixMicros()))
+                    .fixType(GpsFixType.GPS_FIX_TYPE_NO_FIX).lat(0).lon(0).alt(0).eph(9999)
+                    .epv(65535).vel(0).cog(0).satellitesVisible(0).build();
+        }
         return GpsRawInt.builder().timeUsec(BigInteger.valueOf(s.unixMicros()))
                 .fixType(GpsFixType.GPS_FIX_TYPE_3D_FIX).lat(degE7(s.position().latitudeDeg()))
                 .lon(degE7(s.position().longitudeDeg()))
@@ -112,6 +132,11 @@ public final class TelemetryMessages {
     }
 
     private static GlobalPositionInt globalPosition(VehicleState s) {
+        if (!s.gpsFix()) {
+            // No position yet: ArduPilot sends its zero location (notes §2.3).
+            return GlobalPositionInt.builder().timeBootMs(s.timeBootMs()).lat(0).lon(0).alt(0)
+                    .relativeAlt(0).vx(0).vy(0).vz(0).hdg(centidegrees(s.heading())).build();
+        }
         return GlobalPositionInt.builder().timeBootMs(s.timeBootMs())
                 .lat(degE7(s.position().latitudeDeg())).lon(degE7(s.position().longitudeDeg()))
                 .alt((int) Math.round(s.position().altitude() * 1000))

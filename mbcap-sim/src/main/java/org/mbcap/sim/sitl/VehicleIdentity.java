@@ -30,21 +30,30 @@ final class VehicleIdentity {
     private VehicleIdentity() {
     }
 
-    /** Returns AUTOPILOT_VERSION for sysid {@code systemId}. */
-    static AutopilotVersion autopilotVersion(int systemId) {
+    /** Returns AUTOPILOT_VERSION for sysid {@code systemId} running {@code firmware}. */
+    static AutopilotVersion autopilotVersion(int systemId, FirmwareProfile firmware) {
         return AutopilotVersion.builder().capabilities(EnumValue.create(CAPABILITIES))
-                .flightSwVersion(FLIGHT_SW_VERSION).middlewareSwVersion(0).osSwVersion(0)
+                .flightSwVersion(firmware.flightSwVersion()).middlewareSwVersion(0)
+                .osSwVersion(0)
                 .boardVersion(0).vendorId(0).productId(0)
                 .uid(BigInteger.valueOf(0x6D62_6361_7000L + systemId)).build();
     }
 
-    /** Returns the boot banner. */
-    static List<Statustext> banner() {
-        return List.of(
-                StatusText.of(MavSeverity.MAV_SEVERITY_INFO, "ArduCopter V4.5.7 (mbcap-sim sitl)"),
-                StatusText.of(MavSeverity.MAV_SEVERITY_INFO, "Frame: QUAD/X"),
-                StatusText.of(MavSeverity.MAV_SEVERITY_INFO, "EKF3 IMU0 is using GPS"),
-                StatusText.of(MavSeverity.MAV_SEVERITY_INFO, "EKF3 IMU1 is using GPS"));
+    /**
+     * Returns the banner a link hears first: the firmware's version and frame and, once the
+     * EKF uses GPS, the texts that say so, for an ArduSim-style client that connects later
+     * (real ArduPilot says them once, when it happens; so does this copter while it boots).
+     */
+    static List<Statustext> banner(FirmwareProfile firmware, boolean usingGps) {
+        List<Statustext> out = new java.util.ArrayList<>();
+        for (String line : firmware.banner()) {
+            out.add(StatusText.of(MavSeverity.MAV_SEVERITY_INFO, line));
+        }
+        if (usingGps) {
+            out.add(StatusText.of(MavSeverity.MAV_SEVERITY_INFO, firmware.usingGpsText(0)));
+            out.add(StatusText.of(MavSeverity.MAV_SEVERITY_INFO, firmware.usingGpsText(1)));
+        }
+        return out;
     }
 
     private static int capabilities(MavProtocolCapability... caps) {

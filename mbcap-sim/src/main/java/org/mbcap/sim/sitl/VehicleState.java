@@ -25,12 +25,17 @@ import org.mbcap.geo.GeoPoint;
  * @param missionState MISSION_CURRENT.mission_state (MISSION_STATE: 1 none .. 5 complete)
  * @param home the home position, altitude above mean sea level
  * @param homeLocal the home from the EKF origin, north-east-down [m]
+ * @param gpsFix whether the GPS has a 3-D fix yet (before, positions are 0,0)
+ * @param homeSet whether home is known yet (before, no HOME_POSITION is sent)
+ * @param ekfFlags the EKF_STATUS_REPORT flags
+ * @param prearmOk whether an arm would be accepted (SYS_STATUS's pre-arm check bit, 4.x)
  */
 public record VehicleState(long timeBootMs, long unixMicros, GeoPoint position,
         double relativeAltitude, LocalFrame.Ned local, LocalFrame.Ned velocity, double heading,
         double roll, double pitch, int throttle, FlightMode mode, boolean armed, boolean landed,
         int missionSeq, int missionTotal, int missionState, GeoPoint home,
-        LocalFrame.Ned homeLocal) {
+        LocalFrame.Ned homeLocal, boolean gpsFix, boolean homeSet, int ekfFlags,
+        boolean prearmOk) {
 
     /** Returns the horizontal speed [m/s]. */
     public double groundSpeed() {
