@@ -78,8 +78,9 @@ public final class FlightSteps {
      *
      * @param end the kind of end
      * @param reason what happened, one line
+     * @param timeNanos when: the disarm of a landing, else when it was seen [ns on the clock]
      */
-    public record Outcome(End end, String reason) {
+    public record Outcome(End end, String reason, long timeNanos) {
     }
 
     /**
@@ -310,8 +311,9 @@ public final class FlightSteps {
             }
             return true;
         }, 0, () -> { });
+        long at = landedSince[0] == Long.MIN_VALUE ? clock.nanoTime() : landedSince[0];
         if (!done) {
-            return new Outcome(End.STOPPED, "stopped in flight");
+            return new Outcome(End.STOPPED, "stopped in flight", clock.nanoTime());
         }
         if (failure[0] == null && copter.stats().linkLosses() > losses
                 && !landCommanded[0] && !endsOnGround && !plan.isFinished(
@@ -319,8 +321,8 @@ public final class FlightSteps {
             failure[0] = "the link to the flight controller was lost in flight and it came "
                     + "back disarmed before the mission's end (rebooted?)";
         }
-        return failure[0] == null ? new Outcome(End.LANDED, "landed and disarmed")
-                : new Outcome(End.FAILED, failure[0]);
+        return failure[0] == null ? new Outcome(End.LANDED, "landed and disarmed", at)
+                : new Outcome(End.FAILED, failure[0], at);
     }
 
     /** Tells whether the copter stands on the ground: below 1 m above home, or unknown. */

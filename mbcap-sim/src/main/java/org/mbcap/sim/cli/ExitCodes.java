@@ -15,6 +15,13 @@ public final class ExitCodes {
     public static final int UNAVAILABLE = 4;
     /** The run completed but failed its own check (a collision, a UAV that did not finish). */
     public static final int CHECK_FAILED = 5;
+    /**
+     * A run over MAVLink ended, but some UAV could not fly as planned: its autopilot was not
+     * ready or did not arm within the start-up timeout, its mission upload failed, it lost
+     * its autopilot in flight, or its flight controller rebooted or disarmed in the air. The
+     * summary, metrics.json ({@code failure}) and events.jsonl ({@code flight_failed}) name it.
+     */
+    public static final int UAV_NOT_FLOWN = 6;
     /** The run was interrupted (Ctrl-C); outputs so far are written. */
     public static final int INTERRUPTED = 130;
 

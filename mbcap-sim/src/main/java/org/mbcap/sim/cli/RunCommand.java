@@ -9,7 +9,10 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
@@ -33,6 +36,7 @@ import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioException;
 import org.mbcap.sim.scenario.ScenarioLoader;
+import org.mbcap.sim.sitl.FirmwareProfile;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlProcesses;
 import picocli.CommandLine.Command;
@@ -57,7 +61,9 @@ import picocli.CommandLine.Spec;
         exitCodeList = {"0:success", "1:internal error", "2:bad command line",
             "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened, "
                 + "--via-mavlink cannot reach its copters, or an output cannot be written",
-            "130:interrupted (outputs written)"})
+            "6:over MAVLink, some UAV could not fly (its autopilot not ready or not armed "
+                + "within --startup-timeout, a failed upload, its autopilot lost or rebooted in "
+                + "flight); the summary names it", "130:interrupted (outputs written)"})
 public final class RunCommand implements Callable<Integer> {
 
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
@@ -138,6 +144,28 @@ public final class RunCommand implements Callable<Integer> {
             + "--sitl-binary: the parameter file for arducopter --defaults (default: "
             + "copter.parm next to the binary, if there).")
     private Path sitlDefaults;
+
+    @Option(names = "--vehicle", paramLabel = "NAME", description = "With --via-mavlink: the "
+            + "in-process copters' flight controller, arducopter-3.5 (ArduCopter 3.5.7, the "
+            + "paper's: armable ~41 s after the connect, MAVLink1; default) or arducopter-4 "
+            + "(docs/sitl.md).")
+    private String vehicle;
+
+    @Option(names = "--boot-scale", paramLabel = "F", description = "With --via-mavlink: the "
+            + "in-process copters' start-up times times F, in [0, 1]: 1 as measured (default), "
+            + "0.1 ten times quicker, 0 ready at once.")
+    private Double bootScale;
+
+    @Option(names = "--startup-timeout", paramLabel = "SECONDS", description = "With "
+            + "--via-mavlink: how long each UAV waits for its autopilot to be ready, and again "
+            + "to arm and take off, in vehicle seconds; 0 for ever (default 120).")
+    private Double startupTimeout;
+
+    @Option(names = "--unarmable", paramLabel = "ID", description = "With --via-mavlink: "
+            + "UAV ID's in-process autopilot refuses to arm for ever (\""
+            + FirmwareProfile.UNARMABLE_TEXT + "\"), to try what a run does then; "
+            + "repeatable.")
+    private List<Long> unarmable = new ArrayList<>();
 
     @Option(names = "--no-report", description = "Skip the file outputs but run.json, "
             + "metrics.json and events.jsonl.")
@@ -272,7 +300,10 @@ public final class RunCommand implements Callable<Integer> {
                 return ExitCodes.UNAVAILABLE;
             }
             summarise(result, metrics, dir, stdout);
-            return result.interrupted() ? ExitCodes.INTERRUPTED : ExitCodes.OK;
+            if (result.interrupted()) {
+                return ExitCodes.INTERRUPTED;
+            }
+            return result.failures().isEmpty() ? ExitCodes.OK : ExitCodes.UAV_NOT_FLOWN;
         } finally {
             written.countDown();
             if (!interrupted.get()) {
@@ -290,12 +321,19 @@ public final class RunCommand implements Callable<Integer> {
      * non-executable --sitl-binary, options without --via-mavlink, a scenario it cannot fly.
      */
     private Optional<ViaMavlinkOptions> viaMavlinkOptions(Scenario scenario, PrintWriter stdout) {
+        boolean inProcessOnly = vehicle != null || bootScale != null || !unarmable.isEmpty();
         if (!viaMavlink) {
-            if (speedup != null || basePort != null || sitlDefaults != null) {
-                throw new IllegalArgumentException("--speedup, --base-port and --sitl-defaults "
-                        + "need --via-mavlink");
+            if (speedup != null || basePort != null || sitlDefaults != null
+                    || startupTimeout != null || inProcessOnly) {
+                throw new IllegalArgumentException("--speedup, --base-port, --sitl-defaults, "
+                        + "--vehicle, --boot-scale, --startup-timeout and --unarmable need "
+                        + "--via-mavlink");
             }
             return Optional.empty();
+        }
+        if (sitlBinary != null && inProcessOnly) {
+            throw new IllegalArgumentException("--vehicle, --boot-scale and --unarmable are the "
+                    + "in-process copters'; a --sitl-binary is what it is");
         }
         if (realtime) {
             throw new IllegalArgumentException("give --via-mavlink or --realtime, not both "
@@ -334,9 +372,26 @@ public final class RunCommand implements Callable<Integer> {
         };
         stdout.printf(Locale.ROOT, "--via-mavlink runs in real time%s: %s%n", s == 1 ? ""
                 : String.format(Locale.ROOT, " sped up %sx (--speedup)", s), sitlBinary == null
-                ? "in-process SITL-style copters" : "arducopter processes from " + sitlBinary);
-        return Optional.of(new ViaMavlinkOptions(s, port, Optional.ofNullable(sitlBinary),
-                defaults, dir.resolve("sitl"), log));
+                ? "in-process SITL-style copters (" + (vehicle == null
+                        ? FirmwareProfile.defaults().id() : vehicle.trim()) + ")"
+                : "arducopter processes from " + sitlBinary);
+        FirmwareProfile firmware = vehicle == null ? FirmwareProfile.defaults()
+                : FirmwareProfile.byName(vehicle);
+        ViaMavlinkOptions options = new ViaMavlinkOptions(s, port,
+                Optional.ofNullable(sitlBinary), defaults, dir.resolve("sitl"), log)
+                .withFirmware(firmware, bootScale == null ? 1 : bootScale);
+        if (startupTimeout != null) {
+            options = options.withStartupTimeout(startupTimeout);
+        }
+        Set<Long> ids = new TreeSet<>();
+        for (long id : unarmable) {
+            if (scenario.uavs().stream().noneMatch(u -> u.id() == id)) {
+                throw new IllegalArgumentException("--unarmable " + id + ": the scenario has no "
+                        + "UAV with that id");
+            }
+            ids.add(id);
+        }
+        return Optional.of(options.withUnarmable(ids));
     }
 
     private Scenario load() throws ScenarioException, IOException {
@@ -419,12 +474,42 @@ public final class RunCommand implements Callable<Integer> {
                 aside, over, u.emergencyLanded() ? ", emergency landing" : "");
     }
 
+    /** Says what speed-up the autopilots kept, and warns when they lagged (issue 17 §3). */
+    static String pace(SimulationResult.Pace p) {
+        if (Double.isNaN(p.achieved())) {
+            return String.format(Locale.ROOT, "Speed-up: asked %s; no autopilot clock was "
+                    + "heard (SYSTEM_TIME)", trim(p.asked()));
+        }
+        StringBuilder each = new StringBuilder();
+        for (Map.Entry<Long, Double> e : p.perUav().entrySet()) {
+            each.append(each.length() == 0 ? "" : ", ").append(String.format(Locale.ROOT,
+                    "UAV %d %.2fx", e.getKey(), e.getValue()));
+        }
+        String line = String.format(Locale.ROOT, "Speed-up: asked %sx, the autopilots' clocks "
+                + "ran %.2fx (%s)", trim(p.asked()), p.achieved(), each);
+        if (p.lagging()) {
+            line += String.format(Locale.ROOT, "%nWARNING: the autopilots ran %.0f %% behind the "
+                    + "%sx asked; %s", 100 * (1 - p.achieved() / p.asked()), trim(p.asked()),
+                    p.followed() ? "the run kept their time (try a lower --speedup)"
+                            : "this machine cannot keep up (try a lower --speedup)");
+        }
+        return line;
+    }
+
+    private static String trim(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+
     private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out) {
         spec.commandLine().getErr().print("\r");
         RunMetrics.Fleet f = m.fleet();
+        Map<Long, String> failed = r.failures();
         out.printf(Locale.ROOT, "%s after %.1f s simulated in %.2f s wall time (%.0fx real "
                 + "time).%n", r.interrupted() ? "Interrupted" : r.allFinished()
-                        ? "All UAVs finished" : r.simulatedSeconds() < r.scenario().timeLimit()
+                        ? "All UAVs finished" : !failed.isEmpty() ? (failed.size() == 1
+                                ? "UAV " : "UAVs ") + String.join(", ", failed.keySet().stream()
+                                        .map(String::valueOf).toList()) + " could not fly; "
+                                + "ended" : r.simulatedSeconds() < r.scenario().timeLimit()
                                 ? "All UAVs on the ground" : "Time limit reached",
                 r.simulatedSeconds(),
                 r.wallSeconds(), r.realTimeFactor());
@@ -434,10 +519,16 @@ public final class RunCommand implements Callable<Integer> {
                 out.println("  ... " + (r.uavs().size() - 10) + " more UAVs in metrics.json");
                 break;
             }
+            Optional<String> why = u.failure();
+            if (why.isPresent()) {
+                out.printf(Locale.ROOT, "  UAV %d: COULD NOT FLY: %s%n", u.id(), why.get());
+                continue;
+            }
             out.printf(Locale.ROOT, "  UAV %d: %s; %s%n", u.id(), Double.isNaN(u.finishedAt())
                     ? "did not finish" : String.format(Locale.ROOT, "finished in %.1f s",
                             u.finishedAt() - u.takeoffAt()), describe(u));
         }
+        r.pace().ifPresent(p -> out.println(pace(p)));
         out.printf(Locale.ROOT, "Collisions: %d soft (< 5 m), %d hard (< 4 m); minimum "
                 + "separation %s; risks detected %d; deadlocks %d avoided, %d failed.%n",
                 f.softCollisions(), f.hardCollisions(), f.minSeparation() == null ? "n/a"

@@ -47,6 +47,11 @@ public final class RunRecorder {
         log.ifPresent(l -> l.record(nanos, uav, event));
     }
 
+    /** Records a sim-level event line with name, value {@code fields}. */
+    public void record(long nanos, long uav, String event, Object... fields) {
+        log.ifPresent(l -> l.record(nanos, uav, event, fields));
+    }
+
     /** Records protocol event {@code e} of {@code u}. */
     public void onProtocolEvent(SimUav u, ProtocolEvent e) {
         log.ifPresent(l -> l.onEvent(e));

@@ -36,12 +36,29 @@ public final class SimUav {
     private double takeoffAt = Double.NaN;
     private double finishedAt = Double.NaN;
     private boolean emergencyLanded;
+    private String failure;
     private int samples;
 
     public SimUav(UavSetup setup, VirtualCopter copter, UavNode node) {
         this.setup = setup;
         this.copter = copter;
         this.node = node;
+    }
+
+    /**
+     * Records that the UAV could not fly as planned (never armed, lost its autopilot, its
+     * flight controller rebooted, ...: a run over MAVLink, issue 17 §4); the first reason
+     * is kept.
+     */
+    public synchronized void failed(String reason) {
+        if (failure == null) {
+            failure = reason;
+        }
+    }
+
+    /** Returns why the UAV could not fly as planned, or empty. */
+    public synchronized Optional<String> failure() {
+        return Optional.ofNullable(failure);
     }
 
     /** Returns the UAV id. */

@@ -21,6 +21,8 @@ import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
+import org.mbcap.uav.mavlink.AutopilotClock;
+import org.mbcap.uav.mavlink.CopterEventRecord;
 import org.mbcap.uav.mavlink.CopterStats;
 import org.mbcap.uav.mavlink.LinkSpecParser;
 import org.mbcap.uav.mavlink.MavlinkCopter;
@@ -31,7 +33,11 @@ import org.mbcap.uav.mavlink.UploadReport;
 /**
  * One UAV of a {@link ViaMavlinkSimulation}: its MAVLink driver on the copter's TCP port, its
  * protocol node's runner, and the thread that flies the deployment jar's steps ({@link
- * FlightSteps}): ready, mission upload, wait for the release, take off, fly until landed.
+ * FlightSteps}): connected, mission upload, the autopilot can fly, wait for the release, take
+ * off (arming retried while the autopilot starts up), fly until landed. Every copter event
+ * (STATUSTEXT, link, mode, command) goes to the run's events.jsonl; a UAV that could not fly
+ * is recorded as such, with its reason ({@link SimUav#failed}); its autopilot's clock feeds
+ * the run's speed-up measure.
  */
 final class MavlinkFlight {
 
@@ -61,6 +67,8 @@ final class MavlinkFlight {
     private final int trackEvery;
     private final RunStop stop;
     private final Consumer<String> log;
+    private final double startupTimeout;
+    private final AutopilotClock meter;
 
     private final UavSetup setup;
     private final Mission mission;
@@ -72,15 +80,20 @@ final class MavlinkFlight {
     private SimUav uav;
     private ThreadedRunner runner;
     private volatile String failure;
+    private volatile boolean unreachable;
     private volatile boolean ended;
     private volatile boolean flown;
+    private volatile boolean landed;
+    private RunRecorder recorder;
 
     MavlinkFlight(int index, UavSetup setup, Mission mission, ViaMavlinkSimulation.Fleet fleet,
             Clock clock, UtmProjection projection, int trackEvery, RunStop stop,
-            Consumer<String> log) {
+            Consumer<String> log, double startupTimeout) {
         this.trackEvery = trackEvery;
         this.stop = stop;
         this.log = log;
+        this.startupTimeout = startupTimeout;
+        this.meter = fleet.meter();
         this.setup = setup;
         this.mission = mission;
         this.clock = clock;
@@ -119,6 +132,11 @@ final class MavlinkFlight {
         return failure;
     }
 
+    /** Tells whether the copter never answered (no heartbeat within the start-up timeout). */
+    boolean unreachable() {
+        return unreachable;
+    }
+
     /** Tells whether the flight's steps are over (landed, failed or stopped). */
     boolean ended() {
         return ended;
@@ -128,31 +146,42 @@ final class MavlinkFlight {
         return sitl.map(SitlCopter::model).orElse(null);
     }
 
-    void start(CountDownLatch ready, long[] release, RunRecorder recorder) {
+    void start(CountDownLatch ready, long[] release, RunRecorder runRecorder) {
+        this.recorder = runRecorder;
+        long id = setup.id();
+        copter.addEventListener(e -> CopterEventRecord.write(e,
+                (t, event, fields) -> runRecorder.record(t, id, event, fields)));
+        copter.addAutopilotTimeListener(ms -> meter.onAutopilotTime(id, ms));
         copter.start();
         flightThread = new Thread(() -> {
             try {
-                fly(ready, release, recorder);
+                fly(ready, release);
             } catch (RuntimeException e) {
-                failure = "internal error: " + e;
-                log.accept("UAV " + setup.id() + ": " + failure);
+                fail("internal error: " + e);
             } finally {
                 ended = true;
+                ready.countDown();  // ready or not, the run need not wait for it
             }
         }, "uav-" + setup.id() + "-flight");
         flightThread.setDaemon(true);
         flightThread.start();
     }
 
-    private void fly(CountDownLatch ready, long[] release, RunRecorder recorder) {
+    private void fly(CountDownLatch ready, long[] release) {
         String who = "UAV " + setup.id() + ": ";
         FlightSteps steps = new FlightSteps(clock, line -> log.accept(who + line),
                 stop::requested, stop::reason, stop::request);
-        if (!steps.await(() -> copter.linkUp() && copter.home().isPresent()
-                && copter.gpsFix() && copter.telemetry().isPresent(),
-                ViaMavlinkSimulation.READY_TIMEOUT, () -> { })) {
-            failure = stop.requested() ? "stopped" : "the copter was not ready (link "
-                    + (copter.linkUp() ? "up" : "down: " + copter.lastLinkError()) + ")";
+        Optional<String> notReady = steps.awaitConnected(copter, startupTimeout);
+        if (notReady.isPresent()) {
+            if (stop.requested()) {
+                return;
+            }
+            if (copter.stats().heartbeats() == 0) {
+                unreachable = true;  // the run cannot reach its copter: it says so, exit 4
+                failure = notReady.get();
+                return;
+            }
+            fail(notReady.get());
             return;
         }
         GeoPoint home = copter.home().orElseThrow();
@@ -162,7 +191,18 @@ final class MavlinkFlight {
             log.accept(String.format(Locale.ROOT, "%smission uploaded: %d items "
                     + "(home included) in %.1f s", who, r.items(), r.seconds()));
         } catch (ExecutionException | TimeoutException e) {
-            failure = "mission upload failed: " + FlightSteps.reason(e);
+            if (!stop.requested()) {
+                fail("mission upload failed: " + FlightSteps.reason(e));
+            }
+            return;
+        }
+        // A real autopilot is not ready when it answers: ArduCopter 3.5.7 has no position
+        // estimate for about 40 s (arducopter-measured.md §7); the fleet starts together.
+        Optional<String> cannotFly = steps.awaitCanFly(copter, startupTimeout);
+        if (cannotFly.isPresent()) {
+            if (!stop.requested()) {
+                fail(cannotFly.get());
+            }
             return;
         }
         ready.countDown();
@@ -180,22 +220,50 @@ final class MavlinkFlight {
         double altitude = FlightSteps.takeoffAltitude(mission, setup.flightPlan(),
                 Optional.empty());
         Optional<String> failed = steps.takeOff(copter, altitude, setup.speed(),
-                ViaMavlinkSimulation.READY_TIMEOUT);
+                startupTimeout);
         if (failed.isPresent()) {
-            failure = failed.get();
+            if (!stop.requested()) {
+                fail(failed.get());
+            }
             return;
         }
         flown = true;
         FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, setup.flightPlan());
         if (end.end() == FlightSteps.End.LANDED) {
-            long at = clock.nanoTime();
-            uav.finished(recorder.seconds(at));
-            recorder.record(at, setup.id(), "finished");
+            landed = true;
+            uav.finished(recorder.seconds(end.timeNanos()));
+            recorder.record(end.timeNanos(), setup.id(), "finished");
             log.accept(who + "landed and disarmed");
         } else if (end.end() == FlightSteps.End.FAILED) {
-            failure = end.reason();
+            fail(end.reason());
         }
     }
+
+    /** Records that the UAV could not fly: the summary, metrics.json and events.jsonl. */
+    private void fail(String why) {
+        if (failure != null) {
+            return;
+        }
+        failure = why;
+        if (uav != null) {
+            uav.failed(why);
+        }
+        recorder.record(clock.nanoTime(), setup.id(), "flight_failed", "reason", why);
+        log.accept("UAV " + setup.id() + ": could not fly: " + why);
+    }
+
+    /**
+     * At the end of the run: a UAV that took off, has not landed and has no link to its
+     * autopilot lost it (a UAV still flying at the time limit did not).
+     */
+    void checkLinkAtTheEnd() {
+        if (flown && !landed && failure == null && !copter.linkUp()) {
+            String why = copter.lastLinkError();
+            fail("lost its autopilot: no heartbeat at the end of the run"
+                    + (why.isEmpty() ? "" : " (" + why + ")"));
+        }
+    }
+
 
     /** Reads the ground truth: the in-process copter's, else the telemetry. */
     Truth truth() {

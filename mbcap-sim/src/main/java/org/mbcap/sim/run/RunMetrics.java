@@ -1,5 +1,6 @@
 package org.mbcap.sim.run;
 
+import com.fasterxml.jackson.annotation.JsonInclude;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -43,12 +44,15 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
      * @param beaconMaxBytes largest beacon [B]
      * @param beaconsRejected malformed datagrams its listener dropped
      * @param minSeparation closest it came to another airborne UAV [m]; null if never near
+     * @param failure why it could not fly as planned (a run over MAVLink: never armed, lost
+     *     its autopilot, ...); left out when it could
      */
     public record Uav(long id, double plannedSpeed, double takeoff, Double flightTime,
             boolean finished, double pathLength, int risksDetected, int events,
             int deadlocksSolved, int deadlocksFailed, boolean emergencyLanded,
             Map<String, Double> secondsInState, long beaconsSent, int beaconMinBytes,
-            int beaconMaxBytes, long beaconsRejected, Double minSeparation) {
+            int beaconMaxBytes, long beaconsRejected, Double minSeparation,
+            @JsonInclude(JsonInclude.Include.NON_NULL) String failure) {
     }
 
     /**
@@ -73,12 +77,14 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
      * @param channel the channel's counters
      * @param simulatedSeconds simulated time [s]
      * @param interrupted whether the run was cut short
+     * @param couldNotFly UAVs that could not fly as planned; left out when none did not
      */
     public record Fleet(String protocol, long seed, int uavs, int finished, long softCollisions,
             long hardCollisions, long softCollisionsLanding, long hardCollisionsLanding,
             Double minSeparation, int risksDetected, int deadlocksSolved, int deadlocksFailed,
             int emergencyLandings, long beaconsSent, int beaconMinBytes, int beaconMaxBytes,
-            ChannelStats channel, double simulatedSeconds, boolean interrupted) {
+            ChannelStats channel, double simulatedSeconds, boolean interrupted,
+            @JsonInclude(JsonInclude.Include.NON_NULL) Integer couldNotFly) {
     }
 
     /** Computes the metrics of {@code result}. */
@@ -106,7 +112,7 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
                     u.pathLength(), s.risksDetected(), s.event(), s.deadlocksSolved(),
                     s.deadlocksFailed(), u.emergencyLanded(), secondsInState(u.states()),
                     b.sent(), b.minBytes(), b.maxBytes(), rejected,
-                    finite(minSeparationOf(result, i))));
+                    finite(minSeparationOf(result, i)), u.failure().orElse(null)));
             risks += s.risksDetected();
             solved += s.deadlocksSolved();
             failed += s.deadlocksFailed();
@@ -126,7 +132,8 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
                 count(c, CollisionMonitor.Severity.HARD, true), finite(result.minSeparation()),
                 risks, solved, failed, emergency, sent,
                 minBytes == Integer.MAX_VALUE ? 0 : minBytes, maxBytes, result.channel(),
-                result.simulatedSeconds(), result.interrupted());
+                result.simulatedSeconds(), result.interrupted(),
+                result.failures().isEmpty() ? null : result.failures().size());
         return new RunMetrics(fleet, uavs);
     }
 

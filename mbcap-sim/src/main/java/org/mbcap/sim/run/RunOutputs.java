@@ -213,6 +213,22 @@ public final class RunOutputs {
             run.put("realTimeFactor", result.realTimeFactor());
             run.put("schedulerEvents", result.schedulerEvents());
             run.put("interrupted", result.interrupted());
+            result.pace().ifPresent(p -> {
+                // Issue 17 §3: the speed-up the autopilots really kept, not the one asked for.
+                ObjectNode pace = run.putObject("speedup");
+                pace.put("asked", p.asked());
+                if (!Double.isNaN(p.achieved())) {
+                    pace.put("achieved", p.achieved());
+                }
+                pace.put("runFollowedTheAutopilots", p.followed());
+                pace.put("lagging", p.lagging());
+                ObjectNode per = pace.putObject("autopilots");
+                p.perUav().forEach((id, rate) -> per.put(Long.toString(id), rate));
+            });
+            if (!result.failures().isEmpty()) {
+                ObjectNode failed = run.putObject("couldNotFly");
+                result.failures().forEach((id, why) -> failed.put(Long.toString(id), why));
+            }
         }
         return m;
     }

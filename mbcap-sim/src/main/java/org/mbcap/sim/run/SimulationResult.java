@@ -1,6 +1,9 @@
 package org.mbcap.sim.run;
 
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.Optional;
 import org.mbcap.sim.export.Marker;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.radio.ChannelStats;
@@ -22,12 +25,55 @@ import org.mbcap.sim.world.CollisionMonitor;
  * @param wallSeconds wall time the run took [s]
  * @param interrupted whether the run ended early (Ctrl-C) rather than complete or timed out
  * @param schedulerEvents events the scheduler ran
+ * @param pace what the autopilots' clocks ran at, in a run over MAVLink; else empty
  */
 public record SimulationResult(Scenario scenario, List<SimUav> uavs,
         List<CollisionMonitor.Event> collisions, double minSeparation,
         double[] uavMinSeparations, ChannelStats channel,
         List<Marker> markers, double simulatedSeconds, double wallSeconds, boolean interrupted,
-        long schedulerEvents) {
+        long schedulerEvents, Optional<Pace> pace) {
+
+    /** Beyond this, autopilots that lag the speed-up asked for are said to (issue 17 §3). */
+    public static final double LAG_WARNING = 0.10;
+
+    /**
+     * The speed-up of a run over MAVLink: asked for, and what the autopilots' own clocks
+     * (SYSTEM_TIME time_boot_ms against the wall) really ran at.
+     *
+     * @param asked the {@code --speedup} asked for
+     * @param achieved the mean of the autopilots' rates; NaN if none was measured
+     * @param perUav each UAV's autopilot's rate, by id
+     * @param followed whether the run's clock followed them (real SITL processes) rather than
+     *     being the in-process copters' exact clock
+     */
+    public record Pace(double asked, double achieved, Map<Long, Double> perUav,
+            boolean followed) {
+        /** Copies the rates. */
+        public Pace {
+            perUav = java.util.Collections.unmodifiableMap(new java.util.TreeMap<>(perUav));
+        }
+
+        /** Tells whether the autopilots ran more than 10 % behind what was asked. */
+        public boolean lagging() {
+            return !Double.isNaN(achieved) && achieved < asked * (1 - LAG_WARNING);
+        }
+    }
+
+    /** Returns this result with {@code p} as its pace. */
+    public SimulationResult withPace(Pace p) {
+        return new SimulationResult(scenario, uavs, collisions, minSeparation,
+                uavMinSeparations, channel, markers, simulatedSeconds, wallSeconds,
+                interrupted, schedulerEvents, Optional.of(p));
+    }
+
+    /** Returns the UAVs that could not fly, by id, with their reasons. */
+    public Map<Long, String> failures() {
+        Map<Long, String> out = new LinkedHashMap<>();
+        for (SimUav u : uavs) {
+            u.failure().ifPresent(f -> out.put(u.id(), f));
+        }
+        return out;
+    }
 
     /**
      * Ends a run at simulated second {@code t}: closes every UAV's state timeline and the
@@ -48,7 +94,7 @@ public record SimulationResult(Scenario scenario, List<SimUav> uavs,
         double wall = (System.nanoTime() - wallStart) / 1e9;
         return new SimulationResult(scenario, List.copyOf(uavs), monitor.events(),
                 monitor.minSeparation(), perUav, channel, markers, t, wall, interrupted,
-                schedulerEvents);
+                schedulerEvents, Optional.empty());
     }
 
     /** Returns the smallest distance UAV {@code index} came to another airborne UAV [m]. */

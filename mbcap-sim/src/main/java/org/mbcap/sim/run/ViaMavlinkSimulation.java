@@ -8,7 +8,11 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.TreeSet;
 import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import java.util.function.IntFunction;
 import java.util.function.IntUnaryOperator;
 import org.mbcap.copter.FlightMode;
@@ -36,10 +40,10 @@ import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlProcesses;
 import org.mbcap.sim.sitl.SitlServer;
-import org.mbcap.sim.sitl.VehicleClock;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
+import org.mbcap.uav.mavlink.AutopilotClock;
 import org.mbcap.uav.mavlink.MavlinkCopter;
 
 /**
@@ -51,16 +55,24 @@ import org.mbcap.uav.mavlink.MavlinkCopter;
  * FlightSteps}); the node runs on its three {@link ThreadedRunner} threads. Beacons travel
  * over the simulated channel or real loopback UDP. The collision monitor and the tracks read
  * the in-process copters' true state; real SITL processes only tell their telemetry, so then
- * the telemetry is the ground truth. Everything runs on the vehicles' clock, the wall clock
- * sped up {@link ViaMavlinkOptions#speedup()} times, so every period and timeout keeps its
- * meaning in vehicle time.
+ * the telemetry is the ground truth. Everything runs on the vehicles' clock, so every period
+ * and timeout keeps its meaning in vehicle time: the in-process copters' clock, the wall sped
+ * up {@link ViaMavlinkOptions#speedup()} times; with real SITL processes the autopilots' own
+ * clocks ({@link AutopilotClock}: the rate their time_boot_ms runs at, which a busy machine
+ * keeps below the speed-up asked for). Either way the rate the autopilots' clocks really ran
+ * at is measured and reported ({@link SimulationResult#pace()}).
+ *
+ * <p>Each UAV waits for its autopilot to be ready and able to fly (a real ArduCopter 3.5.7
+ * takes about 41 s), then the fleet is released together. A UAV that could not fly (not
+ * ready, not armed within the start-up timeout, a failed upload, a reboot or a lost autopilot
+ * in flight) is recorded with its reason and the others fly on; one whose copter never
+ * answered at all stops the run as unreachable.
  */
 public final class ViaMavlinkSimulation {
 
     private static final long MONITOR_PERIOD = 100_000_000L;
     private static final long SAMPLE_PERIOD = 250_000_000L;
     private static final long POLL_PERIOD = 1_000_000_000L;
-    static final double READY_TIMEOUT = 120;
 
     private final Scenario scenario;
     private final RunOptions options;
@@ -144,11 +156,22 @@ public final class ViaMavlinkSimulation {
     }
 
     private Fleet inProcess(List<HomeLocation> homes) throws IOException {
+        List<Long> ids = scenario.uavs().stream().map(UavSpec::id).sorted().toList();
+        Set<Integer> unarmable = new TreeSet<>();
+        for (long id : via.unarmable()) {
+            if (!ids.contains(id)) {
+                throw new IllegalArgumentException("--unarmable " + id + ": the scenario has "
+                        + "no such UAV (" + ids + ")");
+            }
+            unarmable.add(ids.indexOf(id));
+        }
         SitlServer server = SitlServer.start(new SitlOptions(homes.size(), homes, 0,
-                via.speedup(), InetAddress.getLoopbackAddress(), via.basePort(), via.log()),
+                via.speedup(), InetAddress.getLoopbackAddress(), via.basePort(), via.log())
+                .withFirmware(via.firmware(), via.bootScale()).withUnarmable(unarmable),
                 Clock.system());
-        return new Fleet(server.clock(), i -> server.port(i), i -> Optional.of(
-                server.copter(i)), server::close, "in-process SITL copters");
+        return new Fleet(server.clock(), new AutopilotClock(Clock.system(), via.speedup()),
+                i -> server.port(i), i -> Optional.of(server.copter(i)), server::close,
+                "in-process SITL copters (" + via.firmware().id() + ")");
     }
 
     private Fleet processes(List<HomeLocation> homes) throws IOException {
@@ -160,8 +183,10 @@ public final class ViaMavlinkSimulation {
                     + i) + " (pid " + p.pids().get(i) + "): "
                     + String.join(" ", p.command(i)));
         }
-        return new Fleet(new VehicleClock(Clock.system(), via.speedup()), p::port,
-                i -> Optional.empty(), p::close, "arducopter SITL processes");
+        // The processes keep what time they can: the run follows their clocks, not the asked.
+        AutopilotClock clock = new AutopilotClock(Clock.system(), via.speedup());
+        return new Fleet(clock, clock, p::port, i -> Optional.empty(), p::close,
+                "arducopter SITL processes");
     }
 
     private SimulationResult fly(Fleet fleet) throws IOException {
@@ -185,7 +210,8 @@ public final class ViaMavlinkSimulation {
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
             MavlinkFlight f = new MavlinkFlight(i, s, specs.get(s.id()).mission(), fleet, clock,
-                    FleetBuilder.projection(scenario), options.trackEvery(), stop, via.log());
+                    FleetBuilder.projection(scenario), options.trackEvery(), stop, via.log(),
+                    via.startupTimeout());
             flights.add(f);
             byId.put(s.id(), f);
             ports.append(i == 0 ? "" : ", ").append("UAV ").append(s.id()).append(" on tcp:")
@@ -232,16 +258,18 @@ public final class ViaMavlinkSimulation {
                 t.start();
                 channelThread = t;
             }
-            interrupted = awaitReady(flights, ready, clock);
+            interrupted = awaitReady(flights, ready);
             if (!interrupted) {
                 synchronized (release) {
                     release[0] = clock.nanoTime();
                 }
                 for (MavlinkFlight f : flights) {
-                    f.runner().ifPresent(r -> {
-                        r.start();
-                        runners.add(r);
-                    });
+                    if (f.failure() == null) {  // a UAV that cannot fly sends no beacons
+                        f.runner().ifPresent(r -> {
+                            r.start();
+                            runners.add(r);
+                        });
+                    }
                 }
                 interrupted = watch(flights, monitor, recorder, clock, release[0]);
             }
@@ -252,6 +280,11 @@ public final class ViaMavlinkSimulation {
             }
             for (MavlinkFlight f : flights) {
                 f.join();
+            }
+            if (!interrupted) {
+                for (MavlinkFlight f : flights) {
+                    f.checkLinkAtTheEnd();
+                }
             }
             for (AutoCloseable r : radios.opened()) {
                 try {
@@ -274,29 +307,42 @@ public final class ViaMavlinkSimulation {
         double t = recorder.seconds(clock.nanoTime());
         List<SimUav> uavs = flights.stream().map(MavlinkFlight::uav).toList();
         return SimulationResult.close(scenario, uavs, monitor, radios.stats(t),
-                recorder.markers(), t, wallStart, interrupted, 0);
+                recorder.markers(), t, wallStart, interrupted, 0).withPace(pace(fleet));
     }
 
-    /** Waits until every UAV is connected with its mission uploaded; true if interrupted. */
-    private boolean awaitReady(List<MavlinkFlight> flights, CountDownLatch ready, Clock clock)
+    /** What the autopilots' clocks really ran at, against the speed-up asked for. */
+    private SimulationResult.Pace pace(Fleet fleet) {
+        Map<Long, Double> perUav = new TreeMap<>();
+        fleet.meter.measuredRates().forEach((id, rate) -> perUav.put((Long) id, rate));
+        double achieved = fleet.meter.measuredRate().orElse(Double.NaN);
+        return new SimulationResult.Pace(via.speedup(), achieved, perUav,
+                fleet.clock == fleet.meter);
+    }
+
+    /**
+     * Waits until every UAV is ready to take off or could not be (each flight waits for its
+     * own autopilot, up to the start-up timeout); true if interrupted.
+     *
+     * @throws IOException if a copter never answered: the run cannot reach it
+     */
+    private boolean awaitReady(List<MavlinkFlight> flights, CountDownLatch ready)
             throws IOException {
-        long start = clock.nanoTime();
-        while (ready.getCount() > 0) {
-            for (MavlinkFlight f : flights) {
-                if (f.failure() != null) {
-                    throw new IOException("UAV " + f.setup().id() + ": " + f.failure());
+        try {
+            while (!ready.await(50, TimeUnit.MILLISECONDS)) {
+                if (options.interrupted().getAsBoolean()) {
+                    return true;
                 }
             }
-            if (options.interrupted().getAsBoolean()) {
-                return true;
-            }
-            if (clock.nanoTime() - start > READY_TIMEOUT * 1e9) {
-                throw new IOException("the UAVs were not ready within " + READY_TIMEOUT
-                        + " s (vehicle time)");
-            }
-            sleepWall(50);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return true;
         }
-        return false;
+        for (MavlinkFlight f : flights) {
+            if (f.unreachable()) {
+                throw new IOException("UAV " + f.setup().id() + ": " + f.failure());
+            }
+        }
+        return options.interrupted().getAsBoolean();
     }
 
     /** The monitor loop: tracks, collisions, the end of the run; true if interrupted. */
@@ -362,15 +408,21 @@ public final class ViaMavlinkSimulation {
     /** Where the copters are and how to reach them. */
     static final class Fleet implements AutoCloseable {
         private final Clock clock;
+        private final AutopilotClock meter;
         private final IntUnaryOperator ports;
         private final IntFunction<Optional<SitlCopter>> copters;
         private final Runnable closer;
         private final String description;
 
-        Fleet(Clock clock, IntUnaryOperator ports,
+        /**
+         * The copters: their run clock, the measure of their autopilots' clocks (the run
+         * clock itself when the run follows them), ports, in-process copters, a closer.
+         */
+        Fleet(Clock clock, AutopilotClock meter, IntUnaryOperator ports,
                 IntFunction<Optional<SitlCopter>> copters, Runnable closer,
                 String description) {
             this.clock = clock;
+            this.meter = meter;
             this.ports = ports;
             this.copters = copters;
             this.closer = closer;
@@ -379,6 +431,10 @@ public final class ViaMavlinkSimulation {
 
         int port(int i) {
             return ports.applyAsInt(i);
+        }
+
+        AutopilotClock meter() {
+            return meter;
         }
 
         Optional<SitlCopter> copter(int i) {

@@ -22,6 +22,7 @@ final class BootSequence {
     private long start = Long.MIN_VALUE;
     private boolean originAnnounced;
     private boolean gpsAnnounced;
+    private double nextDisplay;
 
     /**
      * Prepares the start-up.
@@ -35,6 +36,7 @@ final class BootSequence {
         this.profile = profile;
         this.timeline = timeline;
         this.unarmable = unarmable;
+        this.nextDisplay = timeline.displayFirst();
     }
 
     /** Starts the clock of the start-up at vehicle time {@code now}, unless started. */
@@ -92,6 +94,21 @@ final class BootSequence {
             return List.of(FirmwareProfile.UNARMABLE_TEXT);
         }
         return texts;
+    }
+
+    /**
+     * Returns the pre-arm failures the autopilot says unasked now, if it is time (every 30 s
+     * from 15 s, as ArduCopter's 1 Hz pre-arm check does), empty otherwise or once armable.
+     */
+    List<String> dueDisplay(long now) {
+        double t = since(now);
+        if (t < nextDisplay || silent(now) || !(timeline.displayPeriod() > 0)) {
+            return List.of();
+        }
+        while (nextDisplay <= t) {
+            nextDisplay += timeline.displayPeriod();
+        }
+        return armable(now) ? List.of() : refusal(now);
     }
 
     /** Returns the one-off texts that fall due by {@code now} (origin set, using GPS). */

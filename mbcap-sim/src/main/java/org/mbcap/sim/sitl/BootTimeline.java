@@ -20,10 +20,25 @@ import java.util.List;
  * @param positionAbsolute EKF_STATUS_REPORT has EKF_POS_HORIZ_ABS, out of CONST_POS_MODE [s]
  * @param armable the first arm accepted [s]
  * @param refusals what a refused arm says, each from its start, in order of time
+ * @param displayFirst when the autopilot first says, unasked, why it cannot arm [s]:
+ *     ArduCopter's 1 Hz pre-arm check shows its failures every 30 s, the first time half-way
+ *     ({@code PREARM_DISPLAY_PERIOD/2}, AP_Arming_Copter::update)
+ * @param displayPeriod how often it says it again [s]
  */
 public record BootTimeline(double firstHeartbeat, double gapStart, double gapLength,
         double attitude, double fix, double home, double usingGps, double positionAbsolute,
-        double armable, List<Refusal> refusals) {
+        double armable, List<Refusal> refusals, double displayFirst, double displayPeriod) {
+
+    /** ArduCopter's PREARM_DISPLAY_PERIOD [s]. */
+    public static final double DISPLAY_PERIOD = 30;
+
+    /** A start-up whose pre-arm failures show at 15 s and every 30 s, as ArduCopter's do. */
+    public BootTimeline(double firstHeartbeat, double gapStart, double gapLength,
+            double attitude, double fix, double home, double usingGps, double positionAbsolute,
+            double armable, List<Refusal> refusals) {
+        this(firstHeartbeat, gapStart, gapLength, attitude, fix, home, usingGps,
+                positionAbsolute, armable, refusals, DISPLAY_PERIOD / 2, DISPLAY_PERIOD);
+    }
 
     /**
      * The STATUSTEXTs of an arm refused from {@code from} [s] on (until the next refusal's).
@@ -64,7 +79,8 @@ public record BootTimeline(double firstHeartbeat, double gapStart, double gapLen
                 .toList();
         return new BootTimeline(firstHeartbeat * factor, gapStart * factor, gapLength * factor,
                 attitude * factor, fix * factor, home * factor, usingGps * factor,
-                positionAbsolute * factor, armable * factor, r);
+                positionAbsolute * factor, armable * factor, r, displayFirst * factor,
+                displayPeriod * factor);
     }
 
     /** Returns the texts of an arm refused at {@code t} [s], empty once it is armable. */

@@ -18,14 +18,15 @@ public enum FirmwareProfile {
 
     /**
      * ArduCopter 3.5.7: first heartbeat 1.7 s after the connect, 3.2 s of silence at 3.6 s,
-     * fix at 8.4 s, home at 18.5 s, EKF using GPS at 40.1 s, armable at 40.6 s; MAVLink1 out;
+     * fix at 8.4 s, home at 18.5 s, EKF using GPS at 40.1 s, an absolute position in
+     * EKF_STATUS_REPORT at 40.5 s, armable at 40.85 s; MAVLink1 out;
      * SET_MODE acknowledged (COMMAND_ACK command 11) and shown in the next 1 Hz heartbeat;
      * MAV_CMD_DO_SET_MODE, SET/GET_MESSAGE_INTERVAL and REQUEST_MESSAGE UNSUPPORTED (only
      * REQUEST_DATA_STREAM starts streams); DO_CHANGE_SPEED taken in any mode, and kept
      * (AC_WPNav::set_speed_xy writes WPNAV_SPEED in RAM).
      */
     ARDUCOPTER_3_5("arducopter-3.5", new BootTimeline(1.71, 3.63, 3.2, 5.0, 8.35, 18.51,
-            40.11, 40.5, 40.6, List.of(
+            40.11, 40.5, 40.85, List.of(
                     new BootTimeline.Refusal(0, List.of("PreArm: Waiting for Nav Checks",
                             "PreArm: gyros still settling")),
                     new BootTimeline.Refusal(5.0, List.of("PreArm: Waiting for Nav Checks")),

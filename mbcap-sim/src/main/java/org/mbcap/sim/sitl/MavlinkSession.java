@@ -153,10 +153,7 @@ public final class MavlinkSession implements Link, AutoCloseable {
         if (copter.silent(now)) {
             return;  // booting, or the boot's silence: nothing at all (arducopter-measured §7)
         }
-        if (!bannered) {
-            bannered = true;
-            VehicleIdentity.banner(copter.firmware(), copter.usingGps()).forEach(this::send);
-        }
+
         boolean heartbeat = now >= nextHeartbeat;
         if (heartbeat) {
             // Keep the 1 Hz cadence; after a held-up tick, one heartbeat, not a burst.
@@ -170,6 +167,10 @@ public final class MavlinkSession implements Link, AutoCloseable {
         VehicleState s = copter.state();
         if (heartbeat) {
             send(TelemetryMessages.heartbeat(s));
+        }
+        if (!bannered) {  // after the heartbeat, which tells a client who speaks
+            bannered = true;
+            VehicleIdentity.banner(copter.firmware(), copter.usingGps()).forEach(this::send);
         }
         for (StreamedMessage m : due) {
             Object message = TelemetryMessages.encode(m, s, copter.firmware());

@@ -196,6 +196,9 @@ public final class SitlCopter {
         for (String text : startup.dueTexts(now)) {
             broadcastText(MavSeverity.MAV_SEVERITY_INFO, text);
         }
+        for (String text : startup.dueDisplay(now)) {
+            broadcastText(MavSeverity.MAV_SEVERITY_CRITICAL, text);
+        }
         FlightMode shown = reportedMode();
         if (shown != announcedMode) {
             if (announcedMode != null && firmware.heartbeatOnModeChange() && !startup.silent(now)) {
