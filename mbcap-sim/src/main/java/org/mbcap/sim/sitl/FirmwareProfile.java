@@ -17,7 +17,8 @@ import java.util.stream.Collectors;
 public enum FirmwareProfile {
 
     /**
-     * ArduCopter 3.5.7: first heartbeat 1.7 s after the connect, 3.2 s of silence at 3.6 s,
+     * ArduCopter 3.5.7: first heartbeat 1.7 s after the connect, silence after the third
+     * (3.7 s: measured 4.6 s after the spawn) until 3.2 s after it,
      * fix at 8.4 s, home at 18.5 s, EKF using GPS at 40.1 s, an absolute position in
      * EKF_STATUS_REPORT at 40.5 s, armable at 40.85 s; MAVLink1 out;
      * SET_MODE acknowledged (COMMAND_ACK command 11) and shown in the next 1 Hz heartbeat;
@@ -25,7 +26,7 @@ public enum FirmwareProfile {
      * REQUEST_DATA_STREAM starts streams); DO_CHANGE_SPEED taken in any mode, and kept
      * (AC_WPNav::set_speed_xy writes WPNAV_SPEED in RAM).
      */
-    ARDUCOPTER_3_5("arducopter-3.5", new BootTimeline(1.71, 3.63, 3.2, 5.0, 8.35, 18.51,
+    ARDUCOPTER_3_5("arducopter-3.5", new BootTimeline(1.71, 3.80, 3.12, 5.0, 8.35, 18.51,
             40.11, 40.5, 40.85, List.of(
                     new BootTimeline.Refusal(0, List.of("PreArm: Waiting for Nav Checks",
                             "PreArm: gyros still settling")),

@@ -22,6 +22,7 @@ import java.util.concurrent.ConcurrentHashMap;
 final class FrameWriter {
 
     private static final Map<Class<?>, Integer> BASE_LENGTH = new ConcurrentHashMap<>();
+    private static boolean warm;
 
     private final MavlinkConnection connection;
     private final OutputStream out;
@@ -51,6 +52,38 @@ final class FrameWriter {
                 componentId, info.id(), info.crc(), base);
         out.write(packet.getRawBytes());
         out.flush();
+    }
+
+    /**
+     * Writes and reads back a few messages in both versions, once per JVM: the first frame
+     * io.dronefleet serializes costs it a few hundred milliseconds of reflection, which
+     * would otherwise delay a copter's first heartbeat past its measured time.
+     */
+    static synchronized void warmUp() {
+        if (warm) {
+            return;
+        }
+        warm = true;
+        try {
+            java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+            MavlinkConnection c = MavlinkConnection.create(java.io.InputStream.nullInputStream(),
+                    bytes);
+            for (boolean v1 : new boolean[] {false, true}) {
+                FrameWriter w = new FrameWriter(c, bytes, v1);
+                w.send(1, 1, io.dronefleet.mavlink.minimal.Heartbeat.builder().build());
+                w.send(1, 1, StatusText.of(io.dronefleet.mavlink.common.MavSeverity
+                        .MAV_SEVERITY_INFO, "warm-up"));
+                w.send(1, 1, io.dronefleet.mavlink.common.GlobalPositionInt.builder().build());
+            }
+            MavlinkConnection back = MavlinkConnection.create(
+                    new java.io.ByteArrayInputStream(bytes.toByteArray()),
+                    java.io.OutputStream.nullOutputStream());
+            for (int i = 0; i < 6; i++) {
+                back.next();
+            }
+        } catch (IOException | RuntimeException e) {
+            // Only a warm-up: the real frames will say what is wrong.
+        }
     }
 
     /** Returns the MAVLink1 payload length of {@code type}: its fields but the extensions. */

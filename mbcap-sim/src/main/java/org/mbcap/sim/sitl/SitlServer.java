@@ -52,6 +52,7 @@ public final class SitlServer implements AutoCloseable {
      * @throws IOException if a port cannot be bound; the message names it
      */
     public static SitlServer start(SitlOptions options, Clock wall) throws IOException {
+        FrameWriter.warmUp();
         SitlServer s = new SitlServer(options, wall);
         try {
             s.bind();

@@ -1,7 +1,11 @@
 package org.mbcap.sim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 import static org.mbcap.sim.cli.CliRun.run;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -42,6 +46,15 @@ class SitlBinaryTest {
 
     /** Writes the stand-in arducopter; {@code failing} instance exits 3 at once. */
     private static Path fakeArducopter(Path dir, int failing) throws Exception {
+        return fakeArducopter(dir, failing, 1);
+    }
+
+    /**
+     * Writes the stand-in arducopter, which keeps only {@code keepsUp} of the speed-up it is
+     * given, as a real SITL on a busy machine (issue 17: 3.2x of 5x asked); its start-up is the
+     * arducopter-3.5 one, ten times quicker.
+     */
+    private static Path fakeArducopter(Path dir, int failing, double keepsUp) throws Exception {
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         String script = "#!/bin/sh\n"
                 + "echo \"$$ $*\" > args.txt\n"
@@ -50,9 +63,10 @@ class SitlBinaryTest {
                 + "  -I*) i=\"${1#-I}\";; --home) home=\"$2\"; shift;;\n"
                 + "  --speedup) speed=\"$2\"; shift;; esac; shift; done\n"
                 + "[ \"$i\" = '" + failing + "' ] && { echo 'no eeprom'; exit 3; }\n"
+                + "kept=$(awk \"BEGIN{print $speed * " + keepsUp + "}\")\n"
                 + "exec '" + java + "' -cp '" + System.getProperty("java.class.path") + "' "
                 + "org.mbcap.sim.cli.Main sitl --count 1 --base-port $((5760 + 10 * i)) "
-                + "--home \"$home\" --speedup \"$speed\"\n";
+                + "--home \"$home\" --speedup \"$kept\" --boot-scale 0.1\n";
         Path p = dir.resolve("arducopter");
         Files.writeString(p, script);
         Files.setPosixFilePermissions(p, PosixFilePermissions.fromString("rwxr-xr-x"));
@@ -96,6 +110,33 @@ class SitlBinaryTest {
         assertThat(out.resolve("metrics.json")).isNotEmptyFile();
         assertThat(out.resolve("paths/1_path.csv")).isNotEmptyFile();
         assertThat(Files.readString(out.resolve("events.jsonl"))).contains("\"finished\"");
+    }
+
+    @Test
+    void autopilotsThatCannotKeepUpAreFollowedAndTheRunSaysSo(@TempDir Path dir)
+            throws Exception {
+        Path scenario = dir.resolve("two.json");
+        Files.writeString(scenario, SCENARIO);
+        Path binary = fakeArducopter(dir, -1, 0.5);
+        Path out = dir.resolve("out");
+        CliRun o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
+                "--speedup", "10", "--base-port", BASE_PORT, "--out", out.toString(),
+                "--no-report");
+        assertThat(o.code()).as(o.out() + o.err()).isEqualTo(ExitCodes.OK);
+        // The run kept the autopilots' time (5x; 10x only until their clocks are first
+        // heard, while the processes start), not the 10x asked, and says so.
+        assertThat(o.out()).containsPattern("simulated in [0-9.]+ s wall time \\([4-7]x real "
+                + "time\\)").containsPattern("Speed-up: asked 10x, the autopilots' clocks ran "
+                        + "[45]\\.\\d\\dx").contains("WARNING: the autopilots ran")
+                .contains("behind the 10x asked; the run kept their time (try a lower "
+                        + "--speedup)");
+        JsonNode speedup = new ObjectMapper().readTree(out.resolve("run.json").toFile())
+                .get("run").get("speedup");
+        assertThat(speedup.get("asked").asDouble()).isEqualTo(10);
+        assertThat(speedup.get("achieved").asDouble()).isCloseTo(5, within(0.5));
+        assertThat(speedup.get("lagging").asBoolean()).isTrue();
+        assertThat(speedup.get("runFollowedTheAutopilots").asBoolean()).isTrue();
+        assertThat(speedup.get("autopilots").get("1").asDouble()).isCloseTo(5, within(0.5));
     }
 
     @Test

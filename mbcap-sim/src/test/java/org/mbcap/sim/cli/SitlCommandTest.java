@@ -16,7 +16,8 @@ class SitlCommandTest {
         CliRun o = run("sitl", "--count", "3", "--home", "-35.0,149.0,584,90", "--spacing",
                 "20", "--speedup", "5", "--base-port", "0", "--duration", "0.5");
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
-        assertThat(o.out()).contains("3 virtual copters, speedup 5, MAVLink2")
+        assertThat(o.out()).contains("3 virtual copters, speedup 5, arducopter-3.5 (MAVLink1), "
+                + "armable 40.9 s after its first connection")
                 .contains("copter 1: tcp:127.0.0.1:").contains("sysid 3 compid 1")
                 .contains("home -35.0000000,149.0000000,584.00,90.0").contains("Stopped.");
         // Copters 2 and 3 stand 20 m and 40 m east of the first.
@@ -24,7 +25,29 @@ class SitlCommandTest {
     }
 
     @Test
+    void theVehicleAndItsStartUpAreChosen() {
+        CliRun o = run("sitl", "--vehicle", "arducopter-4", "--boot-scale", "0.5",
+                "--base-port", "0", "--duration", "0.3");
+        assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains("1 virtual copter, speedup 1, arducopter-4 (MAVLink2), "
+                + "armable 21.2 s after its first connection");
+        CliRun quick = run("sitl", "--boot-scale", "0", "--base-port", "0", "--duration",
+                "0.3");
+        assertThat(quick.out()).contains("arducopter-3.5 (MAVLink1), armable at once");
+    }
+
+    @Test
     void badOptionsFailInOneLine() {
+        CliRun vehicle = run("sitl", "--vehicle", "arducopter-9");
+        assertThat(vehicle.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(vehicle.err().strip()).isEqualTo("mbcap-sim sitl: --vehicle 'arducopter-9': "
+                + "known vehicles are arducopter-3.5, arducopter-4");
+        CliRun scale = run("sitl", "--boot-scale", "2");
+        assertThat(scale.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(scale.err()).contains("--boot-scale must be in [0, 1]: 2.0");
+        CliRun refusing = run("sitl", "--count", "2", "--unarmable", "3");
+        assertThat(refusing.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(refusing.err()).contains("--unarmable 3: there are 2 copters");
         CliRun count = run("sitl", "--count", "0");
         assertThat(count.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(count.err()).contains("--count must be 1..254: 0");

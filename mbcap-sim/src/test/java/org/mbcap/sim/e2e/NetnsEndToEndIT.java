@@ -42,6 +42,7 @@ import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioLoader;
 import org.mbcap.sim.scenario.UavSpec;
+import org.mbcap.sim.sitl.FirmwareProfile;
 import org.mbcap.sim.sitl.HomeLocation;
 import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.sitl.SitlOptions;
@@ -97,9 +98,11 @@ class NetnsEndToEndIT {
         List<VehicleState> finalStates = new ArrayList<>();
         List<Double> offEnd = new ArrayList<>();
         try (TestNetwork net = TestNetwork.create(n);
+                // ArduCopter 3.5.7's start-up (MAVLink1, the boot's silence, arming refused
+                // until the EKF has a position), ten times quicker than measured.
                 SitlServer sitl = SitlServer.start(new SitlOptions(n, homes(uavs), 0, 1.0,
-                        InetAddress.getByName(net.bridgeAddress()), 0, sitlLog::add),
-                        Clock.system());
+                        InetAddress.getByName(net.bridgeAddress()), 0, sitlLog::add)
+                        .withFirmware(FirmwareProfile.ARDUCOPTER_3_5, 0.1), Clock.system());
                 ControlSocket control = ControlSocket.open(
                         InetAddress.getByName(net.broadcastAddress()), controlPort)) {
             for (int i = 0; i < n; i++) {

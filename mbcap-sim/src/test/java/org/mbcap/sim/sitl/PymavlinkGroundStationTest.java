@@ -28,7 +28,9 @@ class PymavlinkGroundStationTest {
     void aPymavlinkGroundStationFliesAMissionAndTheCopterOutlivesTheLink() throws Exception {
         List<String> log = new CopyOnWriteArrayList<>();
         SitlOptions options = new SitlOptions(2, List.of(HomeLocation.CMAC), 0, SPEEDUP,
-                InetAddress.getLoopbackAddress(), 0, log::add);
+                InetAddress.getLoopbackAddress(), 0, log::add)
+                // The 4.x protocol, ready at once: what this test checks is not the start-up.
+                .withFirmware(FirmwareProfile.ARDUCOPTER_4, 0);
         try (SitlServer server = SitlServer.start(options, Clock.system())) {
             PymavlinkPeer.Outcome o = PymavlinkPeer.script("gcs_flight.py", 180,
                     Integer.toString(server.port(0)), Double.toString(SPEEDUP));

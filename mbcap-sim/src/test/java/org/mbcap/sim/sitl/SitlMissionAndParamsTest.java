@@ -55,7 +55,9 @@ class SitlMissionAndParamsTest {
 
     private void start(double speedup) throws IOException {
         server = SitlServer.start(new SitlOptions(1, List.of(HomeLocation.CMAC), 0, speedup,
-                InetAddress.getLoopbackAddress(), 0, log::add), Clock.system());
+                InetAddress.getLoopbackAddress(), 0, log::add)
+                // The 4.x protocol, ready at once: what this test checks is not the start-up.
+                .withFirmware(FirmwareProfile.ARDUCOPTER_4, 0), Clock.system());
     }
 
     @AfterEach

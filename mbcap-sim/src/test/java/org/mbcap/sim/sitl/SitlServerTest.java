@@ -52,7 +52,9 @@ class SitlServerTest {
 
     private SitlServer start(int count, double speedup) throws IOException {
         server = SitlServer.start(new SitlOptions(count, List.of(HomeLocation.CMAC), 0, speedup,
-                InetAddress.getLoopbackAddress(), 0, log::add), Clock.system());
+                InetAddress.getLoopbackAddress(), 0, log::add)
+                // The 4.x protocol, ready at once: what this test checks is not the start-up.
+                .withFirmware(FirmwareProfile.ARDUCOPTER_4, 0), Clock.system());
         return server;
     }
 
@@ -110,8 +112,8 @@ class SitlServerTest {
             assertThat(b.next(Heartbeat.class, 2000)).isNotNull();
             waitFor(() -> server.sessions(0).size() == 2);
             b.send(setMode(4));
-            assertThat(b.next(CommandAck.class, c -> c.command().value() == 11, 2000).result()
-                    .entry()).isEqualTo(MavResult.MAV_RESULT_ACCEPTED);
+            // ArduCopter 4.x answers SET_MODE with a heartbeat at once, not a COMMAND_ACK.
+            assertThat(b.next(Heartbeat.class, h -> h.customMode() == 4, 2000)).isNotNull();
             b.close();
             waitFor(() -> server.sessions(0).size() == 1);
             // What b did is the vehicle's: a sees GUIDED, and keeps being served.
@@ -252,11 +254,13 @@ class SitlServerTest {
             gcs.send(command(MavCmd.MAV_CMD_DO_CHANGE_SPEED, 1, -2));
             assertThat(ack(gcs, 178)).isEqualTo(MavResult.MAV_RESULT_DENIED);
             gcs.send(setMode(99));
-            List<Object> heard = gcs.until(CommandAck.class, 2000);
-            assertThat(heard.get(heard.size() - 1)).isInstanceOfSatisfying(CommandAck.class,
-                    a -> assertThat(a.result().entry()).isEqualTo(MavResult.MAV_RESULT_FAILED));
-            assertThat(heard).anyMatch(p -> p instanceof Statustext t
-                    && t.text().equals("No such mode 99"));
+            // 4.x says why in a STATUSTEXT and sends no COMMAND_ACK for SET_MODE.
+            List<Object> heard = gcs.until(Statustext.class, 2000);
+            assertThat(heard.get(heard.size() - 1)).isInstanceOfSatisfying(Statustext.class,
+                    t -> assertThat(t.text()).isEqualTo("No such mode 99"));
+            Thread.sleep(300);
+            assertThat(payloads(gcs.drain())).noneMatch(p -> p instanceof CommandAck a
+                    && a.command().value() == 11);
             assertThat(server.sessions(0).get(0).stats().failed()).isZero();
         }
     }
