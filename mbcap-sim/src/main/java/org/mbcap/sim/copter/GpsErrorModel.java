@@ -1,8 +1,10 @@
 package org.mbcap.sim.copter;
 
 /**
- * The horizontal error of the reported (telemetry) position, never of the true one: a bias
- * drawn once per axis, optionally drifting as a random walk, plus white noise on each sample.
+ * The horizontal error of the copter's position estimate, never of the true one: a bias drawn
+ * once per axis, optionally drifting as a random walk, which the autopilot flies with (it steers
+ * its biased estimate to where it is told, so its true path is off by the bias), plus white
+ * noise on each reported sample.
  * MBCAP budgets 2.5 m for it (reference §1.1, gpsError); SITL itself runs with its noise at 0
  * (reference §7.1), which {@link #NONE} reproduces.
  *

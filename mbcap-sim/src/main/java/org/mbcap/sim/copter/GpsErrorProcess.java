@@ -3,8 +3,10 @@ package org.mbcap.sim.copter;
 import java.util.random.RandomGenerator;
 
 /**
- * Draws the {@link GpsErrorModel}'s error sample by sample from the copter's own generator, so
- * the same seed gives the same errors (style.md §6.6).
+ * Draws the {@link GpsErrorModel}'s error from the copter's own generator, so the same seed
+ * gives the same errors (style.md §6.6). The bias (and its drift) is the error of the position
+ * estimate the autopilot flies with; it is drawn when the copter is created and drifts from
+ * sample to sample. The white noise is the reported position's own jitter, drawn per sample.
  */
 final class GpsErrorProcess {
 
@@ -13,39 +15,50 @@ final class GpsErrorProcess {
     private double biasX;
     private double biasY;
     private long lastNanos;
-    private boolean started;
-    private double errorX;
-    private double errorY;
+    private boolean sampled;
+    private double noiseX;
+    private double noiseY;
 
     GpsErrorProcess(GpsErrorModel model, RandomGenerator rng) {
         this.model = model;
         this.rng = rng;
+        if (!model.isNone()) {
+            biasX = model.biasStdDev() * rng.nextGaussian();
+            biasY = model.biasStdDev() * rng.nextGaussian();
+        }
     }
 
-    /** Draws the error of the sample taken at {@code now}; read it with errorX/errorY. */
+    /** Draws the drift since the last sample and the noise of the sample taken at {@code now}. */
     void draw(long now) {
         if (model.isNone()) {
             return;
         }
-        if (!started) {
-            started = true;
-            biasX = model.biasStdDev() * rng.nextGaussian();
-            biasY = model.biasStdDev() * rng.nextGaussian();
-        } else if (model.driftPerSqrtSecond() > 0 && now > lastNanos) {
+        if (sampled && model.driftPerSqrtSecond() > 0 && now > lastNanos) {
             double step = model.driftPerSqrtSecond() * Math.sqrt((now - lastNanos) * 1e-9);
             biasX += step * rng.nextGaussian();
             biasY += step * rng.nextGaussian();
         }
+        sampled = true;
         lastNanos = now;
-        errorX = biasX + model.noiseStdDev() * rng.nextGaussian();
-        errorY = biasY + model.noiseStdDev() * rng.nextGaussian();
+        noiseX = model.noiseStdDev() * rng.nextGaussian();
+        noiseY = model.noiseStdDev() * rng.nextGaussian();
     }
 
-    double errorX() {
-        return errorX;
+    /** Returns the estimate's error east [m]: the bias (with its drift so far). */
+    double biasX() {
+        return biasX;
     }
 
-    double errorY() {
-        return errorY;
+    double biasY() {
+        return biasY;
+    }
+
+    /** Returns the last sample's noise east [m]. */
+    double noiseX() {
+        return noiseX;
+    }
+
+    double noiseY() {
+        return noiseY;
     }
 }

@@ -9,34 +9,21 @@ import org.mbcap.geo.UtmPoint;
  * §2.6: STATUSTEXT "Reached command #N" plus MISSION_ITEM_REACHED(N), then MISSION_CURRENT
  * N+1).
  *
- * <p>A waypoint with no hold followed by another waypoint is "fast": the copter turns onto
- * the next leg without stopping, and the waypoint counts as reached when the turn starts,
- * which is why MISSION_ITEM_REACHED arrives before the corner is passed (reference §4 step
- * 8). Any other waypoint stops the copter: it is reached once the S-curve has ended, the
- * copter is within WPNAV_RADIUS and its hold time is over (mavlink-notes §2.7). A take-off is
- * reached at its altitude, a LAND or RTL at the confirmed touch-down.
+ * <p>When a waypoint counts as reached is the guidance's: a "fast" one (3.5: any without a hold
+ * time; 4.x: one followed by another waypoint) when the navigation target gets there, which is
+ * before the copter does; any other once the copter is within WPNAV_RADIUS, after which its hold
+ * time runs. A take-off is reached at its altitude, a LAND or RTL at the confirmed touch-down.
  */
 final class MissionSequencer {
 
-    /** Turns sharper than this are flown as a stop, not a blend [rad]. */
-    static final double MAX_BLEND_TURN = Math.toRadians(150);
-    /** Lowest ramp acceleration a corner may use [m/s²]. */
-    private static final double MIN_CORNER_ACCEL = 0.05;
-    /** A blend needs at least this much room on each side of the corner [m]. */
-    private static final double MIN_BLEND_ROOM = 0.5;
-    /** Take-off counts as done within this of its altitude [m]. */
-    private static final double TAKEOFF_TOLERANCE = 0.5;
-
-    private enum Stage { IDLE, TAKEOFF, FLY, ARRIVE, HOLD, LAND_FLY, LAND_DESCEND, RTL, COMPLETE }
+    private enum Stage { IDLE, TAKEOFF, FLY, HOLD, LAND_FLY, LAND_DESCEND, RTL, COMPLETE }
 
     private final List<Leg> legs;
     private final ReturnHome rtl;
+    private final double[] next = new double[3];
     private int index;
     private Stage stage = Stage.IDLE;
     private double holdLeft;
-    private double accelIn;
-    private double accelOut;
-    private double targetZ;
 
     MissionSequencer(CopterMission mission, ReturnHome rtl) {
         this.legs = mission.legs();
@@ -46,8 +33,7 @@ final class MissionSequencer {
     /** Starts the mission from its first item, the take-off (the copter is on the ground). */
     void start(Autopilot ap) {
         index = 0;
-        ap.navFromTrueState();
-        enter(ap, ap.config().wpAccel());
+        enter(ap);
     }
 
     /**
@@ -62,57 +48,39 @@ final class MissionSequencer {
             return;
         }
         if (stage == Stage.COMPLETE) {
-            ap.stopAndHold();
+            ap.hold();
             return;
         }
-        ap.navFromTrueState();
-        enter(ap, ap.config().wpAccel());
-    }
-
-    /** Replans the leg in flight after a speed change (DO_CHANGE_SPEED acts at once). */
-    void replan(Autopilot ap) {
-        switch (stage) {
-            case FLY, LAND_FLY, TAKEOFF -> {
-                ap.navFromReference();
-                enter(ap, ap.config().wpAccel());
-            }
-            case RTL -> rtl.replan(ap);
-            default -> {
-                // Stopped or landing: the next leg plans with the new speed.
-            }
-        }
+        enter(ap);
     }
 
     /** Runs the mission logic after a physics step of {@code dt} s. */
     void step(Autopilot ap, double dt) {
-        WaypointNavigator nav = ap.nav();
+        Guidance g = ap.guidance();
         switch (stage) {
             case TAKEOFF -> {
-                if (nav.done() && Math.abs(ap.body().z - targetZ) < TAKEOFF_TOLERANCE) {
-                    next(ap, ap.config().wpAccel());
+                if (!ap.spooling() && g.reached()) {
+                    next(ap);
                 }
             }
             case FLY -> {
-                if (nav.takeTurnStarted()) {
-                    next(ap, accelOut);
-                } else if (nav.done()) {
-                    stage = Stage.ARRIVE;
-                }
-            }
-            case ARRIVE -> {
-                if (ap.within(nav.endX(), nav.endY(), nav.endZ())) {
+                if (g.reached()) {
                     holdLeft = legs.get(index).holdSeconds();
-                    stage = Stage.HOLD;
+                    if (holdLeft > 0) {
+                        stage = Stage.HOLD;
+                    } else {
+                        next(ap);
+                    }
                 }
             }
             case HOLD -> {
                 holdLeft -= dt;
                 if (holdLeft <= 0) {
-                    next(ap, ap.config().wpAccel());
+                    next(ap);
                 }
             }
             case LAND_FLY -> {
-                if (nav.done() && ap.within(nav.endX(), nav.endY(), nav.endZ())) {
+                if (g.reached()) {
                     stage = Stage.LAND_DESCEND;
                     ap.landHere();
                 }
@@ -142,46 +110,50 @@ final class MissionSequencer {
         return legs.get(Math.min(index, legs.size() - 1)).seq();
     }
 
-    private void next(Autopilot ap, double nextAccelIn) {
+    private void next(Autopilot ap) {
         ap.reached(legs.get(index).seq());
         index++;
-        enter(ap, nextAccelIn);
+        enter(ap);
     }
 
-    private void enter(Autopilot ap, double nextAccelIn) {
-        accelIn = nextAccelIn;
+    private void enter(Autopilot ap) {
         if (index >= legs.size()) {
             stage = Stage.COMPLETE;
             ap.missionComplete();
             if (ap.config().missionEnd() == MissionEnd.LAND) {
                 ap.switchToLand();
+            } else {
+                ap.hold();
             }
             return;
         }
         Leg leg = legs.get(index);
-        WaypointNavigator nav = ap.nav();
-        CopterConfig c = ap.config();
+        NavState s = ap.nav();
+        Guidance g = ap.guidance();
         switch (leg.kind()) {
             case TAKEOFF -> {
                 stage = Stage.TAKEOFF;
-                targetZ = Math.max(leg.altitude(), nav.endZ());
-                nav.flyTo(nav.endX(), nav.endY(), targetZ, c.wpSpeed(), c.wpAccel(),
-                        c.wpAccel(), false, c);
-                ap.follow();
+                ap.climbTo(Math.max(leg.altitude(), s.z));
             }
             case WAYPOINT, SPLINE_WAYPOINT -> {
                 stage = Stage.FLY;
-                flyWaypoint(ap, leg);
+                UtmPoint w = leg.point().orElseThrow();
+                boolean hasNext = index + 1 < legs.size() && legs.get(index + 1).isWaypoint();
+                if (hasNext) {
+                    UtmPoint n = legs.get(index + 1).point().orElseThrow();
+                    next[0] = n.x();
+                    next[1] = n.y();
+                    next[2] = n.z();
+                }
+                g.waypoint(w.x(), w.y(), w.z(), leg.holdSeconds() == 0, hasNext ? next : null);
             }
             case LAND -> {
-                boolean elsewhere = leg.point().map(p -> PlanarGeometry.hypot(p.x() - nav.endX(),
-                        p.y() - nav.endY()) > c.wpRadius()).orElse(false);
+                boolean elsewhere = leg.point().map(p -> PlanarGeometry.hypot(p.x() - s.x,
+                        p.y() - s.y) > ap.config().wpRadius()).orElse(false);
                 if (elsewhere) {
                     UtmPoint at = leg.point().orElseThrow();
                     stage = Stage.LAND_FLY;
-                    nav.flyTo(at.x(), at.y(), nav.endZ(), c.wpSpeed(), c.wpAccel(),
-                            c.wpAccel(), false, c);
-                    ap.follow();
+                    g.waypoint(at.x(), at.y(), g.targetZ(), false, null);
                 } else {
                     stage = Stage.LAND_DESCEND;
                     ap.landHere();
@@ -193,40 +165,5 @@ final class MissionSequencer {
             }
             default -> throw new IllegalStateException("unknown leg kind " + leg.kind());
         }
-    }
-
-    /** Plans the leg to waypoint {@code leg}, blending into the next one when it is fast. */
-    private void flyWaypoint(Autopilot ap, Leg leg) {
-        WaypointNavigator nav = ap.nav();
-        CopterConfig c = ap.config();
-        UtmPoint w = leg.point().orElseThrow();
-        UtmPoint from = new UtmPoint(nav.endX(), nav.endY(), nav.endZ());
-        double speed = c.wpSpeed();
-        double jerk = c.wpJerk();
-        double maxCorner = 2 * c.wpAccel();  // WPNAV_ACCEL_C default: 2 x WPNAV_ACCEL
-        accelOut = c.wpAccel();
-        boolean blend = false;
-        double len = from.distance2d(w);
-        if (leg.holdSeconds() == 0 && index + 1 < legs.size() && legs.get(index + 1).isWaypoint()
-                && len > MIN_BLEND_ROOM) {
-            UtmPoint n = legs.get(index + 1).point().orElseThrow();
-            double lenNext = w.distance2d(n);
-            double turn = Math.abs(PlanarGeometry.signedTurn(from, w, n));
-            if (lenNext > MIN_BLEND_ROOM && turn <= MAX_BLEND_TURN) {
-                double room = Math.min(len - SCurve.rampDistance(speed, accelIn, jerk),
-                        lenNext / 2);
-                if (room >= MIN_BLEND_ROOM) {
-                    blend = true;
-                    double a = CornerPlanner.blendAccel(speed, turn, jerk, MIN_CORNER_ACCEL,
-                            maxCorner);
-                    if (SCurve.rampDistance(speed, a, jerk) > room) {
-                        a = CornerPlanner.accelForDistance(speed, jerk, room, a, maxCorner);
-                    }
-                    accelOut = a;
-                }
-            }
-        }
-        nav.flyTo(w.x(), w.y(), w.z(), speed, accelIn, accelOut, blend, c);
-        ap.follow();
     }
 }

@@ -4,9 +4,9 @@ import org.mbcap.geo.UtmPoint;
 
 /**
  * Flies ArduCopter's return to launch, for mode RTL and for an RTL mission item: climb to
- * RTL_ALT above home if lower (stopping first), fly home at that altitude or the current one
- * if higher, hover RTL_LOIT_TIME above home, then land there (RTL_ALT_FINAL 0; mavlink-notes
- * §2.7).
+ * RTL_ALT above home if lower (from where the copter stops), fly home at that altitude or the
+ * current one if higher, hover RTL_LOIT_TIME above home, then land there (RTL_ALT_FINAL 0;
+ * mavlink-notes §2.7).
  */
 final class ReturnHome {
 
@@ -23,39 +23,28 @@ final class ReturnHome {
 
     /** Starts the return from the copter's current state. */
     void start(Autopilot ap) {
-        ap.navFromTrueState();
-        WaypointNavigator nav = ap.nav();
+        NavState s = ap.nav();
         CopterConfig c = ap.config();
-        returnZ = Math.max(nav.endZ(), home.z() + c.rtlAltitude());
-        if (nav.endZ() < returnZ - 0.5) {
+        double stopZ = VerticalControl.stoppingAltitude(s, c);
+        returnZ = Math.max(stopZ, home.z() + c.rtlAltitude());
+        if (stopZ < returnZ - 0.5) {
             stage = Stage.CLIMB;
-            nav.flyTo(nav.endX(), nav.endY(), returnZ, c.wpSpeed(), c.wpAccel(), c.wpAccel(),
-                    false, c);
+            ap.guidance().climb(returnZ);
         } else {
-            flyHome(ap);
-        }
-        ap.follow();
-    }
-
-    /** Replans the flight home after a speed change. */
-    void replan(Autopilot ap) {
-        if (stage == Stage.RETURN) {
-            ap.navFromReference();
             flyHome(ap);
         }
     }
 
     /** Advances the return after a physics step of {@code dt} s. */
     void step(Autopilot ap, double dt) {
-        WaypointNavigator nav = ap.nav();
         switch (stage) {
             case CLIMB -> {
-                if (nav.done()) {
+                if (ap.guidance().reached()) {
                     flyHome(ap);
                 }
             }
             case RETURN -> {
-                if (nav.done() && ap.within(home.x(), home.y(), returnZ)) {
+                if (ap.guidance().reached()) {
                     stage = Stage.LOITER;
                     loiterLeft = ap.config().rtlLoiterSeconds();
                 }
@@ -74,9 +63,7 @@ final class ReturnHome {
     }
 
     private void flyHome(Autopilot ap) {
-        CopterConfig c = ap.config();
         stage = Stage.RETURN;
-        ap.nav().flyTo(home.x(), home.y(), returnZ, c.wpSpeed(), c.wpAccel(), c.wpAccel(), false,
-                c);
+        ap.guidance().waypoint(home.x(), home.y(), returnZ, false, null);
     }
 }

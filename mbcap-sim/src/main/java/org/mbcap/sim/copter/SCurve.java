@@ -1,86 +1,79 @@
 package org.mbcap.sim.copter;
 
 /**
- * Plans and evaluates a jerk-limited (S-curve) motion along a straight line, the way
- * ArduCopter 4.x's WPNAV does (mavlink-notes §2.7): a ramp from rest up to the cruise speed,
- * a cruise, and a ramp back to rest at the end, each ramp with its own acceleration limit and
- * a common jerk limit. A leg too short to reach the cruise speed peaks lower. A "stop" curve
- * starts at speed and only ramps down.
- *
- * <p>Each ramp is symmetric: jerk up, constant acceleration (if the speed change is large
- * enough), jerk down, so the distance it covers is its speed change times half its duration.
- * Evaluation is in closed form, so it neither drifts nor depends on the step size.
+ * A jerk- and snap-limited motion along a straight line, the way ArduCopter 4.x's S-curves
+ * move a waypoint target: from a start speed to the cruise speed, a cruise, and a ramp to rest
+ * at the end. Each ramp raises the acceleration with a constant jerk whose onset and end are
+ * raised cosines of duration {@code tj} (4.x shapes jerk so, with tj = 2·ATC_INPUT_TC), holds
+ * the acceleration limit if the speed change is large enough, and lowers it again the same way.
+ * A leg too short for its cruise speed peaks lower. Evaluation is in closed form, so it neither
+ * drifts nor depends on the step size.
  */
 final class SCurve {
 
-    private final Ramp up;
-    private final Ramp down;
+    private final Ramp first;
+    private final Ramp last;
+    private final double start;
     private final double peak;
     private final double cruiseTime;
-    private final double upDistance;
+    private final double firstDistance;
     private final double length;
 
-    private SCurve(Ramp up, Ramp down, double peak, double cruiseTime, double length) {
-        this.up = up;
-        this.down = down;
+    private SCurve(double start, Ramp first, double peak, double cruiseTime, Ramp last,
+            double length) {
+        this.start = start;
+        this.first = first;
         this.peak = peak;
         this.cruiseTime = cruiseTime;
-        this.upDistance = up.dv * up.duration / 2;
+        this.last = last;
         this.length = length;
+        this.firstDistance = distance(start, peak, first);
     }
 
     /**
-     * Plans a motion from rest over {@code length} [m] to rest, cruising at {@code speed},
-     * ramping up with acceleration {@code accelIn} and down with {@code accelOut}, both with
-     * {@code jerk}.
+     * Plans a motion over {@code length} [m] starting at speed {@code start}, cruising at
+     * {@code speed} and ending at rest, with acceleration {@code accel}, jerk {@code jerk} and
+     * jerk onset {@code tj} [s].
      */
-    static SCurve plan(double length, double speed, double accelIn, double accelOut,
-            double jerk) {
+    static SCurve plan(double length, double start, double speed, double accel, double jerk,
+            double tj) {
         if (!(length > 0) || !(speed > 0)) {
-            return new SCurve(Ramp.NONE, Ramp.NONE, 0, 0, Math.max(0, length));
+            return new SCurve(0, Ramp.NONE, 0, 0, Ramp.NONE, Math.max(0, length));
         }
+        double v0 = Math.max(0, start);
         double peak = speed;
-        if (rampDistance(speed, accelIn, jerk) + rampDistance(speed, accelOut, jerk) > length) {
+        if (need(v0, peak, accel, jerk, tj) > length) {
             double lo = 0;
-            double hi = speed;
-            for (int i = 0; i < 60; i++) {
-                double mid = (lo + hi) / 2;
-                if (rampDistance(mid, accelIn, jerk) + rampDistance(mid, accelOut, jerk)
-                        > length) {
-                    hi = mid;
-                } else {
-                    lo = mid;
+            double hi = peak;
+            if (need(v0, lo, accel, jerk, tj) > length) {
+                peak = lo;
+            } else {
+                for (int i = 0; i < 50; i++) {
+                    double mid = (lo + hi) / 2;
+                    if (need(v0, mid, accel, jerk, tj) > length) {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
                 }
+                peak = lo;
             }
-            peak = lo;
         }
-        Ramp up = new Ramp(peak, accelIn, jerk);
-        Ramp down = new Ramp(peak, accelOut, jerk);
-        double rest = length - peak * up.duration / 2 - peak * down.duration / 2;
+        Ramp first = new Ramp(Math.abs(peak - v0), accel, jerk, tj);
+        Ramp last = new Ramp(peak, accel, jerk, tj);
+        double rest = length - distance(v0, peak, first) - peak * last.duration / 2;
         double cruise = peak > 0 ? Math.max(0, rest) / peak : 0;
-        return new SCurve(up, down, peak, cruise, length);
+        return new SCurve(v0, first, peak, cruise, last, length);
     }
 
-    /** Plans a stop from {@code speed} with {@code accel} and {@code jerk}: a ramp down only. */
-    static SCurve stop(double speed, double accel, double jerk) {
-        Ramp down = new Ramp(speed, accel, jerk);
-        return new SCurve(Ramp.NONE, down, speed, 0, speed * down.duration / 2);
+    private static double need(double v0, double peak, double accel, double jerk, double tj) {
+        return distance(v0, peak, new Ramp(Math.abs(peak - v0), accel, jerk, tj))
+                + peak * new Ramp(peak, accel, jerk, tj).duration / 2;
     }
 
-    /** Returns the distance a ramp changing speed by {@code dv} covers [m]. */
-    static double rampDistance(double dv, double accel, double jerk) {
-        return dv * Ramp.duration(dv, accel, jerk) / 2;
-    }
-
-    /**
-     * Returns how far a ramp from rest to {@code dv} has gone at half its duration [m]: the
-     * offset from the corner of two superposed ramps at mid-turn (see {@link CornerPlanner}).
-     */
-    static double rampMidDistance(double dv, double accel, double jerk) {
-        Ramp r = new Ramp(dv, accel, jerk);
-        double[] out = new double[3];
-        r.evalUp(r.duration / 2, out);
-        return out[0];
+    /** The distance a speed change from v0 to v1 over ramp r covers (mean speed × time). */
+    private static double distance(double v0, double v1, Ramp r) {
+        return (v0 + v1) / 2 * r.duration;
     }
 
     /** Returns the length of the motion [m]. */
@@ -88,121 +81,199 @@ final class SCurve {
         return length;
     }
 
-    /** Returns the highest speed reached [m/s]. */
+    /** Returns the cruise speed, or the highest reached [m/s]. */
     double peak() {
         return peak;
     }
 
-    /** Returns when the ramp down starts, from the start of the motion [s]. */
-    double rampDownStart() {
-        return up.duration + cruiseTime;
+    /** Returns when the first ramp ends [s]. */
+    double accelEnd() {
+        return first.duration;
+    }
+
+    /** Returns when the ramp to rest starts [s]. */
+    double decelStart() {
+        return first.duration + cruiseTime;
     }
 
     /** Returns the total duration [s]. */
     double duration() {
-        return up.duration + cruiseTime + down.duration;
+        return first.duration + cruiseTime + last.duration;
     }
 
     /**
-     * Writes distance [m], speed [m/s] and acceleration [m/s²] at time {@code t} from the start
-     * into {@code out[0..2]}; before 0 the motion is at its start, after the end at rest at its
-     * end.
+     * Writes distance [m], speed [m/s] and acceleration [m/s²] at time {@code t} into {@code
+     * out[0..2]}; before 0 the motion is at its start, after the end at rest at its end.
      */
     void eval(double t, double[] out) {
         if (t <= 0) {
             out[0] = 0;
-            out[1] = up.duration > 0 ? 0 : peak;
+            out[1] = start;
             out[2] = 0;
             return;
         }
-        if (t < up.duration) {
-            up.evalUp(t, out);
+        if (t < first.duration) {
+            first.eval(t, out);
+            double sign = peak >= start ? 1 : -1;
+            out[0] = start * t + sign * out[0];
+            out[1] = start + sign * out[1];
+            out[2] = sign * out[2];
             return;
         }
-        double tc = t - up.duration;
+        double tc = t - first.duration;
         if (tc < cruiseTime) {
-            out[0] = upDistance + peak * tc;
+            out[0] = firstDistance + peak * tc;
             out[1] = peak;
             out[2] = 0;
             return;
         }
         double td = tc - cruiseTime;
-        if (td >= down.duration) {
+        if (td >= last.duration) {
             out[0] = length;
             out[1] = 0;
             out[2] = 0;
             return;
         }
-        // The ramp down mirrors a ramp up: v = peak - v_up, s = peak·t - s_up.
-        down.evalUp(td, out);
-        double base = upDistance + peak * cruiseTime;
+        last.eval(td, out);
+        double base = firstDistance + peak * cruiseTime;
         out[0] = base + peak * td - out[0];
         out[1] = peak - out[1];
         out[2] = -out[2];
     }
 
-    /** A symmetric jerk-limited change of speed from 0 to {@code dv}. */
-    private static final class Ramp {
-        static final Ramp NONE = new Ramp(0, 1, 1);
+    /**
+     * A change of speed from 0 to {@code dv}: jerk J rises over tj as a raised cosine, holds, and
+     * falls over tj, so the acceleration climbs to its peak; the peak holds while needed; then
+     * the same in reverse. The peak is the acceleration limit, or less for a small dv.
+     */
+    static final class Ramp {
+        static final Ramp NONE = new Ramp(0, 1, 1, 0);
 
-        final double dv;
-        final double jerk;
-        final double tj;
-        final double ta;
-        final double am;
+        private final double[] segStart = new double[7];
+        private final double[] segLength = new double[7];
+        private final double[] segJerk = new double[7];
+        private final boolean[] segCosine = new boolean[7];
+        private final boolean[] segRising = new boolean[7];
+        private final double[] a0 = new double[7];
+        private final double[] v0 = new double[7];
+        private final double[] p0 = new double[7];
+        private final int count;
         final double duration;
+        final double dv;
 
-        Ramp(double dv, double accel, double jerk) {
+        Ramp(double dv, double accel, double jerk, double tj) {
             this.dv = dv;
-            this.jerk = jerk;
-            if (dv <= 0) {
-                tj = 0;
-                ta = 0;
-                am = 0;
-            } else if (dv >= accel * accel / jerk) {
-                tj = accel / jerk;
-                ta = dv / accel - accel / jerk;
-                am = accel;
+            if (!(dv > 0)) {
+                count = 0;
+                duration = 0;
+                return;
+            }
+            double j = jerk;
+            double t2;
+            double t4 = 0;
+            double edge = tj;
+            if (edge <= 0) {
+                // Constant jerk: peak a with dv = a²/j (+ a·t4).
+                double a = Math.min(accel, Math.sqrt(dv * j));
+                t2 = a / j;
+                t4 = dv / a - a / j;
             } else {
-                tj = Math.sqrt(dv / jerk);
-                ta = 0;
-                am = jerk * tj;
+                double a;
+                if (dv < 2 * j * edge * edge) {
+                    j = dv / (2 * edge * edge);
+                    t2 = 0;
+                    a = j * edge;
+                } else {
+                    // a = j (tj + t2) and dv = a (2 tj + t2).
+                    t2 = (-3 * edge + Math.sqrt(edge * edge + 4 * dv / j)) / 2;
+                    a = j * (edge + t2);
+                }
+                if (a > accel) {
+                    // Acceleration-limited: reach the limit, hold it, come back.
+                    j = jerk;
+                    t2 = accel / j - edge;
+                    if (t2 < 0) {
+                        j = accel / edge;
+                        t2 = 0;
+                    }
+                    t4 = (dv - accel * (2 * edge + t2)) / accel;
+                }
             }
-            duration = 2 * tj + ta;
+            int n = 0;
+            double time = 0;
+            double a = 0;
+            double v = 0;
+            double p = 0;
+            double[] state = new double[3];
+            double[][] plan = {
+                {edge, j, 1, 1}, {t2, j, 0, 0}, {edge, j, 1, 0}, {Math.max(0, t4), 0, 0, 0},
+                {edge, -j, 1, 1}, {t2, -j, 0, 0}, {edge, -j, 1, 0}};
+            for (double[] seg : plan) {
+                if (!(seg[0] > 0)) {
+                    continue;
+                }
+                segStart[n] = time;
+                segLength[n] = seg[0];
+                segJerk[n] = seg[1];
+                segCosine[n] = seg[2] > 0;
+                segRising[n] = seg[3] > 0;
+                a0[n] = a;
+                v0[n] = v;
+                p0[n] = p;
+                segment(n, seg[0], state);
+                a = state[2];
+                v = state[1];
+                p = state[0];
+                time += seg[0];
+                n++;
+            }
+            count = n;
+            duration = time;
         }
 
-        static double duration(double dv, double accel, double jerk) {
-            if (dv <= 0) {
-                return 0;
+        /** Writes distance, speed and acceleration at time t (0 ≤ t ≤ duration) into out. */
+        void eval(double t, double[] out) {
+            if (count == 0 || t <= 0) {
+                out[0] = 0;
+                out[1] = 0;
+                out[2] = 0;
+                return;
             }
-            if (dv >= accel * accel / jerk) {
-                return accel / jerk + dv / accel;
+            if (t >= duration) {
+                out[0] = dv * duration / 2;
+                out[1] = dv;
+                out[2] = 0;
+                return;
             }
-            return 2 * Math.sqrt(dv / jerk);
+            int k = count - 1;
+            while (k > 0 && segStart[k] > t) {
+                k--;
+            }
+            segment(k, t - segStart[k], out);
         }
 
-        void evalUp(double t, double[] out) {
-            if (t < tj) {
-                out[0] = jerk * t * t * t / 6;
-                out[1] = jerk * t * t / 2;
-                out[2] = jerk * t;
+        /** Integrates segment k for tau s from its start state: out = {pos, vel, accel}. */
+        private void segment(int k, double tau, double[] out) {
+            double j = segJerk[k];
+            double a = a0[k];
+            double v = v0[k];
+            double p = p0[k];
+            if (!segCosine[k]) {
+                out[2] = a + j * tau;
+                out[1] = v + a * tau + j * tau * tau / 2;
+                out[0] = p + v * tau + a * tau * tau / 2 + j * tau * tau * tau / 6;
                 return;
             }
-            double v1 = jerk * tj * tj / 2;
-            double s1 = jerk * tj * tj * tj / 6;
-            double tau = t - tj;
-            if (tau < ta) {
-                out[0] = s1 + v1 * tau + am * tau * tau / 2;
-                out[1] = v1 + am * tau;
-                out[2] = am;
-                return;
-            }
-            double v2 = v1 + am * ta;
-            double s2 = s1 + v1 * ta + am * ta * ta / 2;
-            tau = Math.min(t - tj - ta, tj);
-            out[0] = s2 + v2 * tau + am * tau * tau / 2 - jerk * tau * tau * tau / 6;
-            out[1] = v2 + am * tau - jerk * tau * tau / 2;
-            out[2] = am - jerk * tau;
+            // Jerk J/2·(1 − cos βτ) while rising, J/2·(1 + cos βτ) while falling.
+            double b = Math.PI / segLength[k];
+            double s = Math.sin(b * tau);
+            double c = Math.cos(b * tau);
+            double sign = segRising[k] ? -1 : 1;
+            double h = j / 2;
+            out[2] = a + h * (tau + sign * s / b);
+            out[1] = v + a * tau + h * (tau * tau / 2 + sign * (1 - c) / (b * b));
+            out[0] = p + v * tau + a * tau * tau / 2
+                    + h * (tau * tau * tau / 6 + sign * (tau / (b * b) - s / (b * b * b)));
         }
     }
 }

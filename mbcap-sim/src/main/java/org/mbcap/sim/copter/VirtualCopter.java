@@ -44,6 +44,7 @@ public final class VirtualCopter implements Copter {
     }
 
     private final long id;
+    private final VehicleProfile profile;
     private CopterMission mission;
     private final Autopilot autopilot;
     private final GpsErrorProcess gps;
@@ -60,34 +61,47 @@ public final class VirtualCopter implements Copter {
     private Telemetry last;
 
     /**
-     * Creates a copter standing disarmed at the mission's home.
+     * Creates a copter standing disarmed at the mission's home, flying like {@code profile}.
      *
      * @param id the UAV's id (for logs and the SITL layer)
-     * @param config its parameters
+     * @param profile which ArduCopter it flies like
+     * @param config its parameters (usually the profile's defaults, maybe changed)
      * @param mission the mission it will fly
      * @param wind the run's wind
-     * @param gpsError the error of its reported position
+     * @param gpsError the error of its position estimate, which it flies and reports
      * @param rng its own random stream (style.md §6.6), used for the GPS error only
      * @param startNanos the engine's time at creation [ns]
      */
-    public VirtualCopter(long id, CopterConfig config, CopterMission mission, Wind wind,
-            GpsErrorModel gpsError, RandomGenerator rng, long startNanos) {
-        if (config == null || mission == null || wind == null || gpsError == null
-                || rng == null) {
-            throw new IllegalArgumentException("config, mission, wind, GPS error and rng are "
-                    + "required");
+    public VirtualCopter(long id, VehicleProfile profile, CopterConfig config,
+            CopterMission mission, Wind wind, GpsErrorModel gpsError, RandomGenerator rng,
+            long startNanos) {
+        if (profile == null || config == null || mission == null || wind == null
+                || gpsError == null || rng == null) {
+            throw new IllegalArgumentException("profile, config, mission, wind, GPS error and "
+                    + "rng are required");
         }
         this.id = id;
+        this.profile = profile;
         this.config = config;
         this.mission = mission;
         this.wind = wind;
         this.now = startNanos;
-        this.autopilot = new Autopilot(config, mission, wind, this::onReached);
+        this.autopilot = new Autopilot(profile, config, mission, wind, this::onReached);
         this.gps = new GpsErrorProcess(gpsError, rng);
+        autopilot.setNavigationError(gps.biasX(), gps.biasY());
         // Room for the telemetry latency at steps down to 5 ms.
         this.delayLine = new TelemetryDelayLine(16 + (int) Math.ceil(config.telemetryLatency()
                 / 0.005));
         recordState();
+    }
+
+    /**
+     * Creates a copter flying like ArduCopter 4.x ({@link VehicleProfile#ARDUCOPTER_4}), the
+     * generation whose defaults {@link CopterConfig#ARDUCOPTER_DEFAULTS} holds.
+     */
+    public VirtualCopter(long id, CopterConfig config, CopterMission mission, Wind wind,
+            GpsErrorModel gpsError, RandomGenerator rng, long startNanos) {
+        this(id, VehicleProfile.ARDUCOPTER_4, config, mission, wind, gpsError, rng, startNanos);
     }
 
     // ---- engine side ------------------------------------------------------------------
@@ -127,6 +141,7 @@ public final class VirtualCopter implements Copter {
         this.now = Math.max(this.now, now);
         delayLine.lookup(now - Math.round(config.telemetryLatency() * 1e9), delayed);
         gps.draw(now);
+        autopilot.setNavigationError(gps.biasX(), gps.biasY());
         double vx = delayed[3];
         double vy = delayed[4];
         double speed = PlanarGeometry.hypot(vx, vy);
@@ -134,8 +149,10 @@ public final class VirtualCopter implements Copter {
             double h = Math.atan2(vx, vy);
             heading = h < 0 ? h + 2 * Math.PI : h;
         }
-        Telemetry t = new Telemetry(now, new UtmPoint(delayed[0] + gps.errorX(),
-                delayed[1] + gps.errorY(), delayed[2]), speed, delayed[5], heading,
+        // The delay line holds the estimate the autopilot flies with (true + bias); the
+        // reported position adds the sample's own noise.
+        Telemetry t = new Telemetry(now, new UtmPoint(delayed[0] + gps.noiseX(),
+                delayed[1] + gps.noiseY(), delayed[2]), speed, delayed[5], heading,
                 autopilot.mode(), autopilot.armed(), autopilot.lastReachedSeq(),
                 OptionalDouble.empty());
         last = t;
@@ -146,8 +163,8 @@ public final class VirtualCopter implements Copter {
     }
 
     private void recordState() {
-        Airframe b = autopilot.body();
-        delayLine.record(now, b.x, b.y, b.z, b.vx, b.vy, b.vz);
+        NavState n = autopilot.nav();
+        delayLine.record(now, n.x, n.y, n.z, n.vx, n.vy, n.vz);
     }
 
     // ---- observation --------------------------------------------------------------------
@@ -167,6 +184,25 @@ public final class VirtualCopter implements Copter {
         return config;
     }
 
+    /**
+     * Returns the highest air speed the copter can hold at its lean limit (ANGLE_MAX) with its
+     * airframe's drag [m/s]: beyond it a headwind pushes it back.
+     */
+    public double maxAirSpeed() {
+        return profile.airframe().maxAirSpeed(autopilot.guidance().maxAccel(config.leanAccel()));
+    }
+
+    /** Returns which ArduCopter it flies like. */
+    public VehicleProfile profile() {
+        return profile;
+    }
+
+    /** Returns the position the autopilot believes it is at (true plus GPS bias). */
+    public UtmPoint estimatedPosition() {
+        NavState n = autopilot.nav();
+        return new UtmPoint(n.x, n.y, n.z);
+    }
+
     /** Returns the wind in force. */
     public Wind wind() {
         return wind;
@@ -181,6 +217,16 @@ public final class VirtualCopter implements Copter {
     /** Returns the true horizontal speed over the ground [m/s]. */
     public double trueGroundSpeed() {
         return autopilot.body().groundSpeed();
+    }
+
+    /** Returns the true velocity east over the ground [m/s]. */
+    public double trueVelocityEast() {
+        return autopilot.body().vx;
+    }
+
+    /** Returns the true velocity north over the ground [m/s]. */
+    public double trueVelocityNorth() {
+        return autopilot.body().vy;
     }
 
     /** Returns the true climb rate, positive up [m/s]. */
@@ -256,11 +302,24 @@ public final class VirtualCopter implements Copter {
 
     // ---- parameters -----------------------------------------------------------------------
 
-    /** Returns the names {@link #param} answers to. */
+    /** Returns the names {@link #param} answers to on some profile. */
     public static List<String> paramNames() {
         List<String> names = new ArrayList<>();
         for (ArduParam p : ArduParam.values()) {
             names.add(p.name());
+        }
+        names.add(SIM_WIND_DIR);
+        names.add(SIM_WIND_SPD);
+        return List.copyOf(names);
+    }
+
+    /** Returns the names {@link #param} answers to on {@code profile}. */
+    public static List<String> paramNames(VehicleProfile profile) {
+        List<String> names = new ArrayList<>();
+        for (ArduParam p : ArduParam.values()) {
+            if (profile.has(p)) {
+                names.add(p.name());
+            }
         }
         names.add(SIM_WIND_DIR);
         names.add(SIM_WIND_SPD);
@@ -275,8 +334,8 @@ public final class VirtualCopter implements Copter {
         if (SIM_WIND_DIR.equals(name)) {
             return OptionalDouble.of(wind.fromDeg());
         }
-        return ArduParam.byName(name).map(p -> OptionalDouble.of(p.read(config)))
-                .orElse(OptionalDouble.empty());
+        return ArduParam.byName(name).filter(profile::has)
+                .map(p -> OptionalDouble.of(p.read(config))).orElse(OptionalDouble.empty());
     }
 
     /**
@@ -298,7 +357,7 @@ public final class VirtualCopter implements Copter {
                 return false;
             }
         }
-        Optional<ArduParam> p = ArduParam.byName(name);
+        Optional<ArduParam> p = ArduParam.byName(name).filter(profile::has);
         if (p.isEmpty()) {
             return false;
         }

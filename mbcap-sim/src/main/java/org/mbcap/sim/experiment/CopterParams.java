@@ -4,9 +4,9 @@ import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
 import org.mbcap.geo.UtmPoint;
-import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.CopterMission;
 import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.copter.Wind;
 
@@ -26,10 +26,10 @@ final class CopterParams {
         });
     }
 
-    /** Returns a copter on the ground to try parameters on. */
-    static VirtualCopter probe() {
+    /** Returns a copter of {@code profile} on the ground to try parameters on. */
+    static VirtualCopter probe(VehicleProfile profile) {
         UtmPoint home = new UtmPoint(500_000, 4_000_000, 0);
-        return new VirtualCopter(0, CopterConfig.ARDUCOPTER_DEFAULTS, CopterMission.simple(home,
+        return new VirtualCopter(0, profile, profile.defaults(), CopterMission.simple(home,
                 10, List.of(new UtmPoint(500_100, 4_000_000, 10)), true), Wind.CALM,
                 GpsErrorModel.NONE, new SplittableRandom(0), 0);
     }

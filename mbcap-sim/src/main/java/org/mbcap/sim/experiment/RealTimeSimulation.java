@@ -20,6 +20,7 @@ import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.SynchronizedCopter;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
@@ -108,8 +109,9 @@ public final class RealTimeSimulation {
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
             ids[i] = s.id();
-            CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
-            VirtualCopter vc = new VirtualCopter(s.id(), config, s.copterMission(),
+            VehicleProfile vehicle = scenario.vehicle();
+            CopterConfig config = vehicle.defaults().withWpSpeed(s.speed());
+            VirtualCopter vc = new VirtualCopter(s.id(), vehicle, config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), t0);
             CopterParams.apply(scenario.copterParams(), vc);
             SynchronizedCopter copter = new SynchronizedCopter(vc);

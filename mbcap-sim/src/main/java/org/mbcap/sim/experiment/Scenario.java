@@ -11,6 +11,7 @@ import org.mbcap.geo.GeoPoint;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.Wind;
 import org.mbcap.sim.radio.ChannelConfig;
 
@@ -36,12 +37,15 @@ import org.mbcap.sim.radio.ChannelConfig;
  * @param randomFleet a random fleet of paper §5.4.1 instead of listed UAVs
  * @param faults the faults injected (issue 7), {@link FaultSpec#NONE} for none
  * @param beaconAuth whether beacons are signed and must be (issue 7)
+ * @param vehicle which ArduCopter the virtual copters fly like (issue 18; {@link
+ *     VehicleProfile#DEFAULT} unless the scenario's {@code vehicle} field says)
  */
 public record Scenario(String source, String name, String description, long seed,
         Protocol protocol, ObjectNode paramOverrides, GeoPoint origin, double timeLimit,
         double physicsStep, ChannelConfig channel, Wind wind, GpsErrorModel gpsError,
         Map<String, Double> copterParams, List<UavSpec> uavs,
-        Optional<RandomFleetSpec> randomFleet, FaultSpec faults, BeaconAuthSpec beaconAuth) {
+        Optional<RandomFleetSpec> randomFleet, FaultSpec faults, BeaconAuthSpec beaconAuth,
+        VehicleProfile vehicle) {
 
     /** Copies the mutable parts and checks that exactly one of uavs and randomFleet is given. */
     public Scenario {
@@ -58,6 +62,18 @@ public record Scenario(String source, String name, String description, long seed
         }
         Objects.requireNonNull(faults, "faults");
         Objects.requireNonNull(beaconAuth, "beaconAuth");
+        Objects.requireNonNull(vehicle, "vehicle");
+    }
+
+    /** A scenario flying the default vehicle profile. */
+    public Scenario(String source, String name, String description, long seed,
+            Protocol protocol, ObjectNode paramOverrides, GeoPoint origin, double timeLimit,
+            double physicsStep, ChannelConfig channel, Wind wind, GpsErrorModel gpsError,
+            Map<String, Double> copterParams, List<UavSpec> uavs,
+            Optional<RandomFleetSpec> randomFleet, FaultSpec faults, BeaconAuthSpec beaconAuth) {
+        this(source, name, description, seed, protocol, paramOverrides, origin, timeLimit,
+                physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet, faults,
+                beaconAuth, VehicleProfile.DEFAULT);
     }
 
     /** A scenario without injected faults. */
@@ -83,69 +99,76 @@ public record Scenario(String source, String name, String description, long seed
     public Scenario withSeed(long newSeed) {
         return new Scenario(source, name, description, newSeed, protocol, paramOverrides,
                 origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth);
+                uavs, randomFleet, faults, beaconAuth, vehicle);
     }
 
     /** Returns a copy flying another protocol (the overrides apply to its preset). */
     public Scenario withProtocol(Protocol newProtocol) {
         return new Scenario(source, name, description, seed, newProtocol, paramOverrides,
                 origin, timeLimit, physicsStep, channel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth);
+                uavs, randomFleet, faults, beaconAuth, vehicle);
     }
 
     /** Returns a copy with another time limit [s]. */
     public Scenario withTimeLimit(double seconds) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 seconds, physicsStep, channel, wind, gpsError, copterParams, uavs, randomFleet,
-                faults, beaconAuth);
+                faults, beaconAuth, vehicle);
     }
 
     /** Returns a copy with another wind. */
     public Scenario withWind(Wind newWind) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, newWind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth);
+                uavs, randomFleet, faults, beaconAuth, vehicle);
     }
 
     /** Returns a copy with other UAVs. */
     public Scenario withUavs(List<UavSpec> newUavs) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, newUavs,
-                randomFleet, faults, beaconAuth);
+                randomFleet, faults, beaconAuth, vehicle);
     }
 
     /** Returns a copy setting ArduPilot parameters on every copter. */
     public Scenario withCopterParams(Map<String, Double> params) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet,
-                faults, beaconAuth);
+                faults, beaconAuth, vehicle);
     }
 
     /** Returns a copy injecting {@code newFaults}. */
     public Scenario withFaults(FaultSpec newFaults) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
-                randomFleet, newFaults, beaconAuth);
+                randomFleet, newFaults, beaconAuth, vehicle);
     }
 
     /** Returns a copy with beacons signed as {@code auth} says. */
     public Scenario withBeaconAuth(BeaconAuthSpec auth) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
-                randomFleet, faults, auth);
+                randomFleet, faults, auth, vehicle);
     }
 
     /** Returns a copy with another GPS error on every UAV. */
     public Scenario withGpsError(GpsErrorModel newGpsError) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, newGpsError, copterParams, uavs,
-                randomFleet, faults, beaconAuth);
+                randomFleet, faults, beaconAuth, vehicle);
+    }
+
+    /** Returns a copy flying vehicle profile {@code profile}. */
+    public Scenario withVehicle(VehicleProfile profile) {
+        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
+                timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
+                randomFleet, faults, beaconAuth, profile);
     }
 
     /** Returns a copy with another channel. */
     public Scenario withChannel(ChannelConfig newChannel) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, newChannel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth);
+                uavs, randomFleet, faults, beaconAuth, vehicle);
     }
 }

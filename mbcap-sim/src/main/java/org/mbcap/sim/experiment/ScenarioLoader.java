@@ -31,6 +31,7 @@ import org.mbcap.mission.MissionFrame;
 import org.mbcap.mission.MissionItem;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.copter.Wind;
 import org.mbcap.sim.radio.ChannelConfig;
@@ -83,8 +84,8 @@ public final class ScenarioLoader {
     private static Scenario fromTree(Path file, JsonNode root) throws ScenarioException {
         JsonFields f = new JsonFields(file, "", root);
         f.allowOnly("name", "description", "seed", "protocol", "params", "origin", "altitude",
-                "timeLimit", "physicsStep", "channel", "wind", "gpsError", "copter", "uavs",
-                "randomFleet", "faults", "beaconAuth");
+                "timeLimit", "physicsStep", "channel", "wind", "gpsError", "vehicle", "copter",
+                "uavs", "randomFleet", "faults", "beaconAuth");
         String name = f.requiredText("name");
         if (!name.matches("[A-Za-z0-9._-]+")) {
             throw f.fail("name", "use letters, digits, '.', '_' and '-' only (it names files)");
@@ -101,7 +102,11 @@ public final class ScenarioLoader {
         ChannelConfig channel = channel(f);
         Wind wind = wind(f);
         GpsErrorModel gps = gps(f);
-        Map<String, Double> copter = copterParams(f);
+        String vehicleName = f.text("vehicle", VehicleProfile.DEFAULT.name());
+        VehicleProfile vehicle = VehicleProfile.byName(vehicleName).orElseThrow(() ->
+                f.fail("vehicle", "must be one of " + VehicleProfile.names() + ", was '"
+                        + vehicleName + "'"));
+        Map<String, Double> copter = copterParams(f, vehicle);
         boolean listed = f.has("uavs");
         boolean random = f.has("randomFleet");
         if (listed == random) {
@@ -114,7 +119,7 @@ public final class ScenarioLoader {
         BeaconAuthSpec auth = FaultFields.beaconAuth(f);
         return new Scenario(file.toString(), name, description, seed, protocol, overrides,
                 origin, timeLimit, physicsStep, channel, wind, gps, copter, uavs, fleet, faults,
-                auth);
+                auth, vehicle);
     }
 
     private static ObjectNode paramOverrides(JsonFields f) throws ScenarioException {
@@ -197,18 +202,22 @@ public final class ScenarioLoader {
                 " m"), g.number("drift", 0, 0, 10, " m/sqrt(s)"));
     }
 
-    /** ArduPilot parameters for every copter, checked by setting them on a test copter. */
-    private static Map<String, Double> copterParams(JsonFields f) throws ScenarioException {
+    /**
+     * ArduPilot parameters for every copter, checked by setting them on a test copter of the
+     * scenario's vehicle profile (each ArduCopter generation has its own names).
+     */
+    private static Map<String, Double> copterParams(JsonFields f, VehicleProfile vehicle)
+            throws ScenarioException {
         Optional<JsonFields> o = f.object("copter");
         if (o.isEmpty()) {
             return Map.of();
         }
         JsonFields g = o.get();
-        List<String> known = new ArrayList<>(VirtualCopter.paramNames());
+        List<String> known = new ArrayList<>(VirtualCopter.paramNames(vehicle));
         known.removeIf(n -> n.startsWith("SIM_WIND"));  // the scenario's wind says that
         g.allowOnly(known.toArray(String[]::new));
         Map<String, Double> out = new TreeMap<>();
-        VirtualCopter probe = CopterParams.probe();
+        VirtualCopter probe = CopterParams.probe(vehicle);
         for (String name : known) {
             if (g.has(name)) {
                 double v = g.number(name, 0, -1e9, 1e9, "");

@@ -20,6 +20,7 @@ import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.LinkOutageCopter;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.Phase;
@@ -109,8 +110,9 @@ public final class Simulation {
         int attached = 0;
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
-            CopterConfig config = CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(s.speed());
-            VirtualCopter copter = new VirtualCopter(s.id(), config, s.copterMission(),
+            VehicleProfile vehicle = scenario.vehicle();
+            CopterConfig config = vehicle.defaults().withWpSpeed(s.speed());
+            VirtualCopter copter = new VirtualCopter(s.id(), vehicle, config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), 0);
             CopterParams.apply(scenario.copterParams(), copter);
             UavNode node = null;

@@ -12,6 +12,7 @@ import java.util.Map;
 import java.util.Optional;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.sim.copter.GpsErrorModel;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.Wind;
 import org.mbcap.sim.experiment.Protocol;
 import org.mbcap.sim.experiment.RandomFleetSpec;
@@ -27,6 +28,12 @@ import org.mbcap.sim.radio.ChannelConfig;
  * Table 4, Table 5 and Figures 16-19 all use (flown once).
  */
 final class PaperContext {
+
+    /**
+     * The vehicle every reproduction flies: the paper's autopilot, ArduCopter 3.5.7 (paper §5.1;
+     * docs/copter-test).
+     */
+    static final VehicleProfile PROFILE = VehicleProfile.ARDUCOPTER_3_5;
 
     /** Fleet sizes of paper §5.4. */
     static final List<Integer> FLEET_SIZES = List.of(25, 50, 75, 100);
@@ -97,7 +104,7 @@ final class PaperContext {
         return new Scenario("paper", name, "", seed, protocol,
                 JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, timeLimit,
                 0.05, ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, Map.of(), uavs,
-                Optional.empty());
+                Optional.empty()).withVehicle(PROFILE);
     }
 
     /** Returns a random-fleet scenario of paper §5.4.1 with {@code uavs} UAVs. */
@@ -109,7 +116,7 @@ final class PaperContext {
         return new Scenario("paper", "fleet-" + uavs, "", fleetSeed, protocol,
                 JsonNodeFactory.instance.objectNode(), ScenarioLoader.DEFAULT_ORIGIN, limit, 0.05,
                 ChannelConfig.defaults(), Wind.CALM, GpsErrorModel.NONE, Map.of(), List.of(),
-                Optional.of(spec));
+                Optional.of(spec)).withVehicle(PROFILE);
     }
 
     /** Returns the fleet study, flying it the first time it is asked for. */

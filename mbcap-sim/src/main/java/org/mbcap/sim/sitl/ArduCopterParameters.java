@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.mbcap.sim.copter.ArduParam;
 import org.mbcap.sim.copter.CopterConfig;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.Wind;
 
 /**
@@ -27,7 +28,11 @@ final class ArduCopterParameters {
         List<ParameterTable.Definition> d = new ArrayList<>();
         CopterConfig c = CopterConfig.ARDUCOPTER_DEFAULTS;
         for (ArduParam p : ArduParam.values()) {
-            d.add(new ParameterTable.Definition(p.name(), p.read(c), typeOf(p), true, false));
+            if (VehicleProfile.ARDUCOPTER_4.has(p)) {
+                // The SITL-style copter answers as 4.x: 3.5's names are not its parameters.
+                d.add(new ParameterTable.Definition(p.name(), p.read(c), typeOf(p), true,
+                        false));
+            }
         }
         d.add(new ParameterTable.Definition("SIM_WIND_SPD", Wind.CALM.speed(), REAL32, true,
                 false));

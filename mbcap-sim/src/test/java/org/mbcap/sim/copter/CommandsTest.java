@@ -12,7 +12,9 @@ import org.mbcap.geo.UtmPoint;
 /** Commands that cannot be carried out return false and change nothing (mavlink-notes §2.4). */
 class CommandsTest {
 
-    private static final CopterConfig DEFAULTS = CopterConfig.ARDUCOPTER_DEFAULTS;
+    /** 4.x's defaults with a 0.1 s command latency, two 50 ms steps: the latency is visible. */
+    private static final CopterConfig DEFAULTS = CopterConfig.ARDUCOPTER_DEFAULTS.toBuilder()
+            .commandLatency(0.1).build();
 
     private static Flight onTheGround() {
         return Flight.over(DEFAULTS, Wind.CALM, 0.05, Flight.at(200, 0));
@@ -99,7 +101,8 @@ class CommandsTest {
             double quick = brakeDistance(DEFAULTS, dt);
             double late = brakeDistance(DEFAULTS.toBuilder().commandLatency(0.33).build(), dt);
             // 0.23 s more at 10 m/s before the stop begins.
-            assertThat(late - quick).as("dt %s", dt).isCloseTo(2.3, within(0.1));
+            assertThat(late - quick).as("dt %s: %s then %s", dt, quick, late).isCloseTo(2.3,
+                    within(0.1));
         }
     }
 

@@ -1,107 +1,100 @@
 package org.mbcap.sim.copter;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import java.util.List;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.mbcap.geo.PlanarGeometry;
 import org.mbcap.geo.UtmPoint;
-import org.mbcap.protocol.CornerModel;
 
 /**
- * The corner the copter cuts at a fast waypoint against the reference's dc(v, α) (§1.5) and
- * the turn start against dwp(v) (§1.6).
+ * How each generation turns at a waypoint it flies through, from its own navigation (never
+ * from the protocol's corner model): 3.5's leash-based target reaches the waypoint a leash
+ * before the copter does and the copter cuts the corner by metres to tens of metres; 4.x's
+ * S-curves overlap only within WPNAV_RADIUS. The measured figures are in copter-test.
  */
 class CornerCutTest {
 
-    private static final double LEG = 600;
+    private static final VehicleProfile OLD = VehicleProfile.ARDUCOPTER_3_5;
+    private static final VehicleProfile NEW = VehicleProfile.ARDUCOPTER_4;
 
-    /** What one flight through a corner measured. */
-    private record Corner(double deviation, double turnStart, double reachedBefore,
-            double slowest) {
-    }
-
-    @ParameterizedTest(name = "{0} m/s, {1} deg")
-    @CsvSource({"5, 30", "5, 60", "5, 90", "10, 30", "10, 60", "10, 90", "15, 30", "15, 60",
-        "15, 90", "7.5, 45", "12.5, 75"})
-    void cutsTheCornerByTheReferencesDcWithinThirtyPercent(double speed, double turnDeg) {
-        Corner c = fly(speed, turnDeg, 0.05);
-        double dc = CornerModel.cornerDeviation(speed, Math.toRadians(turnDeg));
-        assertThat(c.deviation()).isBetween(0.7 * dc, 1.3 * dc);
-    }
-
-    @ParameterizedTest(name = "{0} m/s, {1} deg")
-    @CsvSource({"10, 30", "10, 60", "10, 90", "15, 30", "15, 60", "15, 90"})
-    void startsTurningNearTheWaypointThresholdAtTenAndFifteenMetresPerSecond(double speed,
-            double turnDeg) {
-        Corner c = fly(speed, turnDeg, 0.05);
-        double dwp = CornerModel.waypointThreshold(speed);
-        assertThat(c.turnStart()).isBetween(0.75 * dwp, 1.4 * dwp);
-    }
-
-    @ParameterizedTest(name = "{0} deg")
-    @CsvSource({"30", "60", "90"})
-    void atFiveMetresPerSecondTurnsEarlierBecauseTheReferencesDcIsLargeThere(double turnDeg) {
-        // dc(5, 90°) = 10.7 m is more than dc(7.5, 90°) = 8.3 m: no turn starting at
-        // dwp(5) = 10.8 m could cut that much, so the turn starts 1.5 to 3 dwp early.
-        Corner c = fly(5, turnDeg, 0.05);
-        double dwp = CornerModel.waypointThreshold(5);
-        assertThat(c.turnStart()).isBetween(1.2 * dwp, 3.0 * dwp);
-    }
-
-    @ParameterizedTest(name = "{0} m/s, {1} deg")
-    @CsvSource({"5, 90", "10, 60", "15, 30"})
-    void fastWaypointIsReportedReachedWhenTheTurnStartsWithoutStopping(double speed,
-            double turnDeg) {
-        Corner c = fly(speed, turnDeg, 0.05);
-        assertThat(c.reachedBefore()).isGreaterThan(c.turnStart() * 0.9)
-                .isLessThan(c.turnStart() * 1.3);
-        // Both legs' speeds add up through the turn: the slowest point is v·cos(α/2).
-        double expected = speed * Math.cos(Math.toRadians(turnDeg) / 2);
-        assertThat(c.slowest()).isBetween(0.95 * expected, 1.02 * expected);
-    }
-
-    @ParameterizedTest(name = "dt {0} s")
-    @CsvSource({"0.01", "0.02", "0.1"})
-    void cornerCutDoesNotDependOnTheStepSize(double dt) {
-        double reference = fly(10, 60, 0.05).deviation();
-        assertThat(fly(10, 60, dt).deviation()).isBetween(reference - 0.2, reference + 0.2);
-    }
-
-    /** Flies take-off, (LEG, 0), then a turn of {@code turnDeg} to the left, at 20 m. */
-    private static Corner fly(double speed, double turnDeg, double dt) {
-        UtmPoint corner = Flight.at(LEG, 0);
-        double th = Math.toRadians(turnDeg);
-        UtmPoint next = Flight.at(LEG + LEG * Math.cos(th), LEG * Math.sin(th));
-        CopterMission m = CopterMission.simple(Flight.HOME, Flight.ALTITUDE,
-                List.of(corner, next), true);
-        Flight f = new Flight(Flight.copter(CopterConfig.ARDUCOPTER_DEFAULTS.withWpSpeed(speed),
-                m, Wind.CALM), dt);
+    @ParameterizedTest(name = "{0} m/s")
+    @CsvSource({"5", "10", "15"})
+    void theOldAutopilotReportsAFastWaypointReachedAboutALeashBeforeTheCopterGetsThere(
+            double speed) {
+        double leg = Manoeuvres.cornerLeg(speed);
+        CopterMission m = CopterMission.simple(Flight.HOME, 30, List.of(
+                new UtmPoint(2 * leg, 0, 30), new UtmPoint(2 * leg, leg, 30)), false);
+        Flight f = new Flight(Flight.copter(OLD, OLD.defaults().withWpSpeed(speed), m,
+                Wind.CALM), 0.05);
         f.takeOff();
-        double deviation = Double.MAX_VALUE;
-        double turnStart = Double.NaN;
-        double reachedBefore = Double.NaN;
-        double slowest = Double.MAX_VALUE;
-        UtmPoint prev = f.copter.truePosition();
-        while (f.copter.lastReachedSeq() < 3) {
-            f.step();
-            UtmPoint p = f.copter.truePosition();
-            deviation = Math.min(deviation, PlanarGeometry.distanceToSegment(corner, prev, p));
-            if (Double.isNaN(turnStart) && Math.abs(p.y()) > 0.05) {
-                turnStart = LEG - PlanarGeometry.lineParameter(p, Flight.HOME, corner) * LEG;
+        double[] at = {Double.NaN};
+        f.copter.addMissionItemReachedListener(seq -> {
+            if (seq == 2) {
+                at[0] = 2 * leg - f.copter.truePosition().x();
             }
-            if (Double.isNaN(reachedBefore) && f.copter.lastReachedSeq() == 2) {
-                reachedBefore = p.distance2d(corner);
-            }
-            if (f.copter.lastReachedSeq() == 2 && p.distance2d(corner) < reachedBefore) {
-                slowest = Math.min(slowest, f.copter.trueGroundSpeed());
-            }
-            prev = p;
-            if (f.seconds() > 600) {
-                throw new AssertionError("never reached the corner's next waypoint");
-            }
+        });
+        f.runUntil(() -> !Double.isNaN(at[0]), 400);
+        // The leash at WPNAV_SPEED v and WPNAV_ACCEL 1 m/s²: 0.5 + v²/2 m (13, 50.5, 113 m);
+        // ArduCopter 3.5.7 reported it 12.7, 49.7 and 107 m before (docs/copter-test).
+        double leash = 0.5 + speed * speed / 2;
+        double flown = Math.min(speed, f.copter.trueGroundSpeed());
+        assertThat(at[0]).isCloseTo(leash * flown / speed, within(0.15 * leash));
+    }
+
+    @Test
+    void theOldAutopilotCutsMoreTheFasterItFliesAndAlmostStopsAtASharpTurn() {
+        List<Manoeuvres.Corner> slow = Manoeuvres.corners(OLD, OLD.defaults(), 5, 0.05);
+        List<Manoeuvres.Corner> fast = Manoeuvres.corners(OLD, OLD.defaults(), 10, 0.05);
+        assertThat(fast.get(1).closest()).isGreaterThan(2 * slow.get(1).closest());
+        assertThat(fast.get(0).turnStart()).isGreaterThan(20);
+        // 135 deg: the target waits at the waypoint while the copter still moves away from
+        // the new track, so the copter comes to it and nearly stops.
+        assertThat(fast.get(2).closest()).isLessThan(0.5);
+        assertThat(fast.get(2).minSpeed()).isLessThan(0.5);
+    }
+
+    @ParameterizedTest(name = "{0} m/s")
+    @CsvSource({"5", "10", "15"})
+    void theNewAutopilotPassesEveryCornerWithinTheWaypointRadiusSlowerTheSharperItIs(
+            double speed) {
+        List<Manoeuvres.Corner> c = Manoeuvres.corners(NEW, NEW.defaults(), speed, 0.05);
+        for (Manoeuvres.Corner k : c) {
+            assertThat(k.closest()).isLessThan(NEW.defaults().wpRadius());
+            assertThat(k.turnStart()).isLessThan(8);
         }
-        return new Corner(deviation, turnStart, reachedBefore, slowest);
+        assertThat(c.get(0).minSpeed()).isGreaterThan(c.get(1).minSpeed());
+        assertThat(c.get(1).minSpeed()).isGreaterThan(c.get(2).minSpeed());
+    }
+
+    @Test
+    void theNewAutopilotReportsAFastWaypointReachedAtTheTurnsMidPoint() {
+        CopterMission m = CopterMission.simple(Flight.HOME, 30, List.of(
+                new UtmPoint(500, 0, 30), new UtmPoint(500, 300, 30)), false);
+        Flight f = new Flight(Flight.copter(NEW, NEW.defaults(), m, Wind.CALM), 0.05);
+        f.takeOff();
+        double[] at = {Double.NaN};
+        f.copter.addMissionItemReachedListener(seq -> {
+            if (seq == 2) {
+                at[0] = f.copter.truePosition().distance2d(new UtmPoint(500, 0, 30));
+            }
+        });
+        f.runUntil(() -> !Double.isNaN(at[0]), 200);
+        // ArduCopter 4.7 reported the 90 deg corner 1.3 m from the waypoint (docs/copter-test).
+        assertThat(at[0]).isLessThan(3);
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"arducopter-3.5", "arducopter-4"})
+    void theCornerDoesNotDependOnTheStepSize(String name) {
+        VehicleProfile p = VehicleProfile.byName(name).orElseThrow();
+        List<Manoeuvres.Corner> coarse = Manoeuvres.corners(p, p.defaults(), 10, 0.05);
+        List<Manoeuvres.Corner> fine = Manoeuvres.corners(p, p.defaults(), 10, 0.01);
+        for (int k = 0; k < 3; k++) {
+            assertThat(coarse.get(k).closest()).isCloseTo(fine.get(k).closest(),
+                    within(0.15 + 0.05 * fine.get(k).closest()));
+        }
     }
 }

@@ -29,6 +29,23 @@ final class Flight {
                 new SplittableRandom(1), 0);
     }
 
+    /** Returns a copter of {@code profile} with its defaults, no GPS error, seed 1. */
+    static VirtualCopter copter(VehicleProfile profile, CopterConfig config,
+            CopterMission mission, Wind wind) {
+        return new VirtualCopter(7, profile, config, mission, wind, GpsErrorModel.NONE,
+                new SplittableRandom(1), 0);
+    }
+
+    /**
+     * Returns a flight of a {@code profile} copter with its defaults but WPNAV_SPEED {@code
+     * speed} over {@code waypoints} at 20 m, landing at the end.
+     */
+    static Flight over(VehicleProfile profile, double speed, Wind wind, double dt,
+            UtmPoint... waypoints) {
+        CopterMission m = CopterMission.simple(HOME, ALTITUDE, List.of(waypoints), true);
+        return new Flight(copter(profile, profile.defaults().withWpSpeed(speed), m, wind), dt);
+    }
+
     /** Returns a flight of a default copter over {@code waypoints} at 20 m, landing at the end. */
     static Flight over(CopterConfig config, Wind wind, double dt, UtmPoint... waypoints) {
         CopterMission m = CopterMission.simple(HOME, ALTITUDE, List.of(waypoints), true);

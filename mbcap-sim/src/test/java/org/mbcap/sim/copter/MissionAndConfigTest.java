@@ -69,9 +69,23 @@ class MissionAndConfigTest {
         assertThat(c.landSpeed()).isEqualTo(0.5);
         assertThat(c.leanAccel()).isCloseTo(5.66, within(0.01));
         assertThat(c.telemetryPeriodNanos()).isEqualTo(250_000_000L);
-        assertThat(c.commandLatencyNanos()).isEqualTo(100_000_000L);
+        // 4.7 acknowledges a command in about 4 ms (docs/copter-test).
+        assertThat(c.commandLatencyNanos()).isEqualTo(5_000_000L);
         assertThat(c.missionEnd()).isEqualTo(MissionEnd.HOLD);
         assertThat(c.disarmDelay()).isEqualTo(10.0);
+    }
+
+    @Test
+    void theOldProfilesDefaultsAreArduCopterThreeFiveValues() {
+        CopterConfig c = VehicleProfile.ARDUCOPTER_3_5.defaults();
+        assertThat(c.wpSpeed()).isEqualTo(5.0);
+        assertThat(c.wpAccel()).isEqualTo(1.0);
+        assertThat(c.angleMaxDeg()).isEqualTo(45.0);
+        assertThat(c.loiterSpeed()).isEqualTo(5.0);
+        assertThat(c.loiterAccel()).isEqualTo(2.5);
+        assertThat(VehicleProfile.DEFAULT).isSameAs(VehicleProfile.ARDUCOPTER_3_5);
+        assertThat(VehicleProfile.byName("ArduCopter-4")).contains(VehicleProfile.ARDUCOPTER_4);
+        assertThat(VehicleProfile.byName("arducopter-3")).isEmpty();
     }
 
     @Test

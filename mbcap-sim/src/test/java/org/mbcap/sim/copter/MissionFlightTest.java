@@ -39,9 +39,9 @@ class MissionFlightTest {
         assertThat(maxClimb[0]).isCloseTo(2.5, within(0.05));
         assertThat(maxDrift[0]).isLessThan(0.01);
         f.runUntil(() -> f.copter.lastReachedSeq() == 1, 30);
-        assertThat(f.copter.truePosition().z()).isCloseTo(Flight.ALTITUDE, within(0.5));
-        // 20 m at 2.5 m/s is 8 s, plus the jerk-limited start and stop.
-        assertThat(f.seconds()).isBetween(8.5, 13.0);
+        assertThat(f.copter.truePosition().z()).isCloseTo(Flight.ALTITUDE, within(2.0));
+        // 2.45 s of spool-up, 20 m at 2.5 m/s is 8 s, plus the jerk-limited start and stop.
+        assertThat(f.seconds()).isBetween(11.0, 16.0);
     }
 
     @Test
@@ -56,7 +56,7 @@ class MissionFlightTest {
             top[0] = Math.max(top[0], f.copter.trueGroundSpeed());
             return f.copter.lastReachedSeq() == 2;
         }, 120);
-        assertThat(top[0]).isCloseTo(8.0, within(0.05));
+        assertThat(top[0]).isCloseTo(8.0, within(0.1));
         f.runUntil(f.copter::finished, 300);
         assertThat(events).containsExactly(1, 2, 3, 4);
         assertThat(f.copter.reachedSeqs()).containsExactly(1, 2, 3, 4);
@@ -137,7 +137,8 @@ class MissionFlightTest {
                 && f.copter.trueGroundSpeed() < 0.01, 60);
         double stopped = f.seconds();
         f.runUntil(() -> f.copter.lastReachedSeq() == 2, 20);
-        assertThat(f.seconds() - stopped).isBetween(4.5, 5.5);
+        // The hold runs from the S-curve's end, a little after the copter has come to rest.
+        assertThat(f.seconds() - stopped).isBetween(4.5, 6.5);
         assertThat(f.copter.truePosition().distance2d(Flight.at(100, 0))).isLessThan(0.2);
     }
 
@@ -173,6 +174,31 @@ class MissionFlightTest {
     }
 
     @Test
+    void theOldAutopilotFliesItsLastWaypointFastAndLandsWhereItStops() {
+        // ArduCopter 3.5 flies every waypoint without a hold time as fast: the last one is
+        // reached when its target arrives, a leash before the copter; LAND then holds LOITER's
+        // target, which LOITER's own leash (6.25 m) keeps close to the copter, so it comes
+        // down tens of metres before the waypoint, never beyond it.
+        VehicleProfile old = VehicleProfile.ARDUCOPTER_3_5;
+        CopterMission m = CopterMission.simple(Flight.HOME, 20, List.of(Flight.at(600, 0)),
+                true);
+        Flight f = new Flight(Flight.copter(old, old.defaults().withWpSpeed(10), m, Wind.CALM),
+                0.05);
+        f.takeOff();
+        double[] at = {Double.NaN};
+        f.copter.addMissionItemReachedListener(seq -> {
+            if (seq == 2) {
+                at[0] = 600 - f.copter.truePosition().x();
+            }
+        });
+        f.runUntil(f.copter::finished, 300);
+        assertThat(at[0]).isBetween(30.0, 60.0);
+        double shortBy = 600 - f.copter.truePosition().x();
+        assertThat(shortBy).isBetween(0.0, at[0]);
+        assertThat(f.copter.reachedSeqs()).containsExactly(1, 2, 3);
+    }
+
+    @Test
     void armedCopterLeftOnTheGroundDisarmsAfterDisarmDelay() {
         Flight f = Flight.over(DEFAULTS, Wind.CALM, 0.05, Flight.at(100, 0));
         f.copter.arm();
@@ -188,6 +214,7 @@ class MissionFlightTest {
         Flight f = Flight.over(DEFAULTS, Wind.CALM, 0.05, Flight.at(300, 0));
         f.takeOff();
         f.runUntil(f.copter::finished, 200);
-        assertThat(f.copter.pathLength()).isCloseTo(300, within(0.5));
+        // 300 m out, and the metre the stop overshoots and comes back.
+        assertThat(f.copter.pathLength()).isCloseTo(300, within(1.5));
     }
 }

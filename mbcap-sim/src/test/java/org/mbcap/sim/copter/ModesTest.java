@@ -10,7 +10,9 @@ import org.mbcap.geo.UtmPoint;
 /** BRAKE, GUIDED, AUTO resume, LOITER, LAND and RTL (mavlink-notes §2.4-2.5). */
 class ModesTest {
 
-    private static final CopterConfig DEFAULTS = CopterConfig.ARDUCOPTER_DEFAULTS;
+    /** 4.x's defaults with a 0.1 s command latency, two 50 ms steps: the latency is visible. */
+    private static final CopterConfig DEFAULTS = CopterConfig.ARDUCOPTER_DEFAULTS.toBuilder()
+            .commandLatency(0.1).build();
 
     private static Flight cruising() {
         Flight f = Flight.over(DEFAULTS, Wind.CALM, 0.05, Flight.at(800, 0), Flight.at(800, 400));
@@ -113,7 +115,8 @@ class ModesTest {
         assertThat(b.copter.resumeMission()).isTrue();
         a.run(30);
         b.run(30);
-        assertThat(b.copter.truePosition()).isEqualTo(a.copter.truePosition());
+        // Only the step the command splits differs, by rounding.
+        assertThat(b.copter.truePosition().distance3d(a.copter.truePosition())).isLessThan(1e-6);
     }
 
     @Test
@@ -137,8 +140,8 @@ class ModesTest {
         assertThat(f.copter.landed()).isTrue();
         assertThat(f.copter.mode()).isEqualTo(FlightMode.LAND);
         double along = f.copter.truePosition().x() - at.x();
-        // The same stop as BRAKE from 10 m/s, about 20 m.
-        assertThat(along).isBetween(15.0, 25.0);
+        // LAND holds LOITER's stopping point from 10 m/s (LOIT_ACC_MAX 5 m/s²: 12.5 m).
+        assertThat(along).isBetween(10.0, 16.0);
         assertThat(f.copter.truePosition().z()).isZero();
         assertThat(f.copter.finished()).as("mission not done").isFalse();
     }
@@ -168,9 +171,10 @@ class ModesTest {
         assertThat(f.copter.setSpeed(4)).isTrue();
         f.run(20);
         assertThat(f.copter.trueGroundSpeed()).isCloseTo(4, within(0.02));
-        f.copter.setSpeed(12);
+        // 4.7's SITL quad holds at most 10 m/s at ANGLE_MAX 30 deg (docs/copter-test).
+        f.copter.setSpeed(8);
         f.run(20);
-        assertThat(f.copter.trueGroundSpeed()).isCloseTo(12, within(0.02));
+        assertThat(f.copter.trueGroundSpeed()).isCloseTo(8, within(0.05));
         assertThat(f.copter.mode()).isEqualTo(FlightMode.AUTO);
     }
 }

@@ -25,13 +25,29 @@ class ParamsTest {
     }
 
     @Test
-    void everyListedNameCanBeRead() {
+    void everyNameOfItsProfileCanBeRead() {
         VirtualCopter c = copter();
-        for (String name : VirtualCopter.paramNames()) {
+        for (String name : VirtualCopter.paramNames(c.profile())) {
             assertThat(c.param(name)).as(name).isPresent();
         }
-        assertThat(VirtualCopter.paramNames()).contains("WPNAV_SPEED", "ANGLE_MAX",
-                "SIM_WIND_SPD");
+        assertThat(VirtualCopter.paramNames(c.profile())).contains("WPNAV_SPEED", "ANGLE_MAX",
+                "SIM_WIND_SPD", "LOIT_SPEED").doesNotContain("WPNAV_LOIT_SPEED");
+    }
+
+    @Test
+    void eachGenerationAnswersToItsOwnNamesAndRefusesTheOthersAsTheRealOneDoes() {
+        VehicleProfile old = VehicleProfile.ARDUCOPTER_3_5;
+        VirtualCopter c35 = Flight.copter(old, old.defaults(), CopterMission.simple(Flight.HOME,
+                20, java.util.List.of(Flight.at(100, 0)), true), Wind.CALM);
+        assertThat(c35.param("WPNAV_LOIT_SPEED")).hasValue(500.0);
+        assertThat(c35.param("WPNAV_SPEED")).hasValue(500.0);
+        assertThat(c35.param("ANGLE_MAX")).hasValue(4500.0);
+        assertThat(c35.param("LOIT_SPEED")).isEmpty();
+        assertThat(c35.setParam("WPNAV_JERK", 2)).isFalse();
+        VirtualCopter c4 = copter();
+        assertThat(c4.param("LOIT_SPEED")).hasValue(1250.0);
+        assertThat(c4.param("WPNAV_LOIT_SPEED")).isEmpty();
+        assertThat(c4.setParam("WPNAV_LOIT_MAXA", 100)).isFalse();
     }
 
     @Test
@@ -63,20 +79,22 @@ class ParamsTest {
         f.takeOff();
         f.run(20);
         assertThat(f.copter.setParam("SIM_WIND_DIR", 90)).isTrue();
-        assertThat(f.copter.setParam("SIM_WIND_SPD", 20)).isTrue();
+        assertThat(f.copter.setParam("SIM_WIND_SPD", 6)).isTrue();
         f.run(30);
-        assertThat(f.copter.trueGroundSpeed()).isCloseTo(2, within(0.2));
-        assertThat(f.copter.wind()).isEqualTo(new Wind(90, 20));
+        // 10 m/s of air speed at most (ANGLE_MAX 30 deg) against 6 m/s: 4 m/s over the ground.
+        assertThat(f.copter.trueGroundSpeed()).isCloseTo(4, within(0.3));
+        assertThat(f.copter.wind()).isEqualTo(new Wind(90, 6));
     }
 
     @Test
     void settingAngleMaxChangesHowMuchAirSpeedTheCopterCanHold() {
         VirtualCopter c = copter();
-        double before = c.config().maxAirSpeed();
+        double before = c.maxAirSpeed();
         assertThat(c.setParam("ANGLE_MAX", 4500)).isTrue();
         assertThat(c.config().angleMaxDeg()).isEqualTo(45.0);
-        assertThat(c.config().maxAirSpeed() / before).isCloseTo(
-                Math.sqrt(1 / Math.tan(Math.toRadians(30))), within(1e-9));
+        // 4.7's SITL quad: 10 m/s at 30 deg, about 15 m/s at 45 deg (docs/copter-test).
+        assertThat(before).isCloseTo(10.0, within(0.05));
+        assertThat(c.maxAirSpeed()).isCloseTo(15.0, within(0.1));
     }
 
     @Test

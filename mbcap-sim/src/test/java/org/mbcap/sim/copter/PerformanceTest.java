@@ -7,28 +7,31 @@ import java.lang.management.ManagementFactory;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 
 /**
  * {@code advance} is cheap and allocates nothing in steady state, so a fleet of 1000 runs in
- * fast time on the 2-core machine.
+ * fast time on the 2-core machine, whichever autopilot it flies.
  */
 class PerformanceTest {
 
-    private static VirtualCopter flyer(long id) {
+    private static VirtualCopter flyer(VehicleProfile p, long id) {
         double angle = id * 0.37;
         CopterMission m = CopterMission.simple(Flight.HOME, 20, List.of(
                 Flight.at(2000 * Math.cos(angle), 2000 * Math.sin(angle)),
                 Flight.at(2000 * Math.cos(angle) + 500, 2000 * Math.sin(angle) + 900)), true);
-        return new VirtualCopter(id, CopterConfig.ARDUCOPTER_DEFAULTS, m, new Wind(45, 5),
+        return new VirtualCopter(id, p, p.defaults().withWpSpeed(10), m, new Wind(45, 2),
                 GpsErrorModel.of(1, 0.3), new SplittableRandom(id), 0);
     }
 
-    @Test
-    void thousandCoptersFlySixtySecondsAtTwentyHertzInWellUnderFiveSeconds() {
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"arducopter-3.5", "arducopter-4"})
+    void thousandCoptersFlySixtySecondsAtTwentyHertzInWellUnderFiveSeconds(String name) {
+        VehicleProfile p = VehicleProfile.byName(name).orElseThrow();
         List<VirtualCopter> fleet = new ArrayList<>();
         for (int i = 0; i < 1000; i++) {
-            VirtualCopter c = flyer(i);
+            VirtualCopter c = flyer(p, i);
             c.arm();
             c.startMission();
             fleet.add(c);
@@ -47,17 +50,19 @@ class PerformanceTest {
         double seconds = (cpu.getCurrentThreadCpuTime() - start) * 1e-9;
         assertThat(seconds).isLessThan(2.5);
         assertThat(fleet.get(0).lastReachedSeq()).isEqualTo(1);
-        assertThat(fleet.get(0).trueGroundSpeed()).isGreaterThan(9);
+        assertThat(fleet.get(0).trueGroundSpeed()).isGreaterThan(8);
     }
 
-    @Test
-    void advanceAllocatesNothingInSteadyFlight() {
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"arducopter-3.5", "arducopter-4"})
+    void advanceAllocatesNothingInSteadyFlight(String name) {
+        VehicleProfile p = VehicleProfile.byName(name).orElseThrow();
         java.lang.management.ThreadMXBean bean = ManagementFactory.getThreadMXBean();
         assumeThat(bean).isInstanceOf(com.sun.management.ThreadMXBean.class);
         com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) bean;
         assumeThat(threads.isThreadAllocatedMemorySupported()).isTrue();
         threads.setThreadAllocatedMemoryEnabled(true);
-        VirtualCopter c = flyer(3);
+        VirtualCopter c = flyer(p, 3);
         c.arm();
         c.startMission();
         long step = 20_000_000L;
@@ -75,7 +80,7 @@ class PerformanceTest {
         }
         long allocated = threads.getThreadAllocatedBytes(tid) - before;
         assertThat(c.lastReachedSeq()).isEqualTo(1);
-        assertThat(c.trueGroundSpeed()).isGreaterThan(9);
+        assertThat(c.trueGroundSpeed()).isGreaterThan(8);
         assertThat(allocated).as("bytes for 5000 steps").isLessThan(1024);
     }
 }

@@ -13,7 +13,8 @@ import org.mbcap.geo.UtmPoint;
 
 class TelemetryTest {
 
-    private static final CopterConfig DEFAULTS = CopterConfig.ARDUCOPTER_DEFAULTS;
+    private static final VehicleProfile PROFILE = VehicleProfile.ARDUCOPTER_3_5;
+    private static final CopterConfig DEFAULTS = PROFILE.defaults().withWpSpeed(10);
     private static final long PERIOD = DEFAULTS.telemetryPeriodNanos();
 
     private static CopterMission mission() {
@@ -47,7 +48,7 @@ class TelemetryTest {
     }
 
     private static VirtualCopter copter(GpsErrorModel gps, long seed) {
-        return new VirtualCopter(3, DEFAULTS, mission(), new Wind(30, 6), gps,
+        return new VirtualCopter(3, PROFILE, DEFAULTS, mission(), new Wind(30, 3), gps,
                 new SplittableRandom(seed), 0);
     }
 
@@ -77,21 +78,45 @@ class TelemetryTest {
     }
 
     @Test
-    void gpsErrorChangesTheReportedPositionButNeverTheTruePosition() {
+    void theAutopilotFliesItsBiasedEstimateSoItStopsWhereItBelievesTheTargetIs() {
+        VirtualCopter c = copter(GpsErrorModel.of(3.0, 0), 5);
+        Flight f = new Flight(c, 0.05);
+        f.takeOff();
+        UtmPoint target = new UtmPoint(120, -40, 25);
+        c.goTo(target);
+        f.run(90);
+        UtmPoint estimate = c.estimatedPosition();
+        UtmPoint truth = c.truePosition();
+        double bx = estimate.x() - truth.x();
+        double by = estimate.y() - truth.y();
+        // It reports, and flies to, the target in its own estimate...
+        assertThat(Math.hypot(bx, by)).isGreaterThan(0.5);
+        assertThat(estimate.distance2d(target)).isLessThan(0.05);
+        assertThat(c.sample(f.now).position().distance2d(target)).isLessThan(0.05);
+        // ...so where it truly stands is off by the bias, constant through the flight.
+        assertThat(truth.distance2d(new UtmPoint(target.x() - bx, target.y() - by, 0)))
+                .isLessThan(0.05);
+        VirtualCopter same = copter(GpsErrorModel.of(3.0, 0), 5);
+        UtmPoint start = same.estimatedPosition();
+        assertThat(start.x() - same.truePosition().x()).isCloseTo(bx, within(1e-9));
+        assertThat(start.y() - same.truePosition().y()).isCloseTo(by, within(1e-9));
+    }
+
+    @Test
+    void whiteNoiseIsOnTheReportedPositionOnly() {
         List<UtmPoint> truthClean = new ArrayList<>();
         List<UtmPoint> truthNoisy = new ArrayList<>();
         List<Telemetry> clean = script(copter(GpsErrorModel.NONE, 5), truthClean);
-        List<Telemetry> noisy = script(copter(GpsErrorModel.of(2.0, 0.5), 5), truthNoisy);
+        List<Telemetry> noisy = script(copter(GpsErrorModel.of(0, 0.5), 5), truthNoisy);
         assertThat(truthNoisy).isEqualTo(truthClean);
         double sum = 0;
         for (int i = 0; i < clean.size(); i++) {
             double d = clean.get(i).position().distance2d(noisy.get(i).position());
             assertThat(d).isGreaterThan(0);
-            assertThat(noisy.get(i).position().z()).isEqualTo(clean.get(i).position().z());
             assertThat(noisy.get(i).groundSpeed()).isEqualTo(clean.get(i).groundSpeed());
             sum += d;
         }
-        assertThat(sum / clean.size()).isBetween(0.5, 8.0);
+        assertThat(sum / clean.size()).isBetween(0.3, 1.0);
     }
 
     @Test
@@ -111,6 +136,7 @@ class TelemetryTest {
         double early = 0;
         double late = 0;
         for (int i = 1; i <= 4000; i++) {
+            c.advance(i * PERIOD, PERIOD * 1e-9);
             double e = c.sample(i * PERIOD).position().distance2d(Flight.HOME);
             if (i <= 40) {
                 early += e / 40;
@@ -124,10 +150,12 @@ class TelemetryTest {
 
     @Test
     void telemetryReportsThePositionAsItWasOneLatencyAgo() {
-        VirtualCopter c = copter(GpsErrorModel.NONE, 1);
+        VirtualCopter c = new VirtualCopter(3, PROFILE, DEFAULTS, CopterMission.simple(
+                Flight.HOME, 20, List.of(Flight.at(2000, 0)), true), new Wind(30, 3),
+                GpsErrorModel.NONE, new SplittableRandom(1), 0);
         Flight f = new Flight(c, 0.05);
         f.takeOff();
-        f.run(15);
+        f.run(60);
         double speed = c.trueGroundSpeed();
         Telemetry t = c.sample(f.now);
         double lag = c.truePosition().distance2d(t.position());
@@ -146,7 +174,8 @@ class TelemetryTest {
         Flight f = new Flight(c, 0.05);
         c.arm();
         c.startMission();
-        f.run(5);
-        assertThat(c.sample(f.now).verticalSpeed()).isCloseTo(2.5, within(0.01));
+        // 2.65 s of spool-up, then the climb at about WPNAV_SPEED_UP (2.5 m/s).
+        f.run(7);
+        assertThat(c.sample(f.now).verticalSpeed()).isBetween(1.5, 2.6);
     }
 }

@@ -3,19 +3,39 @@ package org.mbcap.sim.copter;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
-import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
 import org.mbcap.geo.UtmPoint;
 
-/** Constant wind (reference §7.6) against a mission flown east at 10 m/s. */
+/**
+ * Constant wind (reference §7.6) against a mission flown east at 10 m/s: drag acts on the air
+ * speed, so the copter keeps its ground speed while the air speed it needs stays within what
+ * its lean limit holds ({@link VirtualCopter#maxAirSpeed}), and is pushed back beyond.
+ */
 class WindTest {
 
-    private static final CopterConfig DEFAULTS = CopterConfig.ARDUCOPTER_DEFAULTS;
+    static VehicleProfile[] profiles() {
+        return VehicleProfile.ALL.toArray(new VehicleProfile[0]);
+    }
+
+    /** The planned speed: 10 m/s, or what leaves a 30 % margin of air speed. */
+    private static double planned(VehicleProfile p) {
+        return Math.min(10, 0.7 * maxAir(p));
+    }
+
+    /** Takes off in calm air, then the wind starts, as SIM_WIND_* set in flight. */
+    private static Flight upInto(VehicleProfile p, Wind wind) {
+        Flight f = Flight.over(p, planned(p), Wind.CALM, 0.05, Flight.at(5000, 0));
+        f.takeOff();
+        f.copter.setParam("SIM_WIND_DIR", wind.fromDeg());
+        f.copter.setParam("SIM_WIND_SPD", wind.speed());
+        return f;
+    }
 
     /** Flies east for 40 s after take-off; returns {mean ground speed, top, cross-track}. */
-    private static double[] cruiseEast(Wind wind) {
-        Flight f = Flight.over(DEFAULTS, wind, 0.05, Flight.at(5000, 0));
-        f.takeOff();
-        f.run(20);
+    private static double[] cruiseEast(VehicleProfile p, Wind wind) {
+        Flight f = upInto(p, wind);
+        f.run(60);
         UtmPoint start = f.copter.truePosition();
         double[] top = {0};
         double[] cross = {0};
@@ -23,76 +43,99 @@ class WindTest {
             top[0] = Math.max(top[0], c.trueGroundSpeed());
             cross[0] = Math.max(cross[0], Math.abs(c.truePosition().y()));
         });
-        return new double[] {start.distance2d(f.copter.truePosition()) / 40, top[0], cross[0]};
+        return new double[] {(f.copter.truePosition().x() - start.x()) / 40, top[0], cross[0]};
     }
 
-    @Test
-    void twentyMetrePerSecondHeadwindSlowsTheGroundSpeedWellBelowThePlannedTen() {
-        double[] r = cruiseEast(new Wind(90, 20));
-        assertThat(r[0]).isBetween(0.5, 5.0);
-        assertThat(DEFAULTS.maxAirSpeed()).isCloseTo(22, within(0.01));
-        assertThat(r[0]).isCloseTo(DEFAULTS.maxAirSpeed() - 20, within(0.3));
+    private static double maxAir(VehicleProfile p) {
+        return Flight.copter(p, p.defaults(), CopterMission.simple(Flight.HOME, 20,
+                java.util.List.of(Flight.at(100, 0)), true), Wind.CALM).maxAirSpeed();
     }
 
-    @Test
-    void tailwindDoesNotMakeItOvershootThePlannedGroundSpeed() {
-        double[] r = cruiseEast(new Wind(270, 20));
-        assertThat(r[0]).isCloseTo(10, within(0.1));
-        assertThat(r[1]).isLessThan(10.3);
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void aHeadwindBeyondWhatTheAirframeHoldsSlowsTheGroundSpeedToTheDifference(
+            VehicleProfile p) {
+        double air = maxAir(p);
+        double wind = air - 0.5 * planned(p);
+        double[] r = cruiseEast(p, new Wind(90, wind));
+        assertThat(r[0]).as("%s holds %.1f m/s of air speed", p, air)
+                .isCloseTo(0.5 * planned(p), within(0.4));
     }
 
-    @Test
-    void moderateCrosswindIsCompensatedFully() {
-        double[] r = cruiseEast(new Wind(0, 12));
-        assertThat(r[0]).isCloseTo(10, within(0.1));
-        assertThat(r[2]).isLessThan(0.1);
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void aHeadwindStrongerThanTheAirframeHoldsPushesItBack(VehicleProfile p) {
+        double[] r = cruiseEast(p, new Wind(90, maxAir(p) + 3));
+        assertThat(r[0]).isCloseTo(-3, within(0.4));
     }
 
-    @Test
-    void crosswindBeyondTheLeanLimitCostsSomeSpeedAndTrack() {
-        double[] r = cruiseEast(new Wind(0, 20));
-        // 10 m/s over the ground plus 20 m/s across needs 22.4 m/s of air speed (> 22).
-        assertThat(r[0]).isBetween(8.0, 10.0);
-        assertThat(r[1]).isLessThan(10.3);
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void tailwindDoesNotMakeItOvershootThePlannedGroundSpeed(VehicleProfile p) {
+        double[] r = cruiseEast(p, new Wind(270, 8));
+        assertThat(r[0]).isCloseTo(planned(p), within(0.2));
+        assertThat(r[1]).isLessThan(planned(p) + 0.3);
     }
 
-    @Test
-    void headwindTakeOffStillClimbsAndHoldsPosition() {
-        Flight f = Flight.over(DEFAULTS, new Wind(45, 15), 0.05, Flight.at(300, 0));
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void moderateCrosswindIsCompensatedFully(VehicleProfile p) {
+        double[] r = cruiseEast(p, new Wind(0, 4));
+        assertThat(r[0]).isCloseTo(planned(p), within(0.2));
+        assertThat(r[2]).isLessThan(0.3);
+    }
+
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void brakeHoldsPositionInAWindItCanOvercome(VehicleProfile p) {
+        double w = maxAir(p) - 3;
+        assertThat(driftWhileHolding(p, new Wind(90, w))).isLessThan(0.3);
+        assertThat(driftWhileHolding(p, new Wind(200, w))).isLessThan(0.3);
+    }
+
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void brakeDriftsDownwindInAWindStrongerThanTheCopterCanFly(VehicleProfile p) {
+        // 3 m/s more wind than it can fly against: about 3 m/s of drift over 30 s.
+        assertThat(driftWhileHolding(p, new Wind(90, maxAir(p) + 3))).isBetween(70.0, 110.0);
+    }
+
+    @ParameterizedTest
+    @MethodSource("profiles")
+    void steeperLeanLimitLetsItHoldAStrongerWind(VehicleProfile p) {
+        CopterConfig shallow = p.defaults().toBuilder().angleMaxDeg(30).build();
+        CopterConfig steep = p.defaults().toBuilder().angleMaxDeg(45).build();
+        double weak = holdingWith(p, shallow, 0).copter.maxAirSpeed();
+        double strong = holdingWith(p, steep, 0).copter.maxAirSpeed();
+        assertThat(strong).isGreaterThan(weak + 2);
+        double wind = (weak + strong) / 2;
+        assertThat(drift(holdingWith(p, shallow, wind))).isGreaterThan(15);
+        assertThat(drift(holdingWith(p, steep, wind))).isLessThan(0.3);
+    }
+
+    /** A copter with {@code c} hovering after a brake, then in a wind from the east. */
+    private static Flight holdingWith(VehicleProfile p, CopterConfig c, double wind) {
+        CopterMission m = CopterMission.simple(Flight.HOME, Flight.ALTITUDE,
+                java.util.List.of(Flight.at(5000, 0)), true);
+        Flight f = new Flight(Flight.copter(p, c.withWpSpeed(5), m, Wind.CALM), 0.05);
         f.takeOff();
-        assertThat(f.copter.truePosition().distance2d(Flight.HOME)).isLessThan(0.5);
-    }
-
-    @Test
-    void brakeHoldsPositionInAWindItCanOvercome() {
-        assertThat(driftWhileHolding(new Wind(90, 20))).isLessThan(0.2);
-        assertThat(driftWhileHolding(new Wind(200, 20))).isLessThan(0.2);
-    }
-
-    @Test
-    void brakeDriftsDownwindInAWindStrongerThanTheCopterCanFly() {
-        // 25 m/s needs more air speed than 22 m/s at 30° lean: about 3 m/s of drift.
-        assertThat(driftWhileHolding(new Wind(90, 25))).isBetween(50.0, 110.0);
-    }
-
-    @Test
-    void steeperLeanLimitLetsItHoldAStrongerWind() {
-        CopterConfig steep = DEFAULTS.toBuilder().angleMaxDeg(45).build();
-        assertThat(steep.maxAirSpeed()).isGreaterThan(25);
-        Flight f = Flight.over(steep, new Wind(90, 25), 0.05, Flight.at(5000, 0));
-        f.takeOff();
-        f.run(20);
         f.copter.brake();
+        f.run(20);
+        f.copter.setParam("SIM_WIND_DIR", 90);
+        f.copter.setParam("SIM_WIND_SPD", wind);
         f.run(30);
+        return f;
+    }
+
+    private static double drift(Flight f) {
         UtmPoint held = f.copter.truePosition();
         f.run(30);
-        assertThat(held.distance2d(f.copter.truePosition())).isLessThan(0.2);
+        return held.distance2d(f.copter.truePosition());
     }
 
     /** Flies east, brakes, waits 30 s and returns the distance moved in the next 30 s. */
-    private static double driftWhileHolding(Wind wind) {
-        Flight f = Flight.over(DEFAULTS, wind, 0.05, Flight.at(5000, 0));
-        f.takeOff();
+    private static double driftWhileHolding(VehicleProfile p, Wind wind) {
+        Flight f = upInto(p, wind);
         f.run(20);
         f.copter.brake();
         f.run(30);
