@@ -13,6 +13,7 @@ import picocli.CommandLine.Spec;
         description = {"Without a command, flies the built-in demo: two UAVs face to face "
                 + "under MBCAP-e, in fast time, and writes its outputs to mbcap-out/demo.", ""},
         subcommands = {RunCommand.class, PaperCommand.class, BrakeTestCommand.class,
+            CopterTestCommand.class,
             BenchCommand.class, RobustnessCommand.class, SitlCommand.class,
             CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",
