@@ -7,8 +7,8 @@ import javax.crypto.ShortBufferException;
 
 /**
  * Appends the authentication trailer ({@link BeaconTrailer}) to each beacon a UAV sends:
- * a fresh counter and the truncated HMAC. One per sender; not thread-safe (the Beaconing task
- * owns it).
+ * its epoch, a fresh counter and the truncated HMAC. One per sender; not thread-safe (the
+ * Beaconing task owns it).
  */
 public final class BeaconSigner {
 
@@ -16,18 +16,20 @@ public final class BeaconSigner {
     private final BeaconCodec codec;
     private final Mac mac;
     private final byte[] tag = new byte[32];
-    private long counter;
+    private int epoch;
+    private int counter = 1;
 
     /**
-     * Signs with {@code key} beacons encoded by {@code codec}, counting from {@code
-     * firstCounter}; a node that restarts must start above its last counter (a deployment
-     * starts from the wall clock in microseconds), or the others take its beacons for replays.
+     * Signs with {@code key} beacons encoded by {@code codec} in {@code epoch} (an unsigned
+     * 32-bit number), counting from 1. A node that restarts must take an epoch above the last
+     * one it used (a deployment persists it: docs/security.md), or the others take its beacons
+     * for replays.
      */
-    public BeaconSigner(BeaconKey key, BeaconCodec codec, long firstCounter) {
+    public BeaconSigner(BeaconKey key, BeaconCodec codec, int epoch) {
         this.key = key;
         this.codec = codec;
         this.mac = key.newMac();
-        this.counter = firstCounter;
+        this.epoch = epoch;
     }
 
     /** Returns the key id the trailer names. */
@@ -35,8 +37,13 @@ public final class BeaconSigner {
         return key.id();
     }
 
+    /** Returns the epoch the next beacon will carry. */
+    public int epoch() {
+        return epoch;
+    }
+
     /** Returns the counter the next beacon will carry. */
-    public long nextCounter() {
+    public int nextCounter() {
         return counter;
     }
 
@@ -59,8 +66,10 @@ public final class BeaconSigner {
         b.putShort(BeaconCodec.OFF_COUNT, (short) n);
         int base = codec.size(n);
         b.putInt(base, BeaconTrailer.MAGIC);
-        b.putInt(base + 4, key.id());
-        b.putLong(base + 8, counter++);
+        b.putInt(base + BeaconTrailer.OFF_KEY_ID, key.id());
+        b.putInt(base + BeaconTrailer.OFF_EPOCH, epoch);
+        b.putInt(base + BeaconTrailer.OFF_COUNTER, counter);
+        advance();
         mac.update(buffer, 0, base + BeaconTrailer.SIGNED_BYTES);
         try {
             mac.doFinal(tag, 0);
@@ -70,5 +79,15 @@ public final class BeaconSigner {
         System.arraycopy(tag, 0, buffer, base + BeaconTrailer.SIGNED_BYTES,
                 BeaconTrailer.TAG_BYTES);
         return base + BeaconTrailer.BYTES;
+    }
+
+    /** 2^32 - 1 beacons, 27 years at 5 Hz, end an epoch; the next one goes on above it. */
+    private void advance() {
+        if (counter == -1) {
+            epoch++;
+            counter = 1;
+        } else {
+            counter++;
+        }
     }
 }

@@ -12,7 +12,10 @@ import java.util.Optional;
  * stored one's never replaces it (datagrams may arrive out of order). Resends of one
  * prediction carry the same data time give or take the network's jitter, but fresh state
  * fields, so within {@link #REORDER_TOLERANCE_NANOS} the later arrival wins. Entries expire
- * {@code expiryNanos} after their data was captured (10 s by default).
+ * {@code expiryNanos} after their data was captured (10 s by default). It holds at most {@code
+ * maxSenders} senders: a beacon from a new one beyond that is dropped ({@link Offer#FULL}),
+ * never one already held, so what a datagram says cannot grow it without bound nor steer it
+ * to forget a neighbour.
  *
  * <p>Thread-safe for one writer (the Listener) and any number of readers (the
  * CollisionDetector). The store is an open-addressing table of immutable {@link HeardBeacon}s
@@ -37,8 +40,20 @@ public final class BeaconTable {
         /** A beacon without any point. */
         EMPTY,
         /** Older than the one already stored for the sender. */
-        OUTDATED
+        OUTDATED,
+        /**
+         * From a new sender while the table holds {@link #maxSenders()} already: dropped, so
+         * that a flood of beacons under fresh ids (possible only where unsigned beacons are
+         * accepted) cannot grow it, nor push out a neighbour it holds.
+         */
+        FULL
     }
+
+    /**
+     * The default bound on the senders held: far above any fleet in range of one UAV (the
+     * paper flies 100; {@code bench} 1000), small enough for a 64 MB heap (about 3 kB each).
+     */
+    public static final int DEFAULT_MAX_SENDERS = 4096;
 
     /**
      * How much older a beacon's data may look and still replace the stored one: half the
@@ -58,6 +73,7 @@ public final class BeaconTable {
 
     private final long ownId;
     private final long expiryNanos;
+    private final int maxSenders;
     /** Power-of-two sized; null slots are free. Replaced whole on growth and purge. */
     private volatile HeardBeacon[] slots = new HeardBeacon[INITIAL_SLOTS];
     /** The writer's copies of each occupied slot's sender id and data time. */
@@ -67,13 +83,27 @@ public final class BeaconTable {
     /** Slots marked {@link #REMOVED}; they count towards the load as occupied ones do. */
     private int removed;
 
-    /** Creates an empty table for UAV {@code ownId}. */
+    /** Creates an empty table for UAV {@code ownId}, holding up to {@link #DEFAULT_MAX_SENDERS}. */
     public BeaconTable(long ownId, long expiryNanos) {
+        this(ownId, expiryNanos, DEFAULT_MAX_SENDERS);
+    }
+
+    /** Creates an empty table for UAV {@code ownId} holding at most {@code maxSenders}. */
+    public BeaconTable(long ownId, long expiryNanos, int maxSenders) {
         if (expiryNanos <= 0) {
             throw new IllegalArgumentException("expiry must be > 0 ns: " + expiryNanos);
         }
+        if (maxSenders < 1) {
+            throw new IllegalArgumentException("maxSenders must be >= 1: " + maxSenders);
+        }
         this.ownId = ownId;
         this.expiryNanos = expiryNanos;
+        this.maxSenders = maxSenders;
+    }
+
+    /** Returns the most senders this table holds at once. */
+    public int maxSenders() {
+        return maxSenders;
     }
 
     /** Stores {@code beacon}, received at {@code receivedAtNanos}, if it is news. */
@@ -122,6 +152,9 @@ public final class BeaconTable {
         boolean added = at == null;
         if (!added && dataTime < dataTimes[i] - REORDER_TOLERANCE_NANOS) {
             return Offer.OUTDATED;
+        }
+        if (added && size >= maxSenders) {
+            return Offer.FULL;
         }
         if (added && reuse >= 0) {
             i = reuse;

@@ -25,5 +25,15 @@ public enum RejectReason {
     /** The trailer's tag is not the HMAC of the beacon under the key it names. */
     BAD_SIGNATURE,
     /** The trailer's counter is not above the last one accepted from that sender. */
-    REPLAYED
+    REPLAYED,
+    /**
+     * The trailer's epoch is below the last one accepted from that sender: a beacon of an
+     * earlier start replayed, or a sender that restarted with its clock behind and without its
+     * saved epoch (docs/security.md).
+     */
+    OLD_EPOCH,
+    /** Authentication is required and the trailer is of a version this UAV does not speak. */
+    UNKNOWN_TRAILER,
+    /** The beacon table holds as many senders as it may and this one is new (insecure mode). */
+    TABLE_FULL
 }

@@ -14,6 +14,7 @@ import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.net.Radio;
 import org.mbcap.protocol.CollisionDetector;
+import org.mbcap.protocol.ProtocolActivity;
 import org.mbcap.protocol.ProtocolStatus;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.UavNode;
@@ -213,6 +214,16 @@ public final class ControlAgent {
         return inbox.stats();
     }
 
+    /** Returns the last counter accepted from each commander, to save across a restart. */
+    public Map<Long, Long> replaySnapshot() {
+        return inbox.replaySnapshot();
+    }
+
+    /** Refuses, from now on, the messages a {@link #replaySnapshot()} says were accepted. */
+    public void restoreReplayState(Map<Long, Long> counters) {
+        inbox.restoreReplayState(counters);
+    }
+
     /** Returns the agent's own counters. */
     public Stats stats() {
         return new Stats(statusSent.get(), executed.get(), acksSent.get(), repeats.get(),
@@ -232,7 +243,23 @@ public final class ControlAgent {
         };
     }
 
+    /**
+     * Tells why the experiment cannot (re)start: a land, RTL or recover stopped the protocol
+     * for good, so a later setup and start would fly the mission without avoidance (issue 23,
+     * attack 6).
+     */
+    private Optional<String> protocolStopped() {
+        boolean stopped = setup.node().map(n -> n.detector().activity()
+                == ProtocolActivity.STOPPED).orElse(false);
+        return stopped ? Optional.of("the protocol was stopped (land, rtl or recover) and "
+                + "never resumes: restart mbcap to fly under MBCAP") : Optional.empty();
+    }
+
     private ActionResult setUp() {
+        Optional<String> stopped = protocolStopped();
+        if (stopped.isPresent() && phase != Phase.STARTED) {
+            return ActionResult.refused(stopped.get());
+        }
         return switch (phase) {
             case CONFIGURING -> {
                 ActionResult r = setup.experiment().setup();
@@ -250,6 +277,10 @@ public final class ControlAgent {
         return switch (phase) {
             case CONFIGURING -> ActionResult.refused("not set up: send setup first");
             case READY -> {
+                Optional<String> stopped = protocolStopped();
+                if (stopped.isPresent()) {
+                    yield ActionResult.refused(stopped.get());
+                }
                 ActionResult r = setup.experiment().start();
                 if (r.done()) {
                     phase = Phase.STARTED;

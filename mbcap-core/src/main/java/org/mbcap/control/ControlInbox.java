@@ -70,6 +70,19 @@ public final class ControlInbox {
         return Optional.of(e);
     }
 
+    /** Returns the last counter accepted from each sender, to save across a restart. */
+    public Map<Long, Long> replaySnapshot() {
+        return guard.snapshot();
+    }
+
+    /**
+     * Remembers the counters a {@link #replaySnapshot()} of an earlier run gave, so that a
+     * message accepted then is a replay now (issue 23, attack 6).
+     */
+    public void restoreReplayState(Map<Long, Long> counters) {
+        guard.restore(counters, wall.millis());
+    }
+
     /** Returns the counters. */
     public InboxStats stats() {
         Map<DropReason, Long> byReason = new EnumMap<>(DropReason.class);

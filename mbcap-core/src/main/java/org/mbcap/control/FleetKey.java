@@ -1,6 +1,7 @@
 package org.mbcap.control;
 
 import java.io.IOException;
+import java.nio.charset.MalformedInputException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
@@ -35,6 +36,8 @@ public final class FleetKey {
     public static final int BYTES = 32;
     /** HMAC-SHA256 output length [bytes]. */
     public static final int MAC_BYTES = 32;
+    /** The largest key file read [bytes]: a key and its comment take about 150. */
+    public static final int MAX_FILE_BYTES = 4096;
 
     private static final String ALGORITHM = "HmacSHA256";
     private static final byte[] ID_LABEL = "mbcap fleet key id\0".getBytes(
@@ -44,6 +47,11 @@ public final class FleetKey {
     private final byte[] key;
     private final int id;
     private final SecretKeySpec spec;
+    /**
+     * One HMAC per thread: making one costs microseconds, which a flood of forged commands
+     * (each checked) turned into a core's worth (issue 23, attack 7).
+     */
+    private final ThreadLocal<Mac> macs = ThreadLocal.withInitial(this::newMac);
 
     private FleetKey(byte[] key) {
         if (key.length != BYTES) {
@@ -76,7 +84,20 @@ public final class FleetKey {
     public static FleetKey read(Path file) throws FleetKeyException {
         List<String> lines;
         try {
+            // A device or a huge file (--fleet-key /dev/zero) is refused before it is read.
+            if (!Files.isRegularFile(file) && Files.exists(file)) {
+                throw new FleetKeyException(file + " is not a fleet key: not a regular file");
+            }
+            long size = Files.exists(file) ? Files.size(file) : 0;
+            if (size > MAX_FILE_BYTES) {
+                throw new FleetKeyException(file + " is not a fleet key: " + size
+                        + " bytes, a key file has at most " + MAX_FILE_BYTES
+                        + " (make one with mbcap-companion keygen)");
+            }
             lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (MalformedInputException e) {
+            throw new FleetKeyException(file + " is not a fleet key: not UTF-8 text (make one "
+                    + "with mbcap-companion keygen)", e);
         } catch (IOException e) {
             throw new FleetKeyException("cannot read the fleet key " + file + ": "
                     + describe(e), e);
@@ -143,12 +164,16 @@ public final class FleetKey {
 
     /** Returns the HMAC-SHA256 of {@code length} bytes of {@code data} from {@code offset}. */
     public byte[] mac(byte[] data, int offset, int length) {
+        Mac mac = macs.get();
+        mac.update(data, offset, length);
+        return mac.doFinal();
+    }
+
+    private Mac newMac() {
         try {
-            // A Mac is not thread-safe and cheap to make; at a few messages a second, make one.
             Mac mac = Mac.getInstance(ALGORITHM);
             mac.init(spec);
-            mac.update(data, offset, length);
-            return mac.doFinal();
+            return mac;
         } catch (GeneralSecurityException e) {
             throw new IllegalStateException("HmacSHA256 is part of every Java 17 runtime", e);
         }

@@ -3,6 +3,7 @@ package org.mbcap.control;
 import java.time.Duration;
 import java.util.HashMap;
 import java.util.Iterator;
+import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
@@ -11,12 +12,19 @@ import java.util.Optional;
  * Refuses stale and replayed messages (docs/protocol.md, "Freshness"): a message must be sent
  * within the time window around this side's clock, and its counter must be above the last one
  * accepted from its sender. Senders silent for two windows are forgotten: any message of theirs
- * that could still be replayed is outside the window by then. Thread-safe.
+ * that could still be replayed is outside the window by then. At most {@code maxSenders} are
+ * remembered: beyond that the one accepted least recently goes, at a constant cost a message
+ * (with a key only key holders get this far; {@code --insecure} lets anyone, and this bound
+ * is what keeps a flood of fresh sender ids from growing it). The counters accepted can be
+ * {@linkplain #snapshot() saved} and {@linkplain #restore restored}, so a UAV that restarts
+ * still refuses a command it obeyed before (issue 23, attack 6). Thread-safe.
  */
 public final class ReplayGuard {
 
     /** Default number of senders remembered. */
     public static final int DEFAULT_MAX_SENDERS = 1024;
+    /** Shortest interval between two log lines about forgotten senders [ms]. */
+    static final long FORGET_LOG_INTERVAL_MILLIS = 10_000;
 
     private static final System.Logger LOG = System.getLogger(ReplayGuard.class.getName());
 
@@ -25,7 +33,11 @@ public final class ReplayGuard {
 
     private final long windowMillis;
     private final int maxSenders;
-    private final Map<Long, Seen> last = new HashMap<>();
+    /** Least recently accepted first: an accepted message moves its sender to the end. */
+    private final LinkedHashMap<Long, Seen> last = new LinkedHashMap<>();
+    private long forgotten;
+    private long forgottenLogged;
+    private long forgetLoggedAt = Long.MIN_VALUE;
 
     /** Creates a guard with time window {@code window} remembering up to {@code maxSenders}. */
     public ReplayGuard(Duration window, int maxSenders) {
@@ -56,10 +68,9 @@ public final class ReplayGuard {
             return Optional.of(new ControlDecode.Rejected(DropReason.REPLAYED, "counter "
                     + counter + " not above " + seen.counter() + " from sender " + sender));
         }
+        last.remove(sender);
         last.put(sender, new Seen(counter, nowMillis));
-        if (last.size() > maxSenders) {
-            forget(nowMillis);
-        }
+        forget(nowMillis);
         return Optional.empty();
     }
 
@@ -68,20 +79,59 @@ public final class ReplayGuard {
         return last.size();
     }
 
+    /** Returns the last counter accepted from each sender remembered. */
+    public synchronized Map<Long, Long> snapshot() {
+        Map<Long, Long> out = new HashMap<>();
+        last.forEach((id, s) -> out.put(id, s.counter()));
+        return out;
+    }
+
+    /**
+     * Remembers {@code counters} (sender id to the last counter accepted, as {@link
+     * #snapshot()} gave them) as accepted at {@code nowMillis}, keeping the higher counter
+     * where this guard knows the sender already: a restarted UAV refuses what it obeyed before
+     * its restart for two windows, after which any such message is stale anyway.
+     */
+    public synchronized void restore(Map<Long, Long> counters, long nowMillis) {
+        counters.forEach((id, c) -> {
+            Seen seen = last.get(id);
+            if (seen == null || c > seen.counter()) {
+                last.remove(id);
+                last.put(id, new Seen(c, nowMillis));
+            }
+        });
+        forget(nowMillis);
+    }
+
+    /**
+     * Forgets, from the least recently accepted end, the senders silent for two windows and
+     * then as many as the bound asks: a constant cost per message on the average.
+     */
     private void forget(long nowMillis) {
-        last.values().removeIf(s -> nowMillis - s.atMillis() > 2 * windowMillis);
-        if (last.size() <= maxSenders) {
+        Iterator<Seen> oldest = last.values().iterator();
+        int dropped = 0;
+        while (oldest.hasNext()) {
+            Seen s = oldest.next();
+            boolean silent = nowMillis - s.atMillis() > 2 * windowMillis;
+            if (!silent && last.size() <= maxSenders) {
+                break;
+            }
+            oldest.remove();
+            if (!silent) {
+                dropped++;
+            }
+        }
+        if (dropped == 0) {
             return;
         }
-        // Only key holders get this far; still, never grow without bound.
-        Iterator<Map.Entry<Long, Seen>> oldest = last.entrySet().stream()
-                .sorted((a, b) -> Long.compare(a.getValue().atMillis(), b.getValue().atMillis()))
-                .limit(last.size() - maxSenders).toList().iterator();
-        while (oldest.hasNext()) {
-            Map.Entry<Long, Seen> e = oldest.next();
-            last.remove(e.getKey());
+        forgotten += dropped;
+        if (forgetLoggedAt == Long.MIN_VALUE
+                || nowMillis - forgetLoggedAt >= FORGET_LOG_INTERVAL_MILLIS) {
             LOG.log(System.Logger.Level.WARNING, "more than " + maxSenders + " senders within "
-                    + "two time windows: forgot sender " + e.getKey());
+                    + "two time windows: forgot " + (forgotten - forgottenLogged) + " of them, "
+                    + "least recently heard first");
+            forgetLoggedAt = nowMillis;
+            forgottenLogged = forgotten;
         }
     }
 }

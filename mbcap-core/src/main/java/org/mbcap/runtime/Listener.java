@@ -4,6 +4,7 @@ import java.lang.invoke.MethodHandles;
 import java.lang.invoke.VarHandle;
 import java.util.EnumMap;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.atomic.AtomicLongArray;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.BeaconTable;
@@ -16,7 +17,9 @@ import org.mbcap.beacon.RejectReason;
  * The Listener task (paper §4.1; reference §2.3): decodes every datagram, drops and counts
  * the malformed ones by reason, and keeps the newest beacon per sender in the {@link
  * BeaconTable}. Every {@code purgePeriod} it forgets expired beacons. It never throws for any
- * datagram content.
+ * datagram content, and nothing it keeps grows with what datagrams say: the counts are a fixed
+ * table by reason, the beacon table and the verifier are bounded, and refusals are reported
+ * ({@link #reportTo}) at most once per reason every {@link #REJECTION_REPORT_NANOS}.
  *
  * <p>One thread calls {@link #onDatagram}; {@link #stats()} may be read from any.
  */
@@ -24,6 +27,8 @@ public final class Listener {
 
     /** How often expired beacons are purged (reference §1.2: 2 s). */
     public static final long PURGE_PERIOD_NANOS = 2_000_000_000L;
+    /** Shortest interval between two reports of one rejection reason [ns]. */
+    public static final long REJECTION_REPORT_NANOS = 10_000_000_000L;
 
     /** What the Listener did with the datagrams it got. */
     public record Stats(long datagrams, long stored, long own, long empty, long outdated,
@@ -56,6 +61,11 @@ public final class Listener {
     private long outdated;
     private final AtomicLongArray rejected = new AtomicLongArray(RejectReason.values().length);
     private long lastPurge = Long.MIN_VALUE;
+    private volatile RejectionSink sink;
+    private volatile HeardSenders heard;
+    // The listener thread's own: when each reason was last reported, and its count then.
+    private final long[] reportedAt = new long[RejectReason.values().length];
+    private final long[] reportedCount = new long[RejectReason.values().length];
 
     /** Creates a Listener decoding with {@code codec} into {@code table}. */
     public Listener(BeaconCodec codec, BeaconTable table) {
@@ -72,13 +82,24 @@ public final class Listener {
         this.verifier = verifier;
     }
 
+    /**
+     * Reports refusals to {@code rejections} and counts accepted beacons by sender in {@code
+     * senders} (either may be null: none); call before the Listener's thread starts.
+     */
+    public void reportTo(RejectionSink rejections, HeardSenders senders) {
+        this.sink = rejections;
+        this.heard = senders;
+    }
+
     /** Handles one datagram received at {@code now}. */
     public void onDatagram(byte[] data, int offset, int length, long now) {
         int beacon = length;
         if (verifier != null) {
             RejectReason refused = verifier.check(data, offset, length);
             if (refused != null) {
-                onDecoded(new DecodeResult.Rejected(refused, "beacon authentication"), now);
+                DATAGRAMS.setRelease(this, datagrams + 1);
+                reject(refused, null, now);
+                purgeIfDue(now);
                 return;
             }
             beacon = verifier.beaconLength();
@@ -91,16 +112,22 @@ public final class Listener {
         return verifier != null;
     }
 
+    /** Returns the verifier of authentication trailers, if this Listener has one. */
+    public Optional<BeaconVerifier> verifier() {
+        return Optional.ofNullable(verifier);
+    }
+
     /**
      * Handles a datagram already decoded with this Listener's codec: a simulated channel that
      * hands the same bytes to many receivers decodes them once (the outcome is identical).
      */
     public void onDecoded(DecodeResult result, long now) {
         if (result instanceof DecodeResult.Decoded d) {
-            count(table.offer(d.beacon(), now));
+            count(table.offer(d.beacon(), now), d.beacon().senderId(), now);
         } else {
             DATAGRAMS.setRelease(this, datagrams + 1);
-            rejected.incrementAndGet(((DecodeResult.Rejected) result).reason().ordinal());
+            DecodeResult.Rejected r = (DecodeResult.Rejected) result;
+            reject(r.reason(), r.detail(), now);
         }
         purgeIfDue(now);
     }
@@ -112,19 +139,45 @@ public final class Listener {
      * of a frame).
      */
     public void onHeard(HeardBeacon heard) {
-        count(table.offer(heard));
+        count(table.offer(heard), heard.senderId(), heard.receivedAtNanos());
         purgeIfDue(heard.receivedAtNanos());
     }
 
-    private void count(BeaconTable.Offer offer) {
+    private void count(BeaconTable.Offer offer, long sender, long now) {
         DATAGRAMS.setRelease(this, datagrams + 1);
         switch (offer) {
             case STORED -> STORED.setRelease(this, stored + 1);
             case OWN -> OWN.setRelease(this, own + 1);
             case EMPTY -> EMPTY.setRelease(this, empty + 1);
             case OUTDATED -> OUTDATED.setRelease(this, outdated + 1);
+            case FULL -> reject(RejectReason.TABLE_FULL, null, now);
             default -> throw new IllegalStateException("unknown offer result");
         }
+        HeardSenders h = heard;
+        if (h != null && (offer == BeaconTable.Offer.STORED
+                || offer == BeaconTable.Offer.OUTDATED)) {
+            h.count(sender);
+        }
+    }
+
+    /**
+     * Counts a refusal and reports it when due; {@code detail} null means the verifier's
+     * (or the table's) own, built only then.
+     */
+    private void reject(RejectReason reason, String detail, long now) {
+        int i = reason.ordinal();
+        long total = rejected.incrementAndGet(i);
+        RejectionSink s = sink;
+        if (s == null || (reportedCount[i] != 0
+                && now - reportedAt[i] < REJECTION_REPORT_NANOS)) {
+            return;
+        }
+        String d = detail != null ? detail : reason == RejectReason.TABLE_FULL
+                ? "the beacon table holds " + table.maxSenders() + " senders already"
+                : verifier.describeLastRefusal();
+        s.rejected(now, reason, total, total - reportedCount[i], d);
+        reportedAt[i] = now;
+        reportedCount[i] = total;
     }
 
     private void purgeIfDue(long now) {

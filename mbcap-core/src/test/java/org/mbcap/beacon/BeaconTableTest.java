@@ -21,6 +21,34 @@ class BeaconTableTest {
     private static final UtmPoint A = new UtmPoint(1, 2, 3);
     private static final UtmPoint B = new UtmPoint(4, 5, 6);
 
+    /**
+     * Attack 1 of issue 23: unsigned beacons under fresh ids (accepted with --insecure) grew
+     * the table until the heap ran out. Now a new sender beyond the bound is dropped and a
+     * neighbour held already keeps its place and its updates.
+     */
+    @Test
+    void aFloodUnderFreshIdsNeitherGrowsTheTableNorPushesOutANeighbour() {
+        BeaconTable bounded = new BeaconTable(OWN, 10 * SECOND, 64);
+        assertThat(bounded.offer(beacon(1, 0, A), SECOND)).isEqualTo(BeaconTable.Offer.STORED);
+        int full = 0;
+        for (long id = 1_000; id < 101_000; id++) {
+            if (bounded.offer(beacon(id, 0, B), SECOND) == BeaconTable.Offer.FULL) {
+                full++;
+            }
+        }
+        assertThat(bounded.size()).isEqualTo(64);
+        assertThat(full).isEqualTo(100_000 - 63);
+        assertThat(bounded.offer(beacon(1, 0, B), 2 * SECOND))
+                .isEqualTo(BeaconTable.Offer.STORED);
+        assertThat(bounded.latest(1).orElseThrow().beacon().points()).containsExactly(B);
+        // Once the forged ones expire, room comes back for a new neighbour.
+        bounded.purge(11_500_000_000L);
+        assertThat(bounded.offer(beacon(2, 0, A), 11_500_000_000L))
+                .isEqualTo(BeaconTable.Offer.STORED);
+        assertThat(new BeaconTable(OWN, SECOND).maxSenders())
+                .isEqualTo(BeaconTable.DEFAULT_MAX_SENDERS);
+    }
+
     @Test
     void aSharedHeardBeaconIsStoredItselfAndJudgedLikeItsBeacon() {
         HeardBeacon shared = HeardBeacon.received(beacon(1, 300_000_000L, A), 2 * SECOND);

@@ -114,4 +114,55 @@ class ControlAgentSecurityTest {
             b.awaitStatus(st -> st.dropped() == 7);
         }
     }
+
+    /**
+     * Attack 6 of issue 23: a captured land, replayed after the UAV restarted, was obeyed
+     * (the counters lived in memory). A restarted agent that restores what it accepted
+     * refuses it; one that does not (as before) obeys it.
+     */
+    @Test
+    void aCommandCapturedBeforeARestartIsRefusedByTheRestartedUav() throws Exception {
+        byte[] captured;
+        java.util.Map<Long, Long> saved;
+        try (AgentBench b = new AgentBench(KEYED)) {
+            captured = b.command(5, Action.LAND, Target.uav(UAV));
+            b.send(captured);
+            assertThat(b.awaitAck(5).outcome()).isEqualTo(Outcome.DONE);
+            saved = b.agent.replaySnapshot();
+            assertThat(saved).containsKey(AgentBench.COMPANION);
+        }
+        try (AgentBench forgetful = new AgentBench(KEYED)) {
+            forgetful.send(captured);
+            assertThat(forgetful.awaitAck(5).outcome()).as("without the saved state")
+                    .isEqualTo(Outcome.DONE);
+        }
+        try (AgentBench restarted = new AgentBench(KEYED)) {
+            restarted.agent.restoreReplayState(saved);
+            restarted.send(captured);
+            awaitTrue(() -> restarted.agent.inboxStats().dropped(DropReason.REPLAYED) == 1,
+                    "the replay after the restart is counted");
+            assertUntouched(restarted);
+            // The companion's next command, with a fresh counter, is obeyed.
+            assertThat(restarted.order(6, Action.HOLD).outcome()).isEqualTo(Outcome.DONE);
+        }
+    }
+
+    /**
+     * Attack 6 of issue 23, second half: land on the ground stopped the protocol for good, and
+     * the pilot's later setup and start flew the mission without avoidance.
+     */
+    @Test
+    void afterALandStoppedTheProtocolSetupAndStartAreRefused() throws Exception {
+        Experiments x = Experiments.always();
+        try (AgentBench b = new AgentBench(KEYED, KEYED, x, false)) {
+            assertThat(b.order(1, Action.SETUP).outcome()).isEqualTo(Outcome.DONE);
+            assertThat(b.order(2, Action.LAND).outcome()).isEqualTo(Outcome.DONE);
+            assertThat(b.node.detector().activity()).isEqualTo(ProtocolActivity.STOPPED);
+            Ack start = b.order(3, Action.START);
+            assertThat(start.outcome()).isEqualTo(Outcome.REFUSED);
+            assertThat(start.detail()).contains("protocol was stopped").contains("restart");
+            assertThat(b.order(4, Action.SETUP).outcome()).isEqualTo(Outcome.REFUSED);
+            assertThat(x.starts.get()).isZero();
+        }
+    }
 }

@@ -55,6 +55,22 @@ class FleetKeyTest {
         checkRefused(dir.resolve("empty.key"), "# only a comment\n", "64 hex digits");
     }
 
+    /** Issue 23, item 10: {@code --fleet-key /dev/zero} read forever and crashed. */
+    @Test
+    void aDeviceAHugeFileAndBinaryAreRefusedBeforeTheyAreRead() throws Exception {
+        assertThatThrownBy(() -> FleetKey.read(Path.of("/dev/zero")))
+                .isInstanceOf(FleetKeyException.class)
+                .hasMessage("/dev/zero is not a fleet key: not a regular file");
+        Path huge = dir.resolve("huge.key");
+        Files.write(huge, new byte[10_000_000]);
+        assertThatThrownBy(() -> FleetKey.read(huge)).isInstanceOf(FleetKeyException.class)
+                .hasMessageContaining("10000000 bytes, a key file has at most 4096");
+        Path binary = dir.resolve("binary.key");
+        Files.write(binary, new byte[] {(byte) 0xC3, (byte) 0x28, 10});
+        assertThatThrownBy(() -> FleetKey.read(binary)).isInstanceOf(FleetKeyException.class)
+                .hasMessageContaining("not UTF-8 text");
+    }
+
     @Test
     void theKeyIdIsStableAndTellsKeysApart() throws Exception {
         Path f = dir.resolve("k");

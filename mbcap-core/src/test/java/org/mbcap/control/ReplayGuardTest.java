@@ -69,4 +69,37 @@ class ReplayGuardTest {
         t[0] = Instant.ofEpochMilli(NOW + 1);
         assertThat(new MessageCounter(wall).next()).isGreaterThan(b);
     }
+
+    /**
+     * Issue 23, item 10: once it held 1024 senders the guard sorted them all on every message,
+     * so a flood of fresh sender ids (anyone may send them with --insecure) cost a sort each.
+     * Forgetting is now constant time: 200 000 fresh senders take well under a second.
+     */
+    @Test
+    void aFloodOfFreshSendersStaysBoundedAtAConstantCostAMessage() {
+        ReplayGuard g = new ReplayGuard(Duration.ofSeconds(30), ReplayGuard.DEFAULT_MAX_SENDERS);
+        long t0 = System.nanoTime();
+        for (long id = 1; id <= 200_000; id++) {
+            assertThat(g.check(id, 1, NOW, NOW)).isEmpty();
+        }
+        double seconds = (System.nanoTime() - t0) / 1e9;
+        assertThat(g.senders()).isEqualTo(ReplayGuard.DEFAULT_MAX_SENDERS);
+        assertThat(seconds).as("200 000 fresh senders [s]").isLessThan(3);
+        // The most recent ones are kept; a replay of theirs is still refused.
+        assertThat(check(g, 200_000, 1, NOW)).contains(DropReason.REPLAYED);
+        assertThat(g.check(1, 1, NOW, NOW)).as("the first was forgotten").isEmpty();
+    }
+
+    @Test
+    void aRestoredGuardRefusesWhatWasAcceptedBeforeForTwoWindows() {
+        ReplayGuard before = new ReplayGuard(Duration.ofSeconds(30), 10);
+        assertThat(before.check(4242, 1_000, NOW, NOW)).isEmpty();
+        ReplayGuard after = new ReplayGuard(Duration.ofSeconds(30), 10);
+        after.restore(before.snapshot(), NOW + 10_000);
+        assertThat(check(after, 4242, 1_000, NOW + 10_000)).contains(DropReason.REPLAYED);
+        assertThat(after.check(4242, 1_001, NOW + 10_000, NOW + 10_000)).isEmpty();
+        // Restoring an older counter never takes a sender back.
+        after.restore(java.util.Map.of(4242L, 5L), NOW + 10_000);
+        assertThat(check(after, 4242, 1_001, NOW + 10_000)).contains(DropReason.REPLAYED);
+    }
 }

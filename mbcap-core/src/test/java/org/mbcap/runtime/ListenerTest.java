@@ -50,4 +50,44 @@ class ListenerTest {
         assertThat(heardTable.all()).isEqualTo(decodedTable.all());
         assertThat(heardTable.all()).extracting(HeardBeacon::senderId).containsExactly(4L);
     }
+
+    /**
+     * Attacks 1 and 8 of issue 23: rejected beacons were never reported in flight, and whom a
+     * UAV heard was counted by whatever the first bytes claimed. Now every reason is reported,
+     * the first at once and then at most once every ten seconds with its count, and only
+     * accepted beacons are counted by sender, up to a bound.
+     */
+    @Test
+    void refusalsAreReportedByReasonAtABoundedRateAndOnlyAcceptedSendersCounted() {
+        BeaconTable table = new BeaconTable(7, 10 * SECOND);
+        Listener listener = new Listener(CODEC, table);
+        List<String> reports = new java.util.ArrayList<>();
+        HeardSenders heard = new HeardSenders(3);
+        listener.reportTo((now, reason, total, since, detail) -> reports.add(now / SECOND + " "
+                + reason + " " + total + " " + since + " " + detail), heard);
+        byte[] junk = {1, 2, 3, 4, 5, 6, 7, 8};
+        for (int i = 0; i < 100_000; i++) {
+            junk[0] = (byte) i;
+            junk[1] = (byte) (i >> 8);
+            listener.onDatagram(junk, 0, junk.length, i * 250_000L);  // 4000 a second, 25 s
+        }
+        assertThat(reports).containsExactly(
+                "0 TOO_SHORT 1 1 8 bytes, header needs 40",
+                "10 TOO_SHORT 40001 40000 8 bytes, header needs 40",
+                "20 TOO_SHORT 80001 40000 8 bytes, header needs 40");
+        assertThat(listener.stats().rejected().get(org.mbcap.beacon.RejectReason.TOO_SHORT))
+                .isEqualTo(100_000);
+        UtmPoint p = new UtmPoint(1, 2, 3);
+        for (long id = 1; id <= 6; id++) {
+            byte[] b = CODEC.encode(beacon(id, 0, p));
+            listener.onDatagram(b, 0, b.length, 30 * SECOND);
+            listener.onDatagram(b, 0, b.length, 30 * SECOND);
+        }
+        assertThat(heard.snapshot()).isEqualTo(java.util.Map.of(1L, 2L, 2L, 2L, 3L, 2L));
+        assertThat(heard.others()).as("the beacons of senders 4-6, beyond the bound")
+                .isEqualTo(6);
+        byte[] own = CODEC.encode(beacon(7, 0, p));
+        listener.onDatagram(own, 0, own.length, 30 * SECOND);
+        assertThat(heard.others()).as("its own beacons are not counted").isEqualTo(6);
+    }
 }
