@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.TreeMap;
 import org.mbcap.control.Ack;
 import org.mbcap.control.Action;
@@ -32,11 +33,16 @@ abstract class ActionCommand extends LinkCommand {
     abstract Action action();
 
     @Override
-    int run(FleetLink l) throws IOException {
-        if (!(timeout > 0) || !(retry > 0)) {
-            err().println("mbcap-companion: --timeout and --retry must be > 0");
-            return ExitCodes.USAGE;
+    Optional<String> invalid() {
+        if (target.id != null && target.id <= 0) {
+            return Optional.of("--id " + target.id + ": UAV ids are positive");
         }
+        Optional<String> t = Seconds.check("--timeout", timeout, Seconds.HOUR);
+        return t.isPresent() ? t : Seconds.check("--retry", retry, timeout);
+    }
+
+    @Override
+    int run(FleetLink l) throws IOException {
         CommandReport r = new Commander(l, Math.round(retry * 1000), Math.round(timeout * 1000))
                 .send(action(), target.target());
         if (json) {

@@ -9,6 +9,7 @@ import java.net.SocketTimeoutException;
 import java.util.EnumMap;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
@@ -60,8 +61,17 @@ final class BeaconsCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (port < 1 || port > 65535 || (duration != null && !(duration > 0))) {
-            err.println("mbcap-companion: --port must be 1-65535 and --for > 0");
+        if (port < 1 || port > 65535) {
+            err.println("mbcap-companion: --port must be 1-65535, was " + port);
+            return ExitCodes.USAGE;
+        }
+        Optional<String> bad = duration == null ? Optional.empty()
+                : Seconds.check("--for", duration, Seconds.WEEK);
+        if (bad.isEmpty() && only != null && only <= 0) {
+            bad = Optional.of("--id " + only + ": UAV ids are positive");
+        }
+        if (bad.isPresent()) {
+            err.println("mbcap-companion: " + bad.get());
             return ExitCodes.USAGE;
         }
         BeaconCodec wide = new BeaconCodec(PointEncoding.DOUBLE);

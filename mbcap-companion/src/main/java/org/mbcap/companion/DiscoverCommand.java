@@ -21,6 +21,11 @@ final class DiscoverCommand extends LinkCommand {
     double listen;
 
     @Override
+    Optional<String> invalid() {
+        return Seconds.check("--listen", listen, Seconds.HOUR);
+    }
+
+    @Override
     int run(FleetLink l) throws IOException {
         FleetView view = listen(l, Math.round(listen * 1000));
         long now = System.nanoTime();

@@ -2,6 +2,7 @@ package org.mbcap.companion;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.mbcap.control.FleetKeyException;
 import org.mbcap.control.InboxStats;
@@ -24,6 +25,11 @@ abstract class LinkCommand implements Callable<Integer> {
 
     @Override
     public final Integer call() throws IOException {
+        Optional<String> bad = invalid();
+        if (bad.isPresent()) {
+            err().println("mbcap-companion: " + bad.get());
+            return ExitCodes.USAGE;
+        }
         FleetLink l;
         try {
             l = link.open();
@@ -46,6 +52,11 @@ abstract class LinkCommand implements Callable<Integer> {
             reportDrops(l.stats());
             return code;
         }
+    }
+
+    /** Returns why the command's own options are refused, before the link is opened. */
+    Optional<String> invalid() {
+        return Optional.empty();
     }
 
     /** Does the command's work on the open link and returns the exit code. */

@@ -1,6 +1,7 @@
 package org.mbcap.companion;
 
 import java.io.IOException;
+import java.net.Inet4Address;
 import java.net.InetAddress;
 import java.net.UnknownHostException;
 import java.nio.file.Path;
@@ -69,6 +70,10 @@ final class LinkOptions {
             address = InetAddress.getByName(broadcast);
         } catch (UnknownHostException e) {
             throw new UsageException("--broadcast: unknown address " + broadcast);
+        }
+        if (!(address instanceof Inet4Address)) {
+            throw new UsageException("--broadcast " + broadcast + ": an IPv4 broadcast address "
+                    + "is needed, the UAVs' network's (e.g. 192.168.1.255)");
         }
         Duration window = Duration.ofMillis(Math.round(windowSeconds * 1000));
         ControlSecurity security = insecure ? ControlSecurity.insecure()

@@ -35,6 +35,13 @@ final class StatusCommand extends LinkCommand {
     private int port;
 
     @Override
+    Optional<String> invalid() {
+        Optional<String> l = Seconds.check("--listen", listen, Seconds.HOUR);
+        return l.isPresent() || duration == null ? l
+                : Seconds.check("--for", duration, Seconds.WEEK);
+    }
+
+    @Override
     int run(FleetLink l) throws IOException {
         port = l.port();
         if (!watch) {

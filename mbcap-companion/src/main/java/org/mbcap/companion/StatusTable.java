@@ -94,6 +94,7 @@ final class StatusTable {
         o.put("software", s.software());
         o.put("ageSeconds", Math.round(r.ageSeconds(now) * 10) / 10.0);
         o.put("stale", r.stale(now));
+        o.put("logFailing", s.logFailing());
         return o;
     }
 
@@ -117,8 +118,10 @@ final class StatusTable {
                 p.z())).orElse("-");
     }
 
+    /** The age, then what the pilot must know: silent (STALE), logs failing (LOGS!). */
     private static String age(FleetView.Row r, long now) {
         String a = String.format(Locale.ROOT, "%.1fs", r.ageSeconds(now));
-        return r.stale(now) ? a + " STALE" : a;
+        a = r.stale(now) ? a + " STALE" : a;
+        return r.status().logFailing() ? a + " LOGS!" : a;
     }
 }

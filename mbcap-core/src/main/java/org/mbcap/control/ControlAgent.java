@@ -10,6 +10,7 @@ import java.util.Optional;
 import java.util.OptionalDouble;
 import java.util.Set;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.BooleanSupplier;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.net.Radio;
@@ -75,6 +76,7 @@ public final class ControlAgent {
 
     private Phase phase;
     private volatile boolean everArmed;
+    private volatile BooleanSupplier logFailing = () -> false;
     private final AtomicLong statusSent = new AtomicLong();
     private final AtomicLong executed = new AtomicLong();
     private final AtomicLong acksSent = new AtomicLong();
@@ -118,6 +120,11 @@ public final class ControlAgent {
     /** Returns the UAV id. */
     public long id() {
         return setup.id();
+    }
+
+    /** Has the status say whether the UAV's logs fail now, as {@code failing} tells. */
+    public void reportLogFailures(BooleanSupplier failing) {
+        this.logFailing = failing;
     }
 
     /** Handles one datagram from the control port: commands for this UAV are executed. */
@@ -183,7 +190,8 @@ public final class ControlAgent {
                 t.map(Telemetry::battery).orElse(OptionalDouble.empty()),
                 peers, Math.min(0xFFFF, t.map(Telemetry::lastReachedSeq).orElse(0)),
                 Math.min(0xFFFF_FFFFL, inbox.stats().droppedTotal()),
-                WireText.fit(setup.software(), StatusReport.MAX_TEXT_BYTES), protocolName);
+                WireText.fit(setup.software(), StatusReport.MAX_TEXT_BYTES), protocolName,
+                logFailing.getAsBoolean());
     }
 
     /** Returns where the UAV is in the experiment. */

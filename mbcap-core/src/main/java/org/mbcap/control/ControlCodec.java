@@ -61,6 +61,8 @@ public final class ControlCodec {
     private static final int ARMED = 1;
     private static final int POSITION_KNOWN = 2;
     private static final int BATTERY_KNOWN = 4;
+    /** Status flag: the UAV cannot write its logs now (issue 23; docs/protocol.md). */
+    private static final int LOG_FAILING = 8;
 
     private final ControlSecurity security;
 
@@ -143,7 +145,8 @@ public final class ControlCodec {
         buf.put((byte) s.protocol().map(p -> p.activity().ordinal() + 1).orElse(0).intValue());
         buf.put((byte) s.protocol().map(p -> p.state().id()).orElse(0).intValue());
         int flags = (s.armed() ? ARMED : 0) | (s.position().isPresent() ? POSITION_KNOWN : 0)
-                | (s.battery().isPresent() ? BATTERY_KNOWN : 0);
+                | (s.battery().isPresent() ? BATTERY_KNOWN : 0)
+                | (s.logFailing() ? LOG_FAILING : 0);
         buf.put((byte) flags);
         buf.putLong(s.protocol().map(ProtocolView::idAvoiding).orElse(-1L));
         buf.putShort((short) s.protocol().map(ProtocolView::event).orElse(0).intValue());
@@ -295,7 +298,7 @@ public final class ControlCodec {
         long dropped = b.getInt() & 0xFFFF_FFFFL;
         String software = text(b, "software");
         String protocolName = text(b, "protocol name");
-        if ((flags & ~(ARMED | POSITION_KNOWN | BATTERY_KNOWN)) != 0) {
+        if ((flags & ~(ARMED | POSITION_KNOWN | BATTERY_KNOWN | LOG_FAILING)) != 0) {
             throw new MalformedBody("unknown status flags " + flags);
         }
         if (activity > ProtocolActivity.values().length) {
@@ -319,7 +322,7 @@ public final class ControlCodec {
                 : OptionalDouble.empty();
         return new StatusReport(state, protocol, FlightMode.fromCustomMode(mode),
                 (flags & ARMED) != 0, position, speed, batteryLevel, peers, seq, dropped, software,
-                protocolName);
+                protocolName, (flags & LOG_FAILING) != 0);
     }
 
     private static Command command(ByteBuffer b) throws MalformedBody {

@@ -21,14 +21,23 @@ import org.mbcap.geo.UtmPoint;
  * @param dropped control messages it dropped so far (malformed, wrongly signed, replayed...)
  * @param software its software version (at most {@link #MAX_TEXT_BYTES} bytes)
  * @param protocolName the protocol preset it flies ("MBCAP-e", "MBCAP-i", "none")
+ * @param logFailing whether it cannot write its logs now (the protocol flies on; issue 23)
  */
 public record StatusReport(NodeState state, Optional<ProtocolView> protocol, FlightMode mode,
         boolean armed, Optional<UtmPoint> position, double speed, OptionalDouble battery,
-        int peersHeard, int missionSeq, long dropped, String software, String protocolName)
-        implements ControlMessage {
+        int peersHeard, int missionSeq, long dropped, String software, String protocolName,
+        boolean logFailing) implements ControlMessage {
 
     /** Longest software version or protocol name on the wire [bytes of UTF-8]. */
     public static final int MAX_TEXT_BYTES = 32;
+
+    /** A status of a UAV whose logs are written. */
+    public StatusReport(NodeState state, Optional<ProtocolView> protocol, FlightMode mode,
+            boolean armed, Optional<UtmPoint> position, double speed, OptionalDouble battery,
+            int peersHeard, int missionSeq, long dropped, String software, String protocolName) {
+        this(state, protocol, mode, armed, position, speed, battery, peersHeard, missionSeq,
+                dropped, software, protocolName, false);
+    }
 
     /** Checks every field fits the wire format. */
     public StatusReport {

@@ -3,10 +3,10 @@ package org.mbcap.log;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
 import java.io.Closeable;
+import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.protocol.ProtocolListener;
@@ -50,10 +50,13 @@ public final class JsonlEventLog implements ProtocolListener, Closeable {
         this.flush = flush;
     }
 
-    /** Creates (or replaces) {@code file} and writes to it. */
+    /**
+     * Creates (or replaces) {@code file} and writes to it. A FileOutputStream, not a channel:
+     * a channel closes itself for every thread when one writer is interrupted (issue 23).
+     */
     public static JsonlEventLog create(Path file, long originNanos, Flush flush)
             throws IOException {
-        return new JsonlEventLog(Files.newOutputStream(file), originNanos, flush);
+        return new JsonlEventLog(new FileOutputStream(file.toFile()), originNanos, flush);
     }
 
     @Override

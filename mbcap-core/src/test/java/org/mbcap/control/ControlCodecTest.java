@@ -131,7 +131,7 @@ class ControlCodecTest {
         checkRejected(INSECURE, with(s, 35, 6), DropReason.MALFORMED);     // node state
         checkRejected(INSECURE, with(s, 36, 4), DropReason.MALFORMED);     // activity
         checkRejected(INSECURE, with(s, 37, 6), DropReason.MALFORMED);     // protocol state
-        checkRejected(INSECURE, with(s, 38, 8), DropReason.MALFORMED);     // flags
+        checkRejected(INSECURE, with(s, 38, 16), DropReason.MALFORMED);    // flags
         byte[] nanSpeed = s.clone();
         ByteBuffer.wrap(nanSpeed).order(ByteOrder.LITTLE_ENDIAN).putFloat(35 + 40, Float.NaN);
         checkRejected(INSECURE, nanSpeed, DropReason.MALFORMED);

@@ -7,17 +7,21 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
+import java.nio.file.Path;
 import java.time.Instant;
 import java.time.InstantSource;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.TreeMap;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Future;
 import java.util.concurrent.TimeoutException;
 import java.util.function.BooleanSupplier;
 import org.mbcap.beacon.BeaconSecurity;
+import org.mbcap.beacon.RejectReason;
 import org.mbcap.control.ActionResult;
 import org.mbcap.control.AgentSetup;
 import org.mbcap.control.ControlAgent;
@@ -27,6 +31,7 @@ import org.mbcap.control.ControlSocket;
 import org.mbcap.control.Experiment;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmProjection;
+import org.mbcap.log.AtomicFiles;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.mission.FlightPlans;
 import org.mbcap.mission.Mission;
@@ -34,6 +39,7 @@ import org.mbcap.net.UdpBroadcastRadio;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.HeardSenders;
 import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
@@ -55,6 +61,9 @@ import org.mbcap.uav.mavlink.UploadReport;
  */
 public final class Deployment {
 
+    /** How many senders the last status line names; events.jsonl has every one. */
+    private static final int STATUS_SENDERS = 8;
+
     private final DeploymentSettings settings;
     private final PrintWriter out;
     private final Clock clock = Clock.system();
@@ -63,6 +72,8 @@ public final class Deployment {
     private volatile String stopReason = "";
     private volatile DeploymentController controller;
     private volatile boolean finished;
+    /** Whether the logs and the replay state are written; reports each failure once. */
+    private final LogHealth health = new LogHealth(this::warn);
     private final FlightSteps steps = new FlightSteps(clock, this::status,
             () -> stopRequested, () -> stopReason, this::requestStop);
 
@@ -93,15 +104,13 @@ public final class Deployment {
     /** Flies; returns the exit code ({@link ExitCodes}). */
     public int run() {
         long t0 = clock.nanoTime();
-        FlightRecorder recorder;
-        try {
-            recorder = FlightRecorder.open(settings.logDir(), settings.uavId(), t0);
-            writeManifest();
-        } catch (IOException e) {
-            status("cannot write the logs to " + settings.logDir() + ": " + e.getMessage());
-            finished = true;
-            return ExitCodes.UNAVAILABLE;
-        }
+        // A folder that cannot be written is reported and retried: the flight goes on
+        // without its logs rather than without its protocol (issue 23, attack 3).
+        FlightRecorder recorder = FlightRecorder.open(settings.logDir(), settings.uavId(), t0,
+                health);
+        writeManifest();
+        ReplayKeeper keeper = ReplayKeeper.start(stateDir(), settings.uavId(),
+                InstantSource.system().instant().getEpochSecond(), health, this::warn);
         UdpBroadcastRadio radio = null;
         MavlinkCopter copter = null;
         ThreadedRunner runner = null;
@@ -130,7 +139,7 @@ public final class Deployment {
             copter.addTelemetryListener(rec::onTelemetry);
             copter.start();
             controller = new DeploymentController(copter);
-            flight = new Flight(copter, recorder);
+            flight = new Flight(copter, recorder, keeper);
             try {
                 code = flight.fly(radio);
             } finally {
@@ -159,11 +168,12 @@ public final class Deployment {
             if (flight != null && flight.node != null) {
                 recordBeacons(recorder, flight, radio);
             }
+            keeper.close();
             record(recorder, stats, code, outcome);
-            try {
-                recorder.close();
-            } catch (IOException e) {
-                status("cannot close the logs: " + e.getMessage());
+            recorder.close();
+            if (recorder.lostLines() > 0) {
+                status("warning: " + recorder.lostLines() + " log lines were lost to write "
+                        + "failures");
             }
             finished = true;
         }
@@ -175,8 +185,8 @@ public final class Deployment {
      * for {@code node}; {@code start} releases the deployment's own take-off sequence. It is
      * closed with the flight.
      */
-    private RemoteControl openRemoteControl(MavlinkCopter copter, UavNode node, FlightPlan plan)
-            throws IOException {
+    private RemoteControl openRemoteControl(MavlinkCopter copter, UavNode node, FlightPlan plan,
+            ReplayKeeper keeper) throws IOException {
         ControlSecurity security = settings.fleetKey().map(ControlSecurity::signed)
                 .orElseGet(ControlSecurity::insecure);
         ControlSocket socket = ControlSocket.open(settings.beacons().broadcast(),
@@ -201,6 +211,9 @@ public final class Deployment {
         ControlAgent agent = new ControlAgent(new AgentSetup(settings.uavId(), copter,
                 Optional.of(node), plan, experiment, settings.autostart(), UavMain.version()),
                 security, socket, clock, InstantSource.system());
+        // What it obeyed before a restart is a replay now (issue 23, attack 6).
+        keeper.keep(agent);
+        agent.reportLogFailures(health::failing);
         ControlEndpoint endpoint = ControlEndpoint.start(socket, List.of(agent), clock);
         String via = "control protocol on UDP " + settings.controlPort() + ", "
                 + security.describe();
@@ -218,11 +231,19 @@ public final class Deployment {
         };
     }
 
-    /** How beacons are signed: with the fleet key's beacon key, counting from now in µs. */
-    private BeaconSecurity beaconSecurity() {
+    /**
+     * How beacons are signed: with the fleet key's beacon key, in this start's epoch (above
+     * the last start's: {@link ReplayKeeper}), and checked (required unless --insecure).
+     */
+    private BeaconSecurity beaconSecurity(int epoch) {
         return settings.fleetKey().map(k -> BeaconSecurity.signed(k.beaconKey(),
-                settings.requireAuth(), System.currentTimeMillis() * 1000))
-                .orElse(BeaconSecurity.NONE);
+                settings.requireAuth(), epoch)).orElse(BeaconSecurity.NONE);
+    }
+
+    /** The folder of what a UAV remembers between flights: beside its flights' folders. */
+    private Path stateDir() {
+        Path parent = settings.logDir().toAbsolutePath().getParent();
+        return parent != null ? parent : settings.logDir().toAbsolutePath();
     }
 
     /**
@@ -232,19 +253,44 @@ public final class Deployment {
     private void recordBeacons(FlightRecorder recorder, Flight flight, UdpBroadcastRadio radio) {
         long now = clock.nanoTime();
         Listener.Stats s = flight.node.listener().stats();
-        recorder.record(now, "beacon_stats", "sent", radio.sentCount(), "datagrams",
-                s.datagrams(), "stored", s.stored(), "own", s.own(), "outdated", s.outdated(),
-                "rejected", s.rejectedTotal());
+        List<Object> fields = new ArrayList<>(List.of("sent", radio.sentCount(),
+                "datagrams", s.datagrams(), "stored", s.stored(), "own", s.own(), "outdated",
+                s.outdated(), "rejected", s.rejectedTotal()));
+        StringBuilder reasons = new StringBuilder();
+        for (Map.Entry<RejectReason, Long> r : new TreeMap<>(s.rejected())
+                .entrySet()) {
+            if (r.getValue() > 0) {
+                fields.add("rejected_" + r.getKey().name().toLowerCase(Locale.ROOT));
+                fields.add(r.getValue());
+                reasons.append(reasons.length() == 0 ? " (" : ", ").append(r.getValue())
+                        .append(' ').append(r.getKey());
+            }
+        }
+        recorder.record(now, "beacon_stats", fields.toArray());
+        // Only accepted beacons are counted by sender, and at most HeardSenders' bound of
+        // them: a flood under fresh ids made this line 100 kB (issue 23, attack 8).
         StringBuilder from = new StringBuilder();
-        for (Map.Entry<Long, Long> e : flight.heard.snapshot().entrySet()) {
+        int listed = 0;
+        Map<Long, Long> heard = flight.heard.snapshot();
+        for (Map.Entry<Long, Long> e : heard.entrySet()) {
             recorder.record(now, "beacons_from", "sender", e.getKey(), "datagrams",
                     e.getValue());
-            from.append(from.length() == 0 ? "" : ", ").append(e.getValue()).append(" from ")
-                    .append(e.getKey());
+            if (listed++ < STATUS_SENDERS) {
+                from.append(from.length() == 0 ? "" : ", ").append(e.getValue())
+                        .append(" from ").append(e.getKey());
+            }
+        }
+        if (heard.size() > STATUS_SENDERS) {
+            from.append(" and ").append(heard.size() - STATUS_SENDERS).append(" more senders");
+        }
+        if (flight.heard.others() > 0) {
+            recorder.record(now, "beacons_from_others", "datagrams", flight.heard.others());
+            from.append(" and ").append(flight.heard.others()).append(" from senders beyond "
+                    + HeardSenders.DEFAULT_MAX_SENDERS);
         }
         status("beacons: " + radio.sentCount() + " sent; heard " + (from.length() == 0
                 ? "nobody" : from) + "; " + s.stored() + " stored, " + s.rejectedTotal()
-                + " rejected");
+                + " rejected" + (reasons.length() == 0 ? "" : reasons + ")"));
     }
 
     private void record(FlightRecorder recorder, CopterStats stats, int code, String outcome) {
@@ -270,14 +316,16 @@ public final class Deployment {
         private final MavlinkCopter copter;
         private final FlightRecorder recorder;
         private ThreadedRunner runner;
+        private final ReplayKeeper keeper;
         private UavNode node;
-        private SenderCounts heard;
+        private final HeardSenders heard = new HeardSenders(HeardSenders.DEFAULT_MAX_SENDERS);
         private RemoteControl remote = RemoteControl.NONE;
         private String outcome = "stopped";
 
-        Flight(MavlinkCopter copter, FlightRecorder recorder) {
+        Flight(MavlinkCopter copter, FlightRecorder recorder, ReplayKeeper keeper) {
             this.copter = copter;
             this.recorder = recorder;
+            this.keeper = keeper;
         }
 
         int fly(UdpBroadcastRadio radio) {
@@ -293,6 +341,11 @@ public final class Deployment {
             FlightPlan plan = FlightPlans.from(new Mission(Optional.of(home), mission.items(),
                     mission.plannedSpeed()), projection, home.altitude(),
                     settings.config().rtlAltitude());
+            Optional<String> unfit = MissionChecks.check(mission, home);
+            if (unfit.isPresent()) {
+                status("--mission " + settings.missionFile() + ": " + unfit.get());
+                return stoppedOr(ExitCodes.BAD_INPUT, "mission refused: " + unfit.get());
+            }
             double speed = mission.plannedSpeed().orElse(settings.config().plannedSpeed());
             recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
                     "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
@@ -301,21 +354,27 @@ public final class Deployment {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }
             node = new UavNode(settings.uavId(), settings.params(), copter, radio, plan,
-                    speed, this::onProtocolEvent, beaconSecurity());
-            heard = new SenderCounts(radio, settings.uavId());
-            runner = new ThreadedRunner(node, clock, heard);
+                    speed, this::onProtocolEvent, beaconSecurity(keeper.epoch()));
+            // What it heard before a restart is a replay now (issue 23, attack 4).
+            node.listener().verifier().ifPresent(keeper::keep);
+            node.listener().reportTo(this::onRejected, heard);
+            runner = new ThreadedRunner(node, clock, radio);
             runner.start();
             try {
-                remote = openRemoteControl(copter, node, plan);
+                remote = openRemoteControl(copter, node, plan, keeper);
             } catch (IOException e) {
                 status("cannot open the control socket: " + e.getMessage());
                 return stoppedOr(ExitCodes.UNAVAILABLE, "no control socket");
             }
             recorder.record(clock.nanoTime(), "remote_control", "via", remote.describe(),
                     "beacons", settings.fleetKey().isEmpty() ? "unsigned" : settings.requireAuth()
-                            ? "signed, signatures required" : "signed");
+                            ? "signed, signatures required" : "signed, unsigned accepted",
+                    "beacon_epoch", Integer.toUnsignedLong(keeper.epoch()));
             if (settings.fleetKey().isEmpty()) {
                 status("INSECURE: anyone on the network can command this UAV (--insecure)");
+            } else if (!settings.requireAuth()) {
+                status("INSECURE: unsigned beacons are accepted, so anyone on the network can "
+                        + "make this UAV stop or land (--insecure)");
             }
             status("protocol " + settings.params().name() + " running on "
                     + String.join(", ", runner.threadNames()));
@@ -402,6 +461,15 @@ public final class Deployment {
             return ExitCodes.OK;
         }
 
+        /** A refused beacon, at most once every 10 s per reason (Listener). */
+        private void onRejected(long now, RejectReason reason, long total, long since,
+                String detail) {
+            recorder.record(now, "beacon_rejected", "reason", reason.name(), "count", since,
+                    "total", total, "detail", detail);
+            status("beacons refused: " + since + " " + reason + " since the last report ("
+                    + total + " in all), latest " + detail);
+        }
+
         private void onProtocolEvent(ProtocolEvent e) {
             recorder.onEvent(e);
             if (e instanceof ProtocolEvent.StateChanged s) {
@@ -450,7 +518,14 @@ public final class Deployment {
         }
     }
 
-    private void writeManifest() throws IOException {
+    /** A warning: a status line, and the same on stderr for whoever watches only that. */
+    private void warn(String line) {
+        status(line);
+        System.err.println("mbcap-uav: " + line);
+        System.err.flush();
+    }
+
+    private void writeManifest() {
         ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode root = json.createObjectNode();
         root.put("tool", "mbcap-uav");
@@ -464,7 +539,13 @@ public final class Deployment {
         root.put("autostart", settings.autostart());
         root.set("protocol", MbcapParamsJson.toTree(settings.params()));
         root.putPOJO("commandLine", settings.commandLine());
-        Files.writeString(settings.logDir().resolve("run.json"),
-                json.writeValueAsString(root) + System.lineSeparator());
+        Path file = settings.logDir().resolve("run.json");
+        try {
+            Files.createDirectories(settings.logDir());
+            AtomicFiles.writeString(file, json.writeValueAsString(root)
+                    + System.lineSeparator(), false);
+        } catch (IOException e) {
+            health.failed(file.toString(), LogFile.describe(e));
+        }
     }
 }

@@ -13,6 +13,11 @@ public final class ExitCodes {
     public static final int BAD_INPUT = 3;
     /** The flight controller or the network is unavailable or refused the set-up. */
     public static final int UNAVAILABLE = 4;
+    /**
+     * Out of memory: the jar halted at once (HeapGuard), for systemd to restart it
+     * (docs/deploy-raspberry-pi.md); never a hang with dead protocol threads.
+     */
+    public static final int OUT_OF_MEMORY = 10;
     /** Stopped by a signal (SIGINT 130, SIGTERM 143, set by the JVM); logs are flushed. */
     public static final int INTERRUPTED = 130;
 

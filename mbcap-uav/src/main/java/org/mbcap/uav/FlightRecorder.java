@@ -1,20 +1,12 @@
 package org.mbcap.uav;
 
-import java.io.BufferedWriter;
+import java.io.ByteArrayOutputStream;
 import java.io.Closeable;
 import java.io.IOException;
-import java.io.OutputStreamWriter;
-import java.io.UncheckedIOException;
-import java.io.Writer;
-import java.nio.channels.Channels;
-import java.nio.channels.FileChannel;
+import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.Locale;
-import java.util.concurrent.Executors;
-import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.log.JsonlEventLog;
@@ -28,7 +20,10 @@ import org.mbcap.uav.mavlink.CopterEvent;
  * telemetry sample). Each line is handed to the operating system as it is written, and a
  * background thread forces both files to the storage device every second, so a power cut loses
  * at most the last second (a plain flush would leave up to half a minute in the page cache).
- * Thread-safe.
+ *
+ * <p>Writing never throws and never stops the caller (issue 23, attack 3: the logger's
+ * exception kept telemetry from the protocol): a file that cannot be written is reported once
+ * to {@link LogHealth}, and retried ({@link LogFile}). Thread-safe.
  */
 public final class FlightRecorder implements ProtocolListener, Closeable {
 
@@ -38,40 +33,42 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
 
     private final long uavId;
     private final long originNanos;
-    private final FileChannel eventsChannel;
-    private final FileChannel pathChannel;
+    private final LogFile eventsFile;
+    private final LogFile pathFile;
     private final JsonlEventLog events;
-    private final Writer path;
-    private final ScheduledExecutorService syncer;
-    private boolean closed;
+    private final Thread syncer;
+    private volatile boolean closed;
 
-    private FlightRecorder(long uavId, long originNanos, Path dir) throws IOException {
+    private FlightRecorder(long uavId, long originNanos, Path dir, LogHealth health,
+            long retryNanos) {
         this.uavId = uavId;
         this.originNanos = originNanos;
-        this.eventsChannel = open(dir.resolve("events.jsonl"));
-        this.pathChannel = open(dir.resolve("path.csv"));
-        this.events = new JsonlEventLog(Channels.newOutputStream(eventsChannel), originNanos,
+        this.eventsFile = LogFile.create(dir.resolve("events.jsonl"), new byte[0], health,
+                retryNanos);
+        this.pathFile = LogFile.create(dir.resolve("path.csv"), (PATH_HEADER + "\n")
+                .getBytes(StandardCharsets.UTF_8), health, retryNanos);
+        this.events = new JsonlEventLog(new LineStream(eventsFile), originNanos,
                 JsonlEventLog.Flush.EVERY_LINE);
-        this.path = new BufferedWriter(new OutputStreamWriter(
-                Channels.newOutputStream(pathChannel), StandardCharsets.UTF_8));
-        this.path.write(PATH_HEADER + "\n");
-        this.path.flush();
-        this.syncer = Executors.newSingleThreadScheduledExecutor(r -> {
-            Thread t = new Thread(r, "log-sync");
-            t.setDaemon(true);
-            return t;
-        });
-        syncer.scheduleAtFixedRate(this::syncQuietly, 1, 1, TimeUnit.SECONDS);
+        // A plain thread, not an executor: an executor's task swallows an Error and stops.
+        this.syncer = new Thread(this::syncEverySecond, "log-sync");
+        syncer.setDaemon(true);
+        syncer.start();
     }
 
     /**
-     * Creates {@code dir} if needed and starts {@code events.jsonl} and {@code path.csv} in it,
-     * with times in seconds since {@code originNanos}.
+     * Starts {@code events.jsonl} and {@code path.csv} in {@code dir} (created if needed),
+     * with times in seconds since {@code originNanos}; failures go to {@code health}.
      */
-    public static FlightRecorder open(Path dir, long uavId, long originNanos)
-            throws IOException {
-        Files.createDirectories(dir);
-        return new FlightRecorder(uavId, originNanos, dir);
+    static FlightRecorder open(Path dir, long uavId, long originNanos,
+            LogHealth health) {
+        return open(dir, uavId, originNanos, health,
+                TimeUnit.SECONDS.toNanos(LogFile.RETRY_SECONDS));
+    }
+
+    /** As above, retrying a failed file every {@code retryNanos} (tests wait less). */
+    static FlightRecorder open(Path dir, long uavId, long originNanos, LogHealth health,
+            long retryNanos) {
+        return new FlightRecorder(uavId, originNanos, dir, health, retryNanos);
     }
 
     /** Writes a deployment event: {@code event} with name, value {@code fields}. */
@@ -104,61 +101,87 @@ public final class FlightRecorder implements ProtocolListener, Closeable {
     }
 
     /** Writes one line of {@code path.csv}. */
-    public synchronized void onTelemetry(Telemetry t) {
+    public void onTelemetry(Telemetry t) {
+        pathFile.append(String.format(Locale.ROOT,
+                "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%s,%b,%d%n",
+                (t.timeNanos() - originNanos) / 1e9, t.position().x(), t.position().y(),
+                t.position().z(), t.groundSpeed(), t.verticalSpeed(),
+                Math.toDegrees(t.heading()), t.mode().name(), t.armed(),
+                t.lastReachedSeq()).getBytes(StandardCharsets.UTF_8));
+    }
+
+    /** Forces both files to the storage device (or retries a failed one). */
+    public void sync() {
+        eventsFile.sync();
+        pathFile.sync();
+    }
+
+    /** Returns the lines lost to write failures, both files together. */
+    public long lostLines() {
+        return eventsFile.lost() + pathFile.lost();
+    }
+
+    /** Syncs and closes both files; never throws. */
+    @Override
+    public void close() {
         if (closed) {
             return;
         }
+        closed = true;
+        syncer.interrupt();
         try {
-            path.write(String.format(Locale.ROOT, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%s,%b,%d%n",
-                    (t.timeNanos() - originNanos) / 1e9, t.position().x(), t.position().y(),
-                    t.position().z(), t.groundSpeed(), t.verticalSpeed(),
-                    Math.toDegrees(t.heading()), t.mode().name(), t.armed(),
-                    t.lastReachedSeq()));
-            path.flush();
+            events.close();
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot write path.csv", e);
+            // Its stream never throws: the file reports its own failures.
         }
+        eventsFile.close();
+        pathFile.close();
     }
 
-    /** Forces both files to the storage device. */
-    public void sync() throws IOException {
-        synchronized (this) {
-            if (closed) {
+    private void syncEverySecond() {
+        while (!closed) {
+            try {
+                TimeUnit.SECONDS.sleep(1);
+            } catch (InterruptedException e) {
                 return;
             }
-            path.flush();
-        }
-        events.flush();
-        eventsChannel.force(false);
-        pathChannel.force(false);
-    }
-
-    /** Syncs and closes both files. */
-    @Override
-    public void close() throws IOException {
-        syncer.shutdownNow();
-        sync();
-        synchronized (this) {
-            if (closed) {
-                return;
-            }
-            closed = true;
-            path.close();
-        }
-        events.close();
-        eventsChannel.close();
-    }
-
-    private void syncQuietly() {
-        try {
             sync();
-        } catch (IOException | RuntimeException e) {
-            // The next second tries again; the lines are with the operating system already.
         }
     }
 
-    private static FileChannel open(Path file) throws IOException {
-        return FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE,
-                StandardOpenOption.TRUNCATE_EXISTING);
+    /**
+     * The event log's stream: collects the bytes of a line and hands them to the file on
+     * flush (the event log flushes after every line), so a line goes out whole or not at all.
+     */
+    private static final class LineStream extends OutputStream {
+        private final LogFile file;
+        private final ByteArrayOutputStream line = new ByteArrayOutputStream(256);
+
+        LineStream(LogFile file) {
+            this.file = file;
+        }
+
+        @Override
+        public synchronized void write(int b) {
+            line.write(b);
+        }
+
+        @Override
+        public synchronized void write(byte[] b, int off, int len) {
+            line.write(b, off, len);
+        }
+
+        @Override
+        public synchronized void flush() {
+            if (line.size() > 0) {
+                file.append(line.toByteArray());
+                line.reset();
+            }
+        }
+
+        @Override
+        public void close() {
+            flush();
+        }
     }
 }

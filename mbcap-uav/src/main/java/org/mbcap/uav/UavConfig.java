@@ -69,6 +69,9 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
         return protocolOverrides.map(o -> MbcapParamsJson.withOverrides(base, o)).orElse(base);
     }
 
+    /** The largest configuration file read [bytes]. */
+    static final long MAX_FILE_BYTES = 1 << 20;
+
     /**
      * Reads {@code file}.
      *
@@ -77,6 +80,12 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
     public static UavConfig load(Path file) {
         JsonNode tree;
         try {
+            // A device or a huge file is refused before it is read (issue 23, item 10).
+            if (Files.exists(file) && (!Files.isRegularFile(file)
+                    || Files.size(file) > MAX_FILE_BYTES)) {
+                throw new IllegalArgumentException(file + ": not a configuration file (a "
+                        + "regular file of at most " + MAX_FILE_BYTES + " bytes)");
+            }
             tree = JSON.readTree(Files.readString(file));
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException(file + ": no such file");

@@ -43,6 +43,7 @@ import picocli.CommandLine.Spec;
         exitCodeList = {"0:landed and disarmed (or stopped before take-off)",
             "1:internal error", "2:bad command line", "3:bad mission or configuration file",
             "4:flight controller or network unavailable, or set-up refused",
+            "10:out of memory (exited at once, for systemd to restart it)",
             "130/143:stopped by SIGINT/SIGTERM (logs flushed)"})
 public final class UavMain implements Callable<Integer> {
 
@@ -81,7 +82,10 @@ public final class UavMain implements Callable<Integer> {
     private String protocol;
 
     @Option(names = "--log", paramLabel = "DIR",
-            description = "The log folder (default mbcap-logs/<date-time>).")
+            description = "The log folder (default mbcap-logs/<date-time>); one that holds an "
+                    + "earlier flight is never overwritten: this flight goes to DIR-2 (-3, ...). "
+                    + "What the UAV must remember between flights (docs/security.md) is kept "
+                    + "beside it, in DIR's parent folder.")
     private Path log;
 
     @Option(names = "--config", paramLabel = "uav.json",
@@ -93,23 +97,27 @@ public final class UavMain implements Callable<Integer> {
     private boolean autostart;
 
     @Option(names = "--fleet-key", paramLabel = "FILE", description = "The fleet key "
-            + "(mbcap-companion keygen): authenticates commands and status, and signs beacons.")
+            + "(mbcap-companion keygen): authenticates commands and status, signs beacons, "
+            + "and makes the UAV ignore beacons and commands not signed with it.")
     private Path fleetKey;
 
-    @Option(names = "--insecure", description = "Bench tests only: answer the control protocol "
-            + "without a key (logged). Without a key and without this, the UAV refuses to run.")
+    @Option(names = "--insecure", description = "Bench tests and mixed fleets only (logged): "
+            + "with --fleet-key, also accept unsigned beacons; without a key, answer the control "
+            + "protocol unsigned. Without a key and without this, the UAV refuses to run.")
     private boolean insecure;
 
-    @Option(names = "--require-auth", description = "Ignore beacons that are unsigned, wrongly "
-            + "signed or replayed (counted); needs --fleet-key (docs/security.md).")
+    @Option(names = "--require-auth", description = "Accepted for old command lines: with "
+            + "--fleet-key, signed beacons are required by default (docs/security.md).")
     private boolean requireAuth;
 
     @Option(names = "--control-port", paramLabel = "PORT", defaultValue = "14655",
-            description = "UDP port of the control protocol (default ${DEFAULT-VALUE}).")
+            description = "UDP port of the control protocol, 1-65535 and not the beacon port "
+                    + "(default ${DEFAULT-VALUE}).")
     private int controlPort;
 
-    /** Runs the command line and exits with its code. */
+    /** Runs the command line and exits with its code; out of memory, it exits at once. */
     public static void main(String[] args) {
+        HeapGuard.install(System.err);
         System.exit(commandLine().execute(args));
     }
 
@@ -159,12 +167,22 @@ public final class UavMain implements Callable<Integer> {
                     + "mbcap-companion keygen) or, for bench tests, --insecure");
             return ExitCodes.USAGE;
         }
-        if (fleetKey != null && insecure) {
-            err.println("mbcap-uav: give --fleet-key or --insecure, not both");
-            return ExitCodes.USAGE;
-        }
         if (requireAuth && fleetKey == null) {
             err.println("mbcap-uav: --require-auth needs --fleet-key");
+            return ExitCodes.USAGE;
+        }
+        if (requireAuth && insecure) {
+            err.println("mbcap-uav: give --require-auth or --insecure, not both");
+            return ExitCodes.USAGE;
+        }
+        if (controlPort < 1 || controlPort > 65535) {
+            err.println("mbcap-uav: --control-port " + controlPort + ": expected a UDP port "
+                    + "1-65535");
+            return ExitCodes.USAGE;
+        }
+        if (controlPort == target.port()) {
+            err.println("mbcap-uav: --control-port " + controlPort + " is the beacon port; "
+                    + "the control protocol needs its own (default 14655)");
             return ExitCodes.USAGE;
         }
         Optional<FleetKey> key = Optional.empty();
@@ -180,6 +198,11 @@ public final class UavMain implements Callable<Integer> {
         UavConfig settings;
         try {
             read = MissionFiles.read(mission);
+            Optional<String> unfit = MissionChecks.check(read);
+            if (unfit.isPresent()) {
+                err.println("mbcap-uav: --mission " + mission + ": " + unfit.get());
+                return ExitCodes.BAD_INPUT;
+            }
             settings = config == null ? UavConfig.DEFAULTS : UavConfig.load(config);
             params = settings.params(params);
         } catch (MissionFormatException e) {
@@ -189,12 +212,19 @@ public final class UavMain implements Callable<Integer> {
             err.println("mbcap-uav: --config " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         }
-        Path dir = log != null ? log : Path.of("mbcap-logs", LocalDateTime.now().format(
-                DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss", Locale.ROOT)));
+        Path dir;
+        try {
+            dir = FlightFolder.claim(log != null ? log : Path.of("mbcap-logs",
+                    LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss",
+                            Locale.ROOT))));
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-uav: " + e.getMessage());
+            return ExitCodes.USAGE;
+        }
         List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
         Deployment deployment = new Deployment(new DeploymentSettings(link, mission, read,
                 target, uavId, idSource, params, dir, settings, autostart, args, key,
-                requireAuth, controlPort),
+                key.isPresent() && !insecure, controlPort),
                 spec.commandLine().getOut());
         Thread hook = new Thread(() -> stopAndWait(deployment), "mbcap-uav-stop");
         Runtime.getRuntime().addShutdownHook(hook);

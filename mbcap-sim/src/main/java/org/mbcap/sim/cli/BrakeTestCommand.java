@@ -6,7 +6,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.concurrent.Callable;
+import org.mbcap.log.AtomicFiles;
 import org.mbcap.protocol.BrakeModel;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.sim.copter.BrakeTest;
@@ -49,6 +51,11 @@ public final class BrakeTestCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        Optional<String> unwritable = OutputFolder.prepare(out);
+        if (unwritable.isPresent()) {
+            spec.commandLine().getErr().println("mbcap-sim: " + unwritable.get());
+            return ExitCodes.UNAVAILABLE;
+        }
         PrintWriter stdout = spec.commandLine().getOut();
         MbcapParams params;
         try {
@@ -60,15 +67,16 @@ public final class BrakeTestCommand implements Callable<Integer> {
         BrakeModel fit = params.brakeModel();
         List<BrakeTest.Result> results = BrakeFigure.measure(fit, step);
         Files.createDirectories(out);
-        Files.writeString(out.resolve("brake-test.csv"), BrakeTestCsv.toCsv(results));
+        AtomicFiles.writeString(out.resolve("brake-test.csv"), BrakeTestCsv.toCsv(results),
+                false);
         stdout.println("speed (m/s)  measured (m)  fit (m)  error");
         for (BrakeTest.Result r : results) {
             stdout.printf(Locale.ROOT, "%11.1f  %12.2f  %7.2f  %+5.1f %%%n", r.speed(),
                     r.measuredDistance(), r.fitDistance(), 100 * r.relativeError());
         }
         boolean ok = BrakeFigure.worstError(results) <= 0.20;
-        Files.writeString(out.resolve("brake-test.svg"), BrakeFigure.svg(results, fit,
-                params.name()));
+        AtomicFiles.writeString(out.resolve("brake-test.svg"), BrakeFigure.svg(results, fit,
+                params.name()), false);
         stdout.println((ok ? "Every speed from 2 to 15 m/s stops within 20 % of the fit."
                 : "Some speeds stop more than 20 % off the fit.") + " Outputs in "
                 + out.toAbsolutePath().normalize());

@@ -37,11 +37,13 @@ public final class ControlOptions {
     private String broadcast;
 
     @Option(names = "--fleet-key", paramLabel = "FILE", description = "The fleet key "
-            + "(mbcap-companion keygen) that signs status and authenticates commands.")
+            + "(mbcap-companion keygen) that signs status and beacons, and authenticates "
+            + "commands; the UAVs then ignore beacons and commands not signed with it.")
     private Path fleetKey;
 
-    @Option(names = "--insecure", description = "Answer the control protocol without a key: "
-            + "anyone on the network may command the UAVs (bench tests only).")
+    @Option(names = "--insecure", description = "Without --fleet-key: answer the control "
+            + "protocol without a key, anyone on the network may command the UAVs; with it: "
+            + "accept unsigned beacons too (bench tests only, logged).")
     private boolean insecure;
 
     @Option(names = "--wait-start", description = "Keep the UAVs on the ground until "
@@ -73,9 +75,6 @@ public final class ControlOptions {
             throw new UsageException("the control protocol needs --fleet-key FILE (make one "
                     + "with mbcap-companion keygen) or, for bench tests, --insecure");
         }
-        if (fleetKey != null && insecure) {
-            throw new UsageException("give --fleet-key or --insecure, not both");
-        }
         int p = port != null ? port : ControlProtocol.DEFAULT_PORT;
         if (p < 1 || p > 65535) {
             throw new UsageException("--control-port must be 1-65535, was " + p);
@@ -86,17 +85,20 @@ public final class ControlOptions {
         } catch (UnknownHostException e) {
             throw new UsageException("--control-broadcast: unknown address " + broadcast);
         }
-        ControlSecurity security = insecure ? ControlSecurity.insecure()
+        ControlSecurity security = fleetKey == null ? ControlSecurity.insecure()
                 : ControlSecurity.signed(FleetKey.read(fleetKey));
         return Optional.of(new ControlSettings(ControlSocket.open(address, p), security,
-                waitStart, software));
+                waitStart, software, fleetKey != null && insecure));
     }
 
     /** Returns the line the run prints about its control protocol. */
     String describe(ControlSettings c) {
+        String beacons = c.security().isInsecure() ? "" : c.acceptUnsignedBeacons()
+                ? "; beacons signed, unsigned ones accepted too (INSECURE: anyone may make a "
+                        + "UAV stop)" : "; beacons signed, unsigned ones ignored";
         return "Control protocol on UDP port " + c.socket().localPort() + " (broadcast "
                 + c.socket().destination().getAddress().getHostAddress() + "), "
-                + c.security().describe() + (c.waitStart() ? "; waiting for setup and start "
-                        + "from mbcap-companion" : "");
+                + c.security().describe() + beacons + (c.waitStart() ? "; waiting for setup "
+                        + "and start from mbcap-companion" : "");
     }
 }

@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.mbcap.sim.paper.PaperCatalogue;
 import org.mbcap.sim.paper.PaperRunner;
@@ -56,6 +57,11 @@ public final class PaperCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        Optional<String> unwritable = OutputFolder.prepare(out);
+        if (unwritable.isPresent()) {
+            spec.commandLine().getErr().println("mbcap-sim: " + unwritable.get());
+            return ExitCodes.UNAVAILABLE;
+        }
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         List<String> keys = new ArrayList<>();

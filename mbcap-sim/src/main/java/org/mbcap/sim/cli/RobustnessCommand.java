@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.mbcap.sim.paper.RobustnessMatrix;
 import picocli.CommandLine.Command;
@@ -54,6 +55,11 @@ public final class RobustnessCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        Optional<String> unwritable = OutputFolder.prepare(out);
+        if (unwritable.isPresent()) {
+            spec.commandLine().getErr().println("mbcap-sim: " + unwritable.get());
+            return ExitCodes.UNAVAILABLE;
+        }
         PrintWriter stdout = spec.commandLine().getOut();
         if (reps < 1) {
             spec.commandLine().getErr().println("mbcap-sim: robustness: --reps must be >= 1");

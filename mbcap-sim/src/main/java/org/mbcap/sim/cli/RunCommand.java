@@ -17,6 +17,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Consumer;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.control.FleetKeyException;
+import org.mbcap.log.AtomicFiles;
 import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.experiment.ControlSettings;
 import org.mbcap.sim.experiment.Protocol;
@@ -195,6 +196,12 @@ public final class RunCommand implements Callable<Integer> {
             return ExitCodes.UNAVAILABLE;
         }
         Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
+        Optional<String> unwritable = OutputFolder.prepare(dir);
+        if (unwritable.isPresent()) {
+            controlSettings.ifPresent(c -> c.socket().close());
+            err.println("mbcap-sim: " + unwritable.get());
+            return ExitCodes.UNAVAILABLE;
+        }
         List<String> commandLine = new ArrayList<>(spec.commandLine().getParseResult()
                 .originalArgs());
         commandLine.add(0, "run");
@@ -209,6 +216,13 @@ public final class RunCommand implements Callable<Integer> {
         int beaconPort = 0;
         if (udp) {
             beaconPort = udpPort != null ? udpPort : RealTimeSimulation.freeUdpPort();
+            int beacons = beaconPort;
+            if (controlSettings.map(c -> c.socket().localPort() == beacons).orElse(false)) {
+                controlSettings.get().socket().close();
+                err.println("mbcap-sim: --udp-port " + beaconPort + " is the control port; "
+                        + "beacons and the control protocol need a port each");
+                return ExitCodes.USAGE;
+            }
             stdout.printf(Locale.ROOT, "  beacons: real UDP broadcast to 127.255.255.255:%d "
                     + "(mbcap-companion beacons --port %d hears them)%n", beaconPort,
                     beaconPort);
@@ -228,7 +242,10 @@ public final class RunCommand implements Callable<Integer> {
             }
         }, "mbcap-sim-shutdown");
         Runtime.getRuntime().addShutdownHook(hook);
-        try (JsonlEventLog events = JsonlEventLog.create(dir.resolve("events.jsonl"), 0,
+        // Written under a temporary name and renamed once complete (issue 23): a full disk
+        // or a crash leaves events.jsonl.part, never a cut events.jsonl.
+        Path eventsFile = dir.resolve("events.jsonl");
+        try (JsonlEventLog events = JsonlEventLog.create(AtomicFiles.temporary(eventsFile), 0,
                 JsonlEventLog.Flush.BUFFERED)) {
             int trackEvery = scenario.randomFleet().map(f -> f.uavs() > 50 ? 4 : 1).orElse(1);
             boolean beacons = scenario.randomFleet().map(f -> f.uavs() <= 10).orElse(true);
@@ -258,7 +275,8 @@ public final class RunCommand implements Callable<Integer> {
                 }
                 result = sim.run();
             }
-            events.flush();
+            events.close();
+            AtomicFiles.commit(eventsFile);
             endProgress(dir, !noReport && result.uavs().size() >= WRITING_NOTE_FROM);
             RunMetrics metrics;
             try {

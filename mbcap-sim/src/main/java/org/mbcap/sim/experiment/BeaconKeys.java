@@ -1,5 +1,7 @@
 package org.mbcap.sim.experiment;
 
+import java.time.Instant;
+import java.util.Optional;
 import org.mbcap.beacon.BeaconKey;
 import org.mbcap.beacon.BeaconSecurity;
 import org.mbcap.sim.engine.RandomStreams;
@@ -11,6 +13,23 @@ import org.mbcap.sim.engine.RandomStreams;
 final class BeaconKeys {
 
     private BeaconKeys() {
+    }
+
+    /**
+     * Returns how UAV {@code id} signs and checks beacons in a real-time run answering the
+     * companion with {@code control}: a fleet key signs every beacon and requires signed ones
+     * (unless the run accepts unsigned ones, --insecure), as on a real UAV; otherwise as the
+     * scenario says. The epoch is the wall clock in seconds: a run started again later is a new
+     * epoch for anyone who heard the first.
+     */
+    static BeaconSecurity of(Scenario scenario, RandomStreams streams, long id,
+            Optional<ControlSettings> control) {
+        if (control.isPresent() && control.get().security().key().isPresent()) {
+            return BeaconSecurity.signed(control.get().security().key().get().beaconKey(),
+                    !control.get().acceptUnsignedBeacons(),
+                    (int) Instant.now().getEpochSecond());
+        }
+        return of(scenario, streams, id);
     }
 
     /** Returns how UAV {@code id} signs and checks beacons in {@code scenario}. */

@@ -12,9 +12,18 @@ import org.mbcap.control.ControlSocket;
  * @param waitStart whether the UAVs wait on the ground for {@code setup} and {@code start}
  *     (each then takes off its start delay after its start), instead of starting at once
  * @param software the software version the status reports
+ * @param acceptUnsignedBeacons with a fleet key: whether unsigned beacons are accepted too
+ *     (the explicit {@code --insecure}); without it the key signs every beacon and the UAVs
+ *     ignore any beacon not signed with it, as the deployment jar does (issue 23)
  */
 public record ControlSettings(ControlSocket socket, ControlSecurity security, boolean waitStart,
-        String software) {
+        String software, boolean acceptUnsignedBeacons) {
+
+    /** Settings whose key (if any) requires signed beacons. */
+    public ControlSettings(ControlSocket socket, ControlSecurity security, boolean waitStart,
+            String software) {
+        this(socket, security, waitStart, software, false);
+    }
 
     /** Checks the parts are present. */
     public ControlSettings {

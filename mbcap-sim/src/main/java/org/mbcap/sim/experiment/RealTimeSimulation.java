@@ -126,7 +126,7 @@ public final class RealTimeSimulation {
             DatagramSource source = attached.source();
             UavNode node = new UavNode(s.id(), params, copter, radio, s.flightPlan(), s.speed(),
                     e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario, streams,
-                    s.id()));
+                    s.id(), control));
             self[0] = new SimUav(s, vc, node);
             uavs.add(self[0]);
             runners.add(new ThreadedRunner(node, clock, source));

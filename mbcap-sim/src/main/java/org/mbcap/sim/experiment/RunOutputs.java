@@ -17,6 +17,7 @@ import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
+import org.mbcap.log.AtomicFiles;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.sim.export.BeaconCsvWriter;
 import org.mbcap.sim.export.BonnMotionWriter;
@@ -60,8 +61,8 @@ public final class RunOutputs {
     public static void writeManifest(Scenario s, String version, List<String> commandLine,
             Path dir) throws IOException {
         Files.createDirectories(dir);
-        Files.writeString(dir.resolve("run.json"), JSON.writeValueAsString(manifest(s, version,
-                commandLine, null)) + "\n");
+        AtomicFiles.writeString(dir.resolve("run.json"), JSON.writeValueAsString(manifest(s,
+                version, commandLine, null)) + "\n", false);
     }
 
     /** Writes every output of {@code result} into {@code dir} and returns the metrics. */
@@ -70,9 +71,10 @@ public final class RunOutputs {
         Files.createDirectories(dir);
         Scenario s = result.scenario();
         RunMetrics metrics = RunMetrics.of(result);
-        Files.writeString(dir.resolve("run.json"), JSON.writeValueAsString(manifest(s, version,
-                commandLine, result)) + "\n");
-        Files.writeString(dir.resolve("metrics.json"), JSON.writeValueAsString(metrics) + "\n");
+        AtomicFiles.writeString(dir.resolve("run.json"), JSON.writeValueAsString(manifest(s,
+                version, commandLine, result)) + "\n", false);
+        AtomicFiles.writeString(dir.resolve("metrics.json"), JSON.writeValueAsString(metrics)
+                + "\n", false);
 
         GeoReference geo = new GeoReference(FleetBuilder.projection(s), s.origin().altitude());
         List<UavTrack> tracks = tracks(result);
@@ -152,9 +154,10 @@ public final class RunOutputs {
             List<String> commandLine, Path dir) throws IOException {
         Files.createDirectories(dir);
         RunMetrics metrics = RunMetrics.of(result);
-        Files.writeString(dir.resolve("run.json"), JSON.writeValueAsString(manifest(
-                result.scenario(), version, commandLine, result)) + "\n");
-        Files.writeString(dir.resolve("metrics.json"), JSON.writeValueAsString(metrics) + "\n");
+        AtomicFiles.writeString(dir.resolve("run.json"), JSON.writeValueAsString(manifest(
+                result.scenario(), version, commandLine, result)) + "\n", false);
+        AtomicFiles.writeString(dir.resolve("metrics.json"), JSON.writeValueAsString(metrics)
+                + "\n", false);
         return metrics;
     }
 

@@ -52,10 +52,23 @@ public final class ScenarioLoader {
     private ScenarioLoader() {
     }
 
+    /** The largest scenario file read [bytes]: the paper's are 2-30 kB. */
+    public static final long MAX_FILE_BYTES = 16L << 20;
+
     /** Reads the scenario in {@code file}. */
     public static Scenario load(Path file) throws ScenarioException {
         String text;
         try {
+            // A device or a huge file is refused before it is read: a 200 MB scenario took
+            // 6.5 GB of heap, run /dev/zero read forever (issue 23, item 10).
+            if (Files.exists(file) && !Files.isRegularFile(file)) {
+                throw new ScenarioException(file, "", "not a regular file");
+            }
+            if (Files.exists(file) && Files.size(file) > MAX_FILE_BYTES) {
+                throw new ScenarioException(file, "", Files.size(file) + " bytes, more than "
+                        + "the " + MAX_FILE_BYTES + " a scenario may have (missions go in "
+                        + "mission files, a random fleet in \"randomFleet\")");
+            }
             text = Files.readString(file);
         } catch (NoSuchFileException e) {
             throw new ScenarioException(file, "", "no such file");

@@ -2,11 +2,10 @@ package org.mbcap.sim.export;
 
 import java.io.IOException;
 import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes one UAV's built beacons as the reference's {@code <base>_<id>_beacons.csv} (§8): the
@@ -24,9 +23,9 @@ public final class BeaconCsvWriter {
 
     /** Writes the CSV to {@code file}, replacing it. */
     public static void write(List<BuiltBeacon> beacons, Path file) throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             write(beacons, out);
-        }
+        });
     }
 
     /**

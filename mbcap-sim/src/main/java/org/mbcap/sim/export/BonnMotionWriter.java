@@ -2,11 +2,10 @@ package org.mbcap.sim.export;
 
 import java.io.IOException;
 import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes the movement of all UAVs in the BonnMotion format that OMNeT++ INET's {@code
@@ -25,9 +24,9 @@ public final class BonnMotionWriter {
 
     /** Writes the 2-D file for {@code tracks} to {@code file}. */
     public static void write2d(List<UavTrack> tracks, Path file) throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             write2d(tracks, out);
-        }
+        });
     }
 
     /** Writes the 2-D lines for {@code tracks}: only horizontal moves count. */
@@ -38,9 +37,9 @@ public final class BonnMotionWriter {
     /** Writes the 3-D file for {@code tracks} to {@code file}. */
     public static void write3d(List<UavTrack> tracks, double referenceAltitude, Path file)
             throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             write3d(tracks, referenceAltitude, out);
-        }
+        });
     }
 
     /**

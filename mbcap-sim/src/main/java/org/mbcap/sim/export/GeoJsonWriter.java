@@ -4,14 +4,13 @@ import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.io.Writer;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes a run as a GeoJSON FeatureCollection (RFC 7946), streamed with Jackson so a large
@@ -36,10 +35,11 @@ public final class GeoJsonWriter {
     /** Writes the FeatureCollection to {@code file}, UTF-8, replacing it. */
     public static void write(List<UavTrack> tracks, List<Marker> markers, GeoReference geo,
             Path file) throws IOException {
-        try (OutputStream out = Files.newOutputStream(file);
-                JsonGenerator json = JSON.createGenerator(out, JsonEncoding.UTF8)) {
-            write(tracks, markers, geo, json);
-        }
+        AtomicFiles.write(file, out -> {
+            try (JsonGenerator json = JSON.createGenerator(out, JsonEncoding.UTF8)) {
+                write(tracks, markers, geo, json);
+            }
+        }, false);
     }
 
     /** Writes the FeatureCollection to {@code out}, which is flushed and left open. */

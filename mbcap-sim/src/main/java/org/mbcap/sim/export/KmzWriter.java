@@ -3,7 +3,6 @@ package org.mbcap.sim.export;
 import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -15,6 +14,7 @@ import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamWriter;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes a run for Google Earth: a KMZ (zip) holding one {@code doc.kml} in KML 2.2 (OGC
@@ -49,9 +49,7 @@ public final class KmzWriter {
     /** Writes the KMZ to {@code file}, replacing it. */
     public static void write(String name, List<UavTrack> tracks, List<Marker> markers,
             GeoReference geo, Path file) throws IOException {
-        try (OutputStream out = Files.newOutputStream(file)) {
-            write(name, tracks, markers, geo, out);
-        }
+        AtomicFiles.write(file, out -> write(name, tracks, markers, geo, out), false);
     }
 
     /**

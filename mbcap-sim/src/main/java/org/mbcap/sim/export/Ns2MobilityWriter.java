@@ -2,11 +2,10 @@ package org.mbcap.sim.export;
 
 import java.io.IOException;
 import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes one UAV's movement as an NS-2 mobility script, which NS-3's {@code Ns2MobilityHelper}
@@ -25,9 +24,9 @@ public final class Ns2MobilityWriter {
 
     /** Writes the 2-D script of {@code track} to {@code file}; see {@link #write2d}. */
     public static void write2d(UavTrack track, double endTime, Path file) throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             write2d(track, endTime, out);
-        }
+        });
     }
 
     /**
@@ -42,9 +41,9 @@ public final class Ns2MobilityWriter {
     /** Writes the 3-D script of {@code track} to {@code file}; see {@link #write3d}. */
     public static void write3d(UavTrack track, double endTime, double referenceAltitude,
             Path file) throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             write3d(track, endTime, referenceAltitude, out);
-        }
+        });
     }
 
     /**

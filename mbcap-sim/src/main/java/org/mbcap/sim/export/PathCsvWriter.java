@@ -2,11 +2,10 @@ package org.mbcap.sim.export;
 
 import java.io.IOException;
 import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes one UAV's flown path as the reference's {@code <base>_<id>_path_test.csv} (§8).
@@ -33,9 +32,9 @@ public final class PathCsvWriter {
     /** Writes the CSV of {@code track} to {@code file}, replacing it. */
     public static void write(UavTrack track, double referenceAltitude, Path file)
             throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             write(track, referenceAltitude, out);
-        }
+        });
     }
 
     /**

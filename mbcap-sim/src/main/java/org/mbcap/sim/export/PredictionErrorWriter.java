@@ -2,10 +2,9 @@ package org.mbcap.sim.export;
 
 import java.io.IOException;
 import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes {@link PredictionErrors} as the two CSVs of the reference (§8): {@code
@@ -32,12 +31,12 @@ public final class PredictionErrorWriter {
     public static List<Path> write(PredictionErrors errors, Path directory) throws IOException {
         Path perBeacon = directory.resolve(errors.uavId() + "_error_per_beacon.csv");
         Path perTime = directory.resolve(errors.uavId() + "_error_per_time.csv");
-        try (Writer out = Files.newBufferedWriter(perBeacon, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(perBeacon, out -> {
             writePerBeacon(errors, out);
-        }
-        try (Writer out = Files.newBufferedWriter(perTime, StandardCharsets.UTF_8)) {
+        });
+        AtomicFiles.writeText(perTime, out -> {
             writePerTime(errors, out);
-        }
+        });
         return List.of(perBeacon, perTime);
     }
 

@@ -1,15 +1,13 @@
 package org.mbcap.sim.export;
 
 import java.io.IOException;
-import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.regex.Pattern;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes {@code report.html}: one self-contained file (inline CSS and SVG, no scripts, no
@@ -88,9 +86,9 @@ public final class ReportWriter {
 
     /** Writes the report to {@code file}, UTF-8, replacing it. */
     public static void write(RunReport report, Path file) throws IOException {
-        try (Writer out = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+        AtomicFiles.writeText(file, out -> {
             out.write(render(report));
-        }
+        });
     }
 
     /** Returns the whole report document. */

@@ -32,7 +32,7 @@ final class PaperReport {
         Files.createDirectories(dir);
         for (Section s : sections) {
             for (Map.Entry<String, String> f : s.files().entrySet()) {
-                Files.writeString(dir.resolve(f.getKey()), f.getValue());
+                AtomicFiles.writeString(dir.resolve(f.getKey()), f.getValue(), false);
             }
         }
         Path md = dir.resolve("paper.md");
@@ -52,8 +52,9 @@ final class PaperReport {
             out.append("<!-- section:").append(key).append(" -->\n").append(kept.get(key))
                     .append("<!-- end:").append(key).append(" -->\n");
         }
-        Files.writeString(md, out.toString());
-        Files.writeString(dir.resolve("index.html"), PaperHtml.render(out.toString(), dir));
+        AtomicFiles.writeString(md, out.toString(), false);
+        AtomicFiles.writeString(dir.resolve("index.html"), PaperHtml.render(out.toString(),
+                dir), false);
         return md;
     }
 

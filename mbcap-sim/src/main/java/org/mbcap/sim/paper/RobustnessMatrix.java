@@ -2,7 +2,6 @@ package org.mbcap.sim.paper;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -13,6 +12,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
 import java.util.function.UnaryOperator;
+import org.mbcap.log.AtomicFiles;
 import org.mbcap.sim.copter.GpsErrorModel;
 import org.mbcap.sim.experiment.FaultInjector;
 import org.mbcap.sim.experiment.FaultSpec;
@@ -271,7 +271,7 @@ public final class RobustnessMatrix {
     }
 
     private static void write(Path file, String text) throws IOException {
-        Files.writeString(file, text, StandardCharsets.UTF_8);
+        AtomicFiles.writeString(file, text, false);
     }
 
     /** Formats {@code v} for the tables. */

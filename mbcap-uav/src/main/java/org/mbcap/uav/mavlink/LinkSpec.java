@@ -74,14 +74,23 @@ public sealed interface LinkSpec {
     }
 
     /**
-     * A UDP port we listen on; replies go to the last sender (as SITL's UDP server does).
+     * A UDP port we listen on; replies go to the flight controller, the first peer heard (as
+     * SITL's UDP server serves one client) or the one given, and datagrams from anyone else
+     * are dropped (issue 23: it answered whoever sent last, from anywhere).
      *
      * @param bindHost the local address to bind, {@code 0.0.0.0} for every interface
      * @param port the local port, 0 for any free one
+     * @param peerHost the only host heard, or empty for the first one that sends
+     * @param peerPort the only port heard on it, or 0 for any
      */
-    record UdpIn(String bindHost, int port) implements LinkSpec {
+    record UdpIn(String bindHost, int port, String peerHost, int peerPort) implements LinkSpec {
         /** Every interface. */
         public static final String ANY = "0.0.0.0";
+
+        /** Listens on {@code bindHost:port}, locked to the first peer heard. */
+        public UdpIn(String bindHost, int port) {
+            this(bindHost, port, "", 0);
+        }
 
         /** Checks the values. */
         public UdpIn {
@@ -91,11 +100,19 @@ public sealed interface LinkSpec {
             if (port < 0 || port > 65535) {
                 throw new IllegalArgumentException("port must be 0..65535: " + port);
             }
+            if (peerHost == null || (peerHost.isEmpty() && peerPort != 0)) {
+                throw new IllegalArgumentException("a peer port needs a peer host");
+            }
+            if (peerPort < 0 || peerPort > 65535) {
+                throw new IllegalArgumentException("peer port must be 0..65535: " + peerPort);
+            }
         }
 
         @Override
         public String text() {
-            return "udpin:" + (ANY.equals(bindHost) ? "" : bindHost + ":") + port;
+            return "udpin:" + (ANY.equals(bindHost) ? "" : bindHost + ":") + port
+                    + (peerHost.isEmpty() ? "" : "@" + peerHost + (peerPort == 0 ? ""
+                            : ":" + peerPort));
         }
     }
 }

@@ -10,7 +10,7 @@ public final class LinkSpecParser {
 
     /** The accepted forms, for error messages and help. */
     public static final String FORMS = "serial:DEVICE:BAUD (e.g. serial:/dev/ttyAMA0:921600), "
-            + "tcp:HOST:PORT, udp:HOST:PORT or udpin:PORT";
+            + "tcp:HOST:PORT, udp:HOST:PORT or udpin:PORT[@PEER[:PEERPORT]]";
 
     private LinkSpecParser() {
     }
@@ -70,13 +70,30 @@ public final class LinkSpecParser {
         return portNumber(rest.substring(rest.lastIndexOf(':') + 1));
     }
 
-    /** Reads {@code udpin:14550} and, as pymavlink writes it, {@code udpin:0.0.0.0:14550}. */
+    /**
+     * Reads {@code udpin:14550} and, as pymavlink writes it, {@code udpin:0.0.0.0:14550}, with
+     * an optional {@code @HOST} or {@code @HOST:PORT}: the only peer heard (else the first).
+     */
     private static LinkSpec udpIn(String rest) {
+        String peerHost = "";
+        int peerPort = 0;
+        int at = rest.indexOf('@');
+        if (at >= 0) {
+            String peer = rest.substring(at + 1);
+            rest = rest.substring(0, at);
+            int colon = peer.lastIndexOf(':');
+            peerHost = colon < 0 ? peer : peer.substring(0, colon);
+            peerPort = colon < 0 ? 0 : portNumber(peer.substring(colon + 1));
+            if (peerHost.isBlank()) {
+                throw new IllegalArgumentException("the peer after @ needs a host");
+            }
+        }
         int last = rest.lastIndexOf(':');
         if (last < 0) {
-            return new LinkSpec.UdpIn(LinkSpec.UdpIn.ANY, portNumber(rest));
+            return new LinkSpec.UdpIn(LinkSpec.UdpIn.ANY, portNumber(rest), peerHost, peerPort);
         }
-        return new LinkSpec.UdpIn(rest.substring(0, last), portNumber(rest.substring(last + 1)));
+        return new LinkSpec.UdpIn(rest.substring(0, last), portNumber(rest.substring(last + 1)),
+                peerHost, peerPort);
     }
 
     private static int portNumber(String text) {

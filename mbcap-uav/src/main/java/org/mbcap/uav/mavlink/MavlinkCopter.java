@@ -528,7 +528,13 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         after.forEach(Runnable::run);
         if (sample != null) {
             for (Consumer<Telemetry> l : telemetryListeners) {
-                l.accept(sample);
+                try {
+                    l.accept(sample);
+                } catch (RuntimeException ex) {
+                    // One failing listener (a logger) must not keep the sample from the others,
+                    // the protocol among them (issue 23, attack 3).
+                    LOG.log(System.Logger.Level.WARNING, "telemetry listener failed", ex);
+                }
             }
         }
     }

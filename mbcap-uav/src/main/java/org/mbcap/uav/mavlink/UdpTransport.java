@@ -13,8 +13,9 @@ import java.net.SocketAddress;
  * MAVLink over UDP, which io.dronefleet does not provide (notes §1.7, issues #35 and #81): the
  * input serves the bytes of one datagram after another; the output collects a packet and sends
  * it as one datagram on flush. As a client ({@code udp:HOST:PORT}) it sends to a fixed peer; as
- * a server ({@code udpin:PORT}) it answers the last sender and drops packets until one has
- * been heard.
+ * a server ({@code udpin:PORT}) it locks to the first sender heard, or to the peer given
+ * ({@code udpin:PORT@HOST[:PORT]}), drops what anyone else sends, and sends nothing until its
+ * peer has been heard (issue 23: it answered whoever sent last, from anywhere).
  */
 final class UdpTransport implements Transport {
 
@@ -22,15 +23,20 @@ final class UdpTransport implements Transport {
 
     private final DatagramSocket socket;
     private final boolean fixedPeer;
+    /** With udpin: the host (and port, unless 0) a peer must send from; null for any. */
+    private final InetSocketAddress allowed;
     private volatile SocketAddress peer;
+    private volatile long foreign;
     private final InputStream in = new DatagramInput();
     private final OutputStream out = new DatagramOutput();
     private final String description;
 
-    private UdpTransport(DatagramSocket socket, SocketAddress peer, String description) {
+    private UdpTransport(DatagramSocket socket, SocketAddress peer, InetSocketAddress allowed,
+            String description) {
         this.socket = socket;
         this.fixedPeer = peer != null;
         this.peer = peer;
+        this.allowed = allowed;
         this.description = description;
     }
 
@@ -40,10 +46,18 @@ final class UdpTransport implements Transport {
             throw new IOException("cannot resolve host " + spec.host());
         }
         DatagramSocket s = new DatagramSocket(0);
-        return new UdpTransport(s, to, "udp to " + to + " from local port " + s.getLocalPort());
+        return new UdpTransport(s, to, null, "udp to " + to + " from local port "
+                + s.getLocalPort());
     }
 
     static UdpTransport open(LinkSpec.UdpIn spec) throws IOException {
+        InetSocketAddress allowed = null;
+        if (!spec.peerHost().isEmpty()) {
+            allowed = new InetSocketAddress(spec.peerHost(), spec.peerPort());
+            if (allowed.isUnresolved()) {
+                throw new IOException("cannot resolve host " + spec.peerHost());
+            }
+        }
         DatagramSocket s = new DatagramSocket(null);
         try {
             s.setReuseAddress(true);
@@ -53,12 +67,33 @@ final class UdpTransport implements Transport {
             throw new IOException("cannot listen on UDP " + spec.bindHost() + ":" + spec.port()
                     + ": " + e.getMessage(), e);
         }
-        return new UdpTransport(s, null, "udp listening on " + s.getLocalSocketAddress());
+        return new UdpTransport(s, null, allowed, "udp listening on " + s.getLocalSocketAddress()
+                + (allowed == null ? ", locked to the first peer heard" : ", from "
+                        + spec.peerHost() + (spec.peerPort() == 0 ? "" : ":" + spec.peerPort())
+                        + " only"));
     }
 
     /** Returns the local port (useful when bound to port 0). */
     int localPort() {
         return socket.getLocalPort();
+    }
+
+    /** Returns the datagrams dropped because they came from another peer than the one. */
+    long foreignDatagrams() {
+        return foreign;
+    }
+
+    /** Tells whether a server accepts a datagram from {@code from}, locking on the first. */
+    private boolean accepts(InetSocketAddress from) {
+        if (fixedPeer) {
+            return true;
+        }
+        if (allowed != null) {
+            return allowed.getAddress().equals(from.getAddress())
+                    && (allowed.getPort() == 0 || allowed.getPort() == from.getPort());
+        }
+        SocketAddress locked = peer;
+        return locked == null || locked.equals(from);
     }
 
     @Override
@@ -114,8 +149,13 @@ final class UdpTransport implements Transport {
             while (pos >= end) {
                 DatagramPacket p = new DatagramPacket(buffer, buffer.length);
                 socket.receive(p);
-                if (!fixedPeer) {
-                    peer = p.getSocketAddress();
+                InetSocketAddress from = (InetSocketAddress) p.getSocketAddress();
+                if (!accepts(from)) {
+                    foreign++;  // one reader thread: a plain increment
+                    continue;
+                }
+                if (!fixedPeer && peer == null) {
+                    peer = from;
                 }
                 pos = 0;
                 end = p.getLength();
