@@ -65,13 +65,13 @@ final class BeaconsCommand implements Callable<Integer> {
             err.println("mbcap-companion: --port must be 1-65535, was " + port);
             return ExitCodes.USAGE;
         }
-        Optional<String> bad = duration == null ? Optional.empty()
+        Optional<String> invalid = duration == null ? Optional.empty()
                 : Seconds.check("--for", duration, Seconds.WEEK);
-        if (bad.isEmpty() && only != null && only <= 0) {
-            bad = Optional.of("--id " + only + ": UAV ids are positive");
+        if (invalid.isEmpty() && only != null && only <= 0) {
+            invalid = Optional.of("--id " + only + ": UAV ids are positive");
         }
-        if (bad.isPresent()) {
-            err.println("mbcap-companion: " + bad.get());
+        if (invalid.isPresent()) {
+            err.println("mbcap-companion: " + invalid.get());
             return ExitCodes.USAGE;
         }
         BeaconCodec wide = new BeaconCodec(PointEncoding.DOUBLE);

@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.mbcap.log.AtomicFiles;
 
 /**
  * Writes reproduced sections into an output folder: their CSV and SVG files, their section of
