@@ -10,9 +10,11 @@ import java.util.Optional;
 import java.util.OptionalDouble;
 import java.util.Set;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.BooleanSupplier;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.net.Radio;
+import org.mbcap.protocol.ProtocolActivity;
 import org.mbcap.protocol.ProtocolStatus;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.UavNode;
@@ -73,6 +75,7 @@ public final class ControlAgent {
 
     private Phase phase;
     private volatile boolean everArmed;
+    private volatile BooleanSupplier logFailing = () -> false;
     private final AtomicLong statusSent = new AtomicLong();
     private final AtomicLong executed = new AtomicLong();
     private final AtomicLong acksSent = new AtomicLong();
@@ -116,6 +119,11 @@ public final class ControlAgent {
     /** Returns the UAV id. */
     public long id() {
         return setup.id();
+    }
+
+    /** Has the status say whether the UAV's logs fail now, as {@code failing} tells. */
+    public void reportLogFailures(BooleanSupplier failing) {
+        this.logFailing = failing;
     }
 
     /** Handles one datagram from the control port: commands for this UAV are executed. */
@@ -180,7 +188,8 @@ public final class ControlAgent {
                 t.map(Telemetry::battery).orElse(OptionalDouble.empty()),
                 peers, Math.min(0xFFFF, t.map(Telemetry::lastReachedSeq).orElse(0)),
                 Math.min(0xFFFF_FFFFL, inbox.stats().droppedTotal()),
-                WireText.fit(setup.software(), StatusReport.MAX_TEXT_BYTES), protocolName);
+                WireText.fit(setup.software(), StatusReport.MAX_TEXT_BYTES), protocolName,
+                logFailing.getAsBoolean());
     }
 
     /** Returns where the UAV is in the experiment. */
@@ -211,6 +220,16 @@ public final class ControlAgent {
         return inbox.stats();
     }
 
+    /** Returns the last counter accepted from each commander, to save across a restart. */
+    public Map<Long, Long> replaySnapshot() {
+        return inbox.replaySnapshot();
+    }
+
+    /** Refuses, from now on, the messages a {@link #replaySnapshot()} says were accepted. */
+    public void restoreReplayState(Map<Long, Long> counters) {
+        inbox.restoreReplayState(counters);
+    }
+
     /** Returns the agent's own counters. */
     public Stats stats() {
         return new Stats(statusSent.get(), executed.get(), acksSent.get(), repeats.get(),
@@ -230,7 +249,23 @@ public final class ControlAgent {
         };
     }
 
+    /**
+     * Tells why the experiment cannot (re)start: a land, RTL or recover stopped the protocol
+     * for good, so a later setup and start would fly the mission without avoidance (issue 23,
+     * attack 6).
+     */
+    private Optional<String> protocolStopped() {
+        boolean stopped = setup.node().map(n -> n.detector().activity()
+                == ProtocolActivity.STOPPED).orElse(false);
+        return stopped ? Optional.of("the protocol was stopped (land, rtl or recover) and "
+                + "never resumes: restart mbcap to fly under MBCAP") : Optional.empty();
+    }
+
     private ActionResult setUp() {
+        Optional<String> stopped = protocolStopped();
+        if (stopped.isPresent() && phase != Phase.STARTED) {
+            return ActionResult.refused(stopped.get());
+        }
         return switch (phase) {
             case CONFIGURING -> {
                 ActionResult r = setup.experiment().setup();
@@ -248,6 +283,10 @@ public final class ControlAgent {
         return switch (phase) {
             case CONFIGURING -> ActionResult.refused("not set up: send setup first");
             case READY -> {
+                Optional<String> stopped = protocolStopped();
+                if (stopped.isPresent()) {
+                    yield ActionResult.refused(stopped.get());
+                }
                 ActionResult r = setup.experiment().start();
                 if (r.done()) {
                     phase = Phase.STARTED;

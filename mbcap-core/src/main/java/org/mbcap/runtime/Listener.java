@@ -2,6 +2,7 @@ package org.mbcap.runtime;
 
 import java.util.EnumMap;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.atomic.AtomicLongArray;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.BeaconTable;
@@ -14,7 +15,9 @@ import org.mbcap.beacon.RejectReason;
  * The Listener task (paper §4.1; reference §2.3): decodes every datagram, drops and counts
  * the malformed ones by reason, and keeps the newest beacon per sender in the {@link
  * BeaconTable}. Every {@code purgePeriod} it forgets expired beacons. It never throws for any
- * datagram content.
+ * datagram content, and nothing it keeps grows with what datagrams say: the counts are a fixed
+ * table by reason, the beacon table and the verifier are bounded, and refusals are reported
+ * ({@link #reportTo}) at most once per reason every {@link #REJECTION_REPORT_NANOS}.
  *
  * <p>One datagram at a time: its {@link UavNode} serialises them. {@link #stats()} may be read
  * from any thread.
@@ -23,6 +26,8 @@ public final class Listener {
 
     /** How often expired beacons are purged (reference §1.2: 2 s). */
     public static final long PURGE_PERIOD_NANOS = 2_000_000_000L;
+    /** Shortest interval between two reports of one rejection reason [ns]. */
+    public static final long REJECTION_REPORT_NANOS = 10_000_000_000L;
 
     /** What the Listener did with the datagrams it got. */
     public record Stats(long datagrams, long stored, long own, long empty, long outdated,
@@ -47,6 +52,11 @@ public final class Listener {
     /** The counts by reason, then datagrams, stored, own, empty and outdated. */
     private final AtomicLongArray counts = new AtomicLongArray(OUTDATED + 1);
     private long lastPurge = Long.MIN_VALUE;
+    private volatile RejectionSink sink;
+    private volatile HeardSenders heard;
+    // Its node's own: when each reason was last reported, and its count then.
+    private final long[] reportedAt = new long[RejectReason.values().length];
+    private final long[] reportedCount = new long[RejectReason.values().length];
 
     /** Creates a Listener decoding with {@code codec} into {@code table}. */
     public Listener(BeaconCodec codec, BeaconTable table) {
@@ -63,13 +73,24 @@ public final class Listener {
         this.verifier = verifier;
     }
 
+    /**
+     * Reports refusals to {@code rejections} and counts accepted beacons by sender in {@code
+     * senders} (either may be null: none); call before the first datagram.
+     */
+    public void reportTo(RejectionSink rejections, HeardSenders senders) {
+        this.sink = rejections;
+        this.heard = senders;
+    }
+
     /** Handles one datagram received at {@code now}. */
     public void onDatagram(byte[] data, int offset, int length, long now) {
         int beacon = length;
         if (verifier != null) {
             RejectReason refused = verifier.check(data, offset, length);
             if (refused != null) {
-                onDecoded(new DecodeResult.Rejected(refused, "beacon authentication"), now);
+                counts.incrementAndGet(DATAGRAMS);
+                reject(refused, null, now);
+                purgeIfDue(now);
                 return;
             }
             beacon = verifier.beaconLength();
@@ -82,16 +103,22 @@ public final class Listener {
         return verifier != null;
     }
 
+    /** Returns the verifier of authentication trailers, if this Listener has one. */
+    public Optional<BeaconVerifier> verifier() {
+        return Optional.ofNullable(verifier);
+    }
+
     /**
      * Handles a datagram already decoded with this Listener's codec: a simulated channel that
      * hands the same bytes to many receivers decodes them once (the outcome is identical).
      */
     public void onDecoded(DecodeResult result, long now) {
         if (result instanceof DecodeResult.Decoded d) {
-            count(table.offer(d.beacon(), now));
+            count(table.offer(d.beacon(), now), d.beacon().senderId(), now);
         } else {
             counts.incrementAndGet(DATAGRAMS);
-            counts.incrementAndGet(((DecodeResult.Rejected) result).reason().ordinal());
+            DecodeResult.Rejected r = (DecodeResult.Rejected) result;
+            reject(r.reason(), r.detail(), now);
         }
         purgeIfDue(now);
     }
@@ -103,18 +130,44 @@ public final class Listener {
      * of a frame).
      */
     public void onHeard(HeardBeacon heard) {
-        count(table.offer(heard));
+        count(table.offer(heard), heard.senderId(), heard.receivedAtNanos());
         purgeIfDue(heard.receivedAtNanos());
     }
 
-    private void count(BeaconTable.Offer offer) {
+    private void count(BeaconTable.Offer offer, long sender, long now) {
         counts.incrementAndGet(DATAGRAMS);
-        counts.incrementAndGet(switch (offer) {
-            case STORED -> STORED;
-            case OWN -> OWN;
-            case EMPTY -> EMPTY;
-            case OUTDATED -> OUTDATED;
-        });
+        switch (offer) {
+            case STORED -> counts.incrementAndGet(STORED);
+            case OWN -> counts.incrementAndGet(OWN);
+            case EMPTY -> counts.incrementAndGet(EMPTY);
+            case OUTDATED -> counts.incrementAndGet(OUTDATED);
+            case FULL -> reject(RejectReason.TABLE_FULL, null, now);
+        }
+        HeardSenders h = heard;
+        if (h != null && (offer == BeaconTable.Offer.STORED
+                || offer == BeaconTable.Offer.OUTDATED)) {
+            h.count(sender);
+        }
+    }
+
+    /**
+     * Counts a refusal and reports it when due; {@code detail} null means the verifier's
+     * (or the table's) own, built only then.
+     */
+    private void reject(RejectReason reason, String detail, long now) {
+        int i = reason.ordinal();
+        long total = counts.incrementAndGet(i);
+        RejectionSink s = sink;
+        if (s == null || (reportedCount[i] != 0
+                && now - reportedAt[i] < REJECTION_REPORT_NANOS)) {
+            return;
+        }
+        String d = detail != null ? detail : reason == RejectReason.TABLE_FULL
+                ? "the beacon table holds " + table.maxSenders() + " senders already"
+                : verifier.describeLastRefusal();
+        s.rejected(now, reason, total, total - reportedCount[i], d);
+        reportedAt[i] = now;
+        reportedCount[i] = total;
     }
 
     private void purgeIfDue(long now) {

@@ -28,6 +28,11 @@ public final class ExitCodes {
      * air, or came back disarmed after losing its link in flight (not "landed and disarmed").
      */
     public static final int FLIGHT_FAILED = 6;
+    /**
+     * Out of memory: the jar halted at once (HeapGuard), for systemd to restart it
+     * (docs/deploy-raspberry-pi.md); never a hang with dead protocol threads.
+     */
+    public static final int OUT_OF_MEMORY = 10;
     /** Stopped by a signal (SIGINT 130, SIGTERM 143, set by the JVM); logs are flushed. */
     public static final int INTERRUPTED = 130;
 

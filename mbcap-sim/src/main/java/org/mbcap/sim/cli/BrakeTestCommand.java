@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.Callable;
+import org.mbcap.log.AtomicFiles;
 import org.mbcap.protocol.BrakeModel;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.sim.copter.BrakeTest;
@@ -64,6 +65,11 @@ public final class BrakeTestCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        Optional<String> unwritable = OutputFolder.prepare(out);
+        if (unwritable.isPresent()) {
+            spec.commandLine().getErr().println("mbcap-sim: " + unwritable.get());
+            return ExitCodes.UNAVAILABLE;
+        }
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         MbcapParams params;
@@ -87,14 +93,15 @@ public final class BrakeTestCommand implements Callable<Integer> {
         List<BrakeTest.Result> results = BrakeFigure.measure(profile.get(), fit, step);
         BrakeModel own = BrakeTest.fit(results);
         Files.createDirectories(out);
-        Files.writeString(out.resolve("brake-test.csv"), BrakeTestCsv.toCsv(results));
+        AtomicFiles.writeString(out.resolve("brake-test.csv"), BrakeTestCsv.toCsv(results),
+                false);
         stdout.println("speed (m/s)  measured (m)  " + params.name() + " fit (m)  difference");
         for (BrakeTest.Result r : results) {
             stdout.printf(Locale.ROOT, "%11.1f  %12.2f  %12.2f  %+9.1f %%%n", r.speed(),
                     r.measuredDistance(), r.fitDistance(), 100 * r.relativeError());
         }
-        Files.writeString(out.resolve("brake-test.svg"), BrakeFigure.svg(results, fit,
-                params.name(), own, profile.get()));
+        AtomicFiles.writeString(out.resolve("brake-test.svg"), BrakeFigure.svg(results, fit,
+                params.name(), own, profile.get()), false);
         stdout.printf(Locale.ROOT, "%s stops %+.1f %% off %s's fit on average (at most %.1f %%)"
                 + " between 2 and 15 m/s. Outputs in %s%n", profile.get().name(),
                 100 * BrakeFigure.meanError(results), params.name(),

@@ -1,9 +1,12 @@
 package org.mbcap.sim.fleet;
 
+import java.time.Instant;
+import java.util.Optional;
 import org.mbcap.beacon.BeaconKey;
 import org.mbcap.beacon.BeaconSecurity;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.scenario.BeaconAuthSpec;
+import org.mbcap.sim.scenario.ControlSettings;
 import org.mbcap.sim.scenario.Scenario;
 
 /**
@@ -13,6 +16,23 @@ import org.mbcap.sim.scenario.Scenario;
 public final class BeaconKeys {
 
     private BeaconKeys() {
+    }
+
+    /**
+     * Returns how UAV {@code id} signs and checks beacons in a real-time run answering the
+     * companion with {@code control}: a fleet key signs every beacon and requires signed ones
+     * (unless the run accepts unsigned ones, --insecure), as on a real UAV; otherwise as the
+     * scenario says. The epoch is the wall clock in seconds: a run started again later is a new
+     * epoch for anyone who heard the first.
+     */
+    public static BeaconSecurity of(Scenario scenario, RandomStreams streams, long id,
+            Optional<ControlSettings> control) {
+        if (control.isPresent() && control.get().security().key().isPresent()) {
+            return BeaconSecurity.signed(control.get().security().key().get().beaconKey(),
+                    !control.get().acceptUnsignedBeacons(),
+                    (int) Instant.now().getEpochSecond());
+        }
+        return of(scenario, streams, id);
     }
 
     /** Returns how UAV {@code id} signs and checks beacons in {@code scenario}. */
