@@ -15,6 +15,11 @@ public final class ExitCodes {
     public static final int UNAVAILABLE = 4;
     /** The run completed but failed its own check (a collision, a UAV that did not finish). */
     public static final int CHECK_FAILED = 5;
+    /**
+     * A study's records are incomplete or in the way: runs missing or failed, another study's
+     * or another build's records in the folder (merge, status, a shard).
+     */
+    public static final int INCOMPLETE = 6;
     /** The run was interrupted (Ctrl-C); outputs so far are written. */
     public static final int INTERRUPTED = 130;
 

@@ -13,7 +13,8 @@ import picocli.CommandLine.Spec;
         description = {"Without a command, flies the built-in demo: two UAVs face to face "
                 + "under MBCAP-e, in fast time, and writes its outputs to mbcap-out/demo.", ""},
         subcommands = {RunCommand.class, PaperCommand.class, BrakeTestCommand.class,
-            BenchCommand.class, RobustnessCommand.class, SitlCommand.class,
+            BenchCommand.class, RobustnessCommand.class, SweepCommand.class,
+            MergeCommand.class, StatusCommand.class, SitlCommand.class,
             CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:success", "1:internal error", "2:bad command line",

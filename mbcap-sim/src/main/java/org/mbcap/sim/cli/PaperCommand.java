@@ -1,6 +1,5 @@
 package org.mbcap.sim.cli;
 
-import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -8,8 +7,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mbcap.sim.paper.PaperCatalogue;
-import org.mbcap.sim.paper.PaperRunner;
+import org.mbcap.sim.paper.PaperStudy;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -23,9 +23,11 @@ import picocli.CommandLine.Spec;
                 + "fig6, fig7, fig8, fig16, fig17, fig18, fig19 or all. Each writes its CSV "
                 + "and SVG files and its section of DIR/paper.md, where the paper's numbers "
                 + "stand beside ours with a verdict per row; DIR/index.html shows every section "
-                + "on one page. Independent runs fly in parallel on all cores.", ""},
+                + "on one page. Independent runs fly in parallel on all cores; --shard and "
+                + "merge split them over a cluster (docs/cluster.md).", ""},
         exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error", "2:bad command line"})
+        exitCodeList = {"0:success", "1:internal error (a run failed)", "2:bad command line",
+            "6:--out holds another study's or another build's records (--shard)"})
 public final class PaperCommand implements Callable<Integer> {
 
     @Spec
@@ -54,8 +56,11 @@ public final class PaperCommand implements Callable<Integer> {
             + "waypoints, three speeds per figure. For tests; not the paper's numbers.")
     private boolean quick;
 
+    @Mixin
+    private StudyOptions study;
+
     @Override
-    public Integer call() throws IOException {
+    public Integer call() {
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         List<String> keys = new ArrayList<>();
@@ -73,15 +78,12 @@ public final class PaperCommand implements Callable<Integer> {
             err.println("mbcap-sim: paper: --reps must be >= 1");
             return ExitCodes.USAGE;
         }
-        int n = threads != null ? threads : Runtime.getRuntime().availableProcessors();
-        stdout.printf(Locale.ROOT, "mbcap-sim paper %s: %d repetition(s) from seed %d, %d "
-                + "threads%s%n", String.join(" ", keys), reps, seed, n, quick ? ", quick" : "");
-        stdout.flush();
-        PaperRunner.Outcome o = PaperRunner.run(keys, reps, seed, quick, Math.max(1, n), out,
-                err);
-        stdout.printf(Locale.ROOT, "%d runs, %.0f s of flight in %.1f s of wall time (%.0fx "
-                + "real time). Read %s%n", o.runs(), o.simulatedSeconds(), o.wallSeconds(),
-                o.realTimeFactor(), o.markdown().toAbsolutePath().normalize());
-        return ExitCodes.OK;
+        int n = Math.max(1, threads != null ? threads : Runtime.getRuntime()
+                .availableProcessors());
+        String header = String.format(Locale.ROOT, "mbcap-sim paper %s: %d repetition(s) from "
+                + "seed %d, %d threads%s", String.join(" ", keys), reps, seed, n,
+                quick ? ", quick" : "");
+        return StudyExecution.execute("paper", PaperStudy.of(keys, reps, seed, quick), study,
+                out, n, ExitCodes.CHECK_FAILED, header, stdout, err);
     }
 }

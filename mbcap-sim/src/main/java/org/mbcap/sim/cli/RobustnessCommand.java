@@ -1,12 +1,11 @@
 package org.mbcap.sim.cli;
 
-import java.io.IOException;
-import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.mbcap.sim.paper.RobustnessMatrix;
+import org.mbcap.sim.paper.RobustnessStudy;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -19,10 +18,12 @@ import picocli.CommandLine.Spec;
                 + "extra latency and jitter, GPS error up to 5 m, a radio that dies "
                 + "mid-encounter, a flight-controller link down for 10 s, a clock jump, a UAV "
                 + "without the protocol. Writes DIR/robustness.csv, an SVG per fault and "
-                + "DIR/robustness.md with the checks.", ""},
+                + "DIR/robustness.md with the checks. --shard and merge split the runs over a "
+                + "cluster (docs/cluster.md).", ""},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:every check holds", "1:internal error", "2:bad command line",
-            "3:a check fails (see robustness.md)"})
+            "3:a check fails (see robustness.md)",
+            "6:--out holds another study's or another build's records (--shard)"})
 public final class RobustnessCommand implements Callable<Integer> {
 
     /** Exit code when a check of the study fails. */
@@ -52,24 +53,21 @@ public final class RobustnessCommand implements Callable<Integer> {
             + "tests; not the full matrix.")
     private boolean quick;
 
+    @Mixin
+    private StudyOptions study;
+
     @Override
-    public Integer call() throws IOException {
-        PrintWriter stdout = spec.commandLine().getOut();
+    public Integer call() {
         if (reps < 1) {
             spec.commandLine().getErr().println("mbcap-sim: robustness: --reps must be >= 1");
             return ExitCodes.USAGE;
         }
         int n = threads != null ? Math.max(1, threads) : Runtime.getRuntime()
                 .availableProcessors();
-        stdout.printf(Locale.ROOT, "mbcap-sim robustness: %d repetition(s) from seed %d, %d "
-                + "threads%s%n", reps, seed, n, quick ? ", quick" : "");
-        stdout.flush();
-        RobustnessMatrix.Outcome o = RobustnessMatrix.run(reps, seed, quick, n, out,
+        String header = String.format(Locale.ROOT, "mbcap-sim robustness: %d repetition(s) "
+                + "from seed %d, %d threads%s", reps, seed, n, quick ? ", quick" : "");
+        return StudyExecution.execute("robustness", RobustnessStudy.of(reps, seed, quick),
+                study, out, n, CHECK_FAILED, header, spec.commandLine().getOut(),
                 spec.commandLine().getErr());
-        stdout.printf(Locale.ROOT, "%d runs, %.0f s of flight in %.1f s. %s. Read %s%n",
-                o.runs(), o.simulatedSeconds(), o.wallSeconds(), o.holds()
-                        ? "Every check holds" : "A CHECK FAILS", o.markdown().toAbsolutePath()
-                        .normalize());
-        return o.holds() ? ExitCodes.OK : CHECK_FAILED;
     }
 }

@@ -56,10 +56,22 @@ public final class BrakeFigure {
                 .mapToDouble(r -> Math.abs(r.relativeError())).max().orElse(Double.NaN);
     }
 
+    /** What the run of Figure 4 keeps: the stops measured. */
+    record Measured(List<BrakeTest.Result> results) {
+    }
+
+    /** Returns the run of Figure 4: the brake test, one run though it flies no fleet. */
+    static List<PaperRun<Measured>> runs(PaperContext ctx) {
+        return List.of(new PaperRun<>("brake-test.mbcap-e", "the virtual copter's BRAKE stops "
+                + "at 1-15 m/s against MBCAP-e's brake fit", Measured.class,
+                () -> new PaperRun.Kept<>(new Measured(measure(MbcapParams.MBCAP_E.brakeModel(),
+                        0.05)), 0)));
+    }
+
     /** Reproduces Figure 4 for the paper report. */
     static Section fig4(PaperContext ctx) {
         MbcapParams e = MbcapParams.MBCAP_E;
-        List<BrakeTest.Result> results = measure(e.brakeModel(), 0.05);
+        List<BrakeTest.Result> results = ctx.results(runs(ctx)).get(0).results();
         double worst = worstError(results);
         Markdown md = new Markdown().figure("fig4.svg", "Fig. 4");
         md.bullets(List.of("Largest deviation of the virtual copter's BRAKE stop from MBCAP-e's "

@@ -4,16 +4,17 @@ import java.util.List;
 import java.util.Locale;
 
 /** Builds small CSV files: a header and rows of numbers or words, numbers in Locale.ROOT. */
-final class Csv {
+public final class Csv {
 
     private final StringBuilder out = new StringBuilder();
 
-    Csv(String header) {
+    /** Starts a CSV with its header line. */
+    public Csv(String header) {
         out.append(header).append('\n');
     }
 
     /** Appends one row; doubles get up to 3 decimals, NaN an empty field. */
-    Csv row(Object... cells) {
+    public Csv row(Object... cells) {
         for (int i = 0; i < cells.length; i++) {
             if (i > 0) {
                 out.append(',');
@@ -35,7 +36,8 @@ final class Csv {
         return out.toString();
     }
 
-    static String cell(Object v) {
+    /** Formats one cell as {@link #row} does. */
+    public static String cell(Object v) {
         if (v instanceof Double d) {
             if (d.isNaN() || d.isInfinite()) {
                 return "";

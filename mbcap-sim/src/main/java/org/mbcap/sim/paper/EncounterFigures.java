@@ -39,15 +39,35 @@ final class EncounterFigures {
     private EncounterFigures() {
     }
 
-    /** Reproduces Figure 5a: face to face, both UAVs at the same speed. */
-    static Section fig5a(PaperContext ctx) {
+    /** Returns the runs of Figure 5a. */
+    static List<PaperRun<Double>> fig5aRuns(PaperContext ctx) {
+        return runs(ctx, fig5aEncounters(ctx));
+    }
+
+    /** Returns the runs of Figure 5b. */
+    static List<PaperRun<Double>> fig5bRuns(PaperContext ctx) {
+        return runs(ctx, variedEncounters(ctx, false));
+    }
+
+    /** Returns the runs of Figure 6. */
+    static List<PaperRun<Double>> fig6Runs(PaperContext ctx) {
+        return runs(ctx, variedEncounters(ctx, true));
+    }
+
+    private static List<Encounter> fig5aEncounters(PaperContext ctx) {
         List<Encounter> list = new ArrayList<>();
         for (Protocol p : PROTOCOLS) {
             for (double v : speeds(ctx, 1, 15)) {
                 list.add(new Encounter(p, v, v, false));
             }
         }
-        double[] d = fly(ctx, list);
+        return list;
+    }
+
+    /** Reproduces Figure 5a: face to face, both UAVs at the same speed. */
+    static Section fig5a(PaperContext ctx) {
+        List<Encounter> list = fig5aEncounters(ctx);
+        double[] d = distances(ctx, list);
         Csv csv = new Csv("protocol,speed_ms,stop_distance_m");
         SvgPlot.Builder plot = SvgPlot.builder("Fig. 5a. Distance between UAVs after stopping, "
                 + "face to face, same speed").xAxis("Speed of both UAVs", "m/s")
@@ -92,8 +112,7 @@ final class EncounterFigures {
         return varied(ctx, "fig6", true, "Fig. 6. Stop distance in a takeover");
     }
 
-    private static Section varied(PaperContext ctx, String key, boolean takeover,
-            String title) {
+    private static List<Encounter> variedEncounters(PaperContext ctx, boolean takeover) {
         List<Encounter> list = new ArrayList<>();
         for (Protocol p : PROTOCOLS) {
             for (double v2 : List.of(5.0, 10.0, 15.0)) {
@@ -102,7 +121,13 @@ final class EncounterFigures {
                 }
             }
         }
-        double[] d = fly(ctx, list);
+        return list;
+    }
+
+    private static Section varied(PaperContext ctx, String key, boolean takeover,
+            String title) {
+        List<Encounter> list = variedEncounters(ctx, takeover);
+        double[] d = distances(ctx, list);
         Csv csv = new Csv("protocol,uav1_speed_ms,uav2_speed_ms,stop_distance_m");
         SvgPlot.Builder plot = SvgPlot.builder(title).xAxis("Speed of UAV 1", "m/s")
                 .yAxis("Stop distance UAV-UAV", "m").yFromZero();
@@ -196,16 +221,26 @@ final class EncounterFigures {
         return sxx == 0 || syy == 0 ? Double.NaN : sxy / Math.sqrt(sxx * syy);
     }
 
-    /** Flies each encounter and returns the distance between the UAVs once both stopped. */
-    private static double[] fly(PaperContext ctx, List<Encounter> list) {
-        List<Scenario> scenarios = new ArrayList<>();
-        for (Encounter e : list) {
-            scenarios.add(scenario(e, ctx.seed()));
-        }
+    /**
+     * Returns a run of each encounter, keeping the distance between the UAVs once both
+     * stopped; the id names the encounter, so Figures 5a and 5b share the runs they both need.
+     */
+    private static List<PaperRun<Double>> runs(PaperContext ctx, List<Encounter> list) {
         RunOptions tracks = new RunOptions(1, false, Optional.empty(), Optional.empty(),
                 () -> false);
-        List<Double> out = ctx.runs().map("stops", scenarios, tracks,
-                EncounterFigures::stopDistance);
+        List<PaperRun<Double>> runs = new ArrayList<>();
+        for (Encounter e : list) {
+            runs.add(PaperRun.of("stop." + (e.takeover() ? "takeover" : "face-to-face") + "."
+                    + e.protocol().label() + ".v1=" + e.v1() + ".v2=" + e.v2() + ".seed"
+                    + ctx.seed(), scenario(e, ctx.seed()), tracks, Double.class,
+                    EncounterFigures::stopDistance));
+        }
+        return runs;
+    }
+
+    /** Returns the distance between the UAVs once both stopped, in each encounter. */
+    private static double[] distances(PaperContext ctx, List<Encounter> list) {
+        List<Double> out = ctx.results(runs(ctx, list));
         return out.stream().mapToDouble(Double::doubleValue).toArray();
     }
 

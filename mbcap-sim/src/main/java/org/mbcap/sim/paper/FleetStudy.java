@@ -7,8 +7,8 @@ import java.util.Map;
 import java.util.Optional;
 import org.mbcap.sim.run.RunMetrics;
 import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.SimulationResult;
 import org.mbcap.sim.scenario.Protocol;
-import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
 
 /**
@@ -35,31 +35,43 @@ final class FleetStudy {
         this.runs = List.copyOf(runs);
     }
 
-    /** Flies every fleet of the study. */
-    static FleetStudy fly(PaperContext ctx) {
-        List<Scenario> scenarios = new ArrayList<>();
+    /**
+     * Returns the runs of the study: every fleet size, repetition and protocol; the quick
+     * variant's fleets (shorter missions) have their own ids.
+     */
+    static List<PaperRun<Run>> runs(PaperContext ctx) {
+        RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
+                () -> false);
+        List<PaperRun<Run>> runs = new ArrayList<>();
         for (int size : PaperContext.FLEET_SIZES) {
             for (long seed : ctx.seeds()) {
                 for (Protocol p : List.of(Protocol.NONE, Protocol.MBCAP_I, Protocol.MBCAP_E)) {
-                    scenarios.add(ctx.fleet(size, p, seed));
+                    runs.add(PaperRun.of((ctx.quick() ? "fleet-quick." : "fleet.") + size + "."
+                            + p.label() + ".seed" + seed, ctx.fleet(size, p, seed), lean,
+                            Run.class, FleetStudy::run));
                 }
             }
         }
-        RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
-                () -> false);
-        return new FleetStudy(ctx.runs().map("fleets", scenarios, lean, r -> {
-            RunMetrics m = RunMetrics.of(r);
-            Map<Long, Uav> uavs = new LinkedHashMap<>();
-            for (RunMetrics.Uav u : m.uavs()) {
-                uavs.put(u.id(), new Uav(u.id(), u.flightTime() == null ? Double.NaN
-                        : u.flightTime(), u.pathLength(), u.risksDetected(), u.finished()));
-            }
-            return new Run(r.uavs().size(), r.scenario().seed(), r.scenario().protocol(),
-                    r.collisions(CollisionMonitor.Severity.SOFT),
-                    r.collisions(CollisionMonitor.Severity.HARD), m.fleet().risksDetected(),
-                    m.fleet().deadlocksSolved(), m.fleet().deadlocksFailed(), uavs,
-                    r.simulatedSeconds());
-        }));
+        return runs;
+    }
+
+    /** Returns the study, from the results of its runs. */
+    static FleetStudy of(PaperContext ctx) {
+        return new FleetStudy(ctx.results(runs(ctx)));
+    }
+
+    private static Run run(SimulationResult r) {
+        RunMetrics m = RunMetrics.of(r);
+        Map<Long, Uav> uavs = new LinkedHashMap<>();
+        for (RunMetrics.Uav u : m.uavs()) {
+            uavs.put(u.id(), new Uav(u.id(), u.flightTime() == null ? Double.NaN
+                    : u.flightTime(), u.pathLength(), u.risksDetected(), u.finished()));
+        }
+        return new Run(r.uavs().size(), r.scenario().seed(), r.scenario().protocol(),
+                r.collisions(CollisionMonitor.Severity.SOFT),
+                r.collisions(CollisionMonitor.Severity.HARD), m.fleet().risksDetected(),
+                m.fleet().deadlocksSolved(), m.fleet().deadlocksFailed(), uavs,
+                r.simulatedSeconds());
     }
 
     /** Returns the runs of fleet size {@code size} flown with {@code p}, one per seed. */

@@ -4,18 +4,18 @@ import java.util.List;
 import java.util.Locale;
 
 /** Builds the Markdown of a section: paragraphs and pipe tables. */
-final class Markdown {
+public final class Markdown {
 
     private final StringBuilder out = new StringBuilder();
 
     /** Appends a paragraph. */
-    Markdown paragraph(String text) {
+    public Markdown paragraph(String text) {
         out.append(text).append("\n\n");
         return this;
     }
 
     /** Appends a bullet list. */
-    Markdown bullets(List<String> items) {
+    public Markdown bullets(List<String> items) {
         for (String i : items) {
             out.append("- ").append(i).append('\n');
         }
@@ -24,7 +24,7 @@ final class Markdown {
     }
 
     /** Appends a table; cells are written as given. */
-    Markdown table(List<String> header, List<List<String>> rows) {
+    public Markdown table(List<String> header, List<List<String>> rows) {
         out.append('|');
         header.forEach(h -> out.append(' ').append(h).append(" |"));
         out.append("\n|");
@@ -40,7 +40,7 @@ final class Markdown {
     }
 
     /** Appends an image reference to an SVG written next to paper.md. */
-    Markdown figure(String file, String caption) {
+    public Markdown figure(String file, String caption) {
         out.append("![").append(caption).append("](").append(file).append(")\n\n");
         return this;
     }
@@ -51,7 +51,7 @@ final class Markdown {
     }
 
     /** Formats seconds as "m:ss" like the paper's tables (rounded to the second). */
-    static String minSec(double seconds) {
+    public static String minSec(double seconds) {
         if (Double.isNaN(seconds)) {
             return "-";
         }
@@ -60,7 +60,7 @@ final class Markdown {
     }
 
     /** Formats a number with {@code decimals} decimals, or "-" for NaN. */
-    static String num(double v, int decimals) {
+    public static String num(double v, int decimals) {
         return Double.isNaN(v) ? "-" : String.format(Locale.ROOT, "%." + decimals + "f", v);
     }
 }

@@ -8,6 +8,7 @@ import java.util.Map;
 import java.util.Optional;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.SimulationResult;
 import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.Scenario;
 
@@ -35,17 +36,32 @@ final class OverheadTables {
 
     private static final List<Protocol> PROTOCOLS = List.of(Protocol.MBCAP_I, Protocol.MBCAP_E);
 
-    /** The worst of the repetitions of one case and protocol. */
-    private record Outcome(double[] flightTime, long collisions, int deadlockFailures,
+    /** What one run gave; then the worst of the repetitions of one case and protocol. */
+    record Outcome(double[] flightTime, long collisions, int deadlockFailures,
             boolean finished) {
+    }
+
+    /** The runs of a table, with the case and protocol of each. */
+    private record Plan(List<PaperRun<Outcome>> runs, List<Case> caseOf,
+            List<Protocol> protocolOf) {
     }
 
     private OverheadTables() {
     }
 
+    /** Returns the runs of Table 1. */
+    static List<PaperRun<Outcome>> table1Runs(PaperContext ctx) {
+        return plan(ctx, TABLE1).runs();
+    }
+
+    /** Returns the runs of Table 2. */
+    static List<PaperRun<Outcome>> table2Runs(PaperContext ctx) {
+        return plan(ctx, TABLE2).runs();
+    }
+
     /** Reproduces Table 1. */
     static Section table1(PaperContext ctx) {
-        Map<Case, Map<Protocol, Outcome>> results = fly(ctx, TABLE1);
+        Map<Case, Map<Protocol, Outcome>> results = worst(ctx, TABLE1);
         Csv csv = new Csv("scenario,uav,protocol,on_s,off_s,delta_s");
         List<List<String>> rows = new ArrayList<>();
         int lowerUav1 = 0;
@@ -101,7 +117,7 @@ final class OverheadTables {
 
     /** Reproduces Table 2. */
     static Section table2(PaperContext ctx) {
-        Map<Case, Map<Protocol, Outcome>> results = fly(ctx, TABLE2);
+        Map<Case, Map<Protocol, Outcome>> results = worst(ctx, TABLE2);
         Csv csv = new Csv("scenario,wind,uav,protocol,on_s,off_s,delta_s");
         List<List<String>> rows = new ArrayList<>();
         long collisions = 0;
@@ -143,39 +159,49 @@ final class OverheadTables {
                 Section.files("table2.csv", csv.toString()));
     }
 
-    /** Flies every case with each protocol and without, every repetition, keeping the worst. */
-    private static Map<Case, Map<Protocol, Outcome>> fly(PaperContext ctx, List<Case> cases) {
-        List<Scenario> scenarios = new ArrayList<>();
+    /** Lists every case with each protocol and without, every repetition. */
+    private static Plan plan(PaperContext ctx, List<Case> cases) {
+        List<PaperRun<Outcome>> runs = new ArrayList<>();
         List<Case> caseOf = new ArrayList<>();
         List<Protocol> protocolOf = new ArrayList<>();
+        RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
+                () -> false);
         for (Case c : cases) {
             Scenario base = ctx.scenario(c.file());
             for (Protocol p : List.of(Protocol.NONE, Protocol.MBCAP_I, Protocol.MBCAP_E)) {
                 for (long seed : ctx.seeds()) {
-                    scenarios.add(base.withProtocol(p).withSeed(seed));
+                    runs.add(PaperRun.of("overhead." + c.file() + "." + p.label() + ".seed"
+                            + seed, base.withProtocol(p).withSeed(seed), lean, Outcome.class,
+                            OverheadTables::outcome));
                     caseOf.add(c);
                     protocolOf.add(p);
                 }
             }
         }
-        RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
-                () -> false);
-        List<Outcome> outcomes = ctx.runs().map("overhead", scenarios, lean, r -> {
-            double[] t = new double[2];
-            boolean finished = true;
-            for (int i = 0; i < 2; i++) {
-                SimUav u = r.uavs().get(i);
-                finished &= !Double.isNaN(u.finishedAt());
-                t[i] = u.finishedAt() - u.takeoffAt();
-            }
-            long failures = r.uavs().stream().filter(SimUav::emergencyLanded).count();
-            return new Outcome(t, r.collisions().stream()
-                    .filter(e -> !e.involvesLanding()).count(), (int) failures, finished);
-        });
+        return new Plan(runs, caseOf, protocolOf);
+    }
+
+    private static Outcome outcome(SimulationResult r) {
+        double[] t = new double[2];
+        boolean finished = true;
+        for (int i = 0; i < 2; i++) {
+            SimUav u = r.uavs().get(i);
+            finished &= !Double.isNaN(u.finishedAt());
+            t[i] = u.finishedAt() - u.takeoffAt();
+        }
+        long failures = r.uavs().stream().filter(SimUav::emergencyLanded).count();
+        return new Outcome(t, r.collisions().stream()
+                .filter(e -> !e.involvesLanding()).count(), (int) failures, finished);
+    }
+
+    /** Returns the worst of the repetitions of every case and protocol, from the results. */
+    private static Map<Case, Map<Protocol, Outcome>> worst(PaperContext ctx, List<Case> cases) {
+        Plan plan = plan(ctx, cases);
+        List<Outcome> outcomes = ctx.results(plan.runs());
         Map<Case, Map<Protocol, Outcome>> worst = new LinkedHashMap<>();
         for (int k = 0; k < outcomes.size(); k++) {
-            worst.computeIfAbsent(caseOf.get(k), x -> new LinkedHashMap<>())
-                    .merge(protocolOf.get(k), outcomes.get(k), OverheadTables::worse);
+            worst.computeIfAbsent(plan.caseOf().get(k), x -> new LinkedHashMap<>())
+                    .merge(plan.protocolOf().get(k), outcomes.get(k), OverheadTables::worse);
         }
         return worst;
     }

@@ -6,26 +6,30 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.function.Function;
 
-/** What `paper` can reproduce, by name, in the paper's order. */
+/** What `paper` can reproduce, by name, in the paper's order: the runs of each and its maker. */
 public final class PaperCatalogue {
 
-    private static final Map<String, Function<PaperContext, Section>> ALL =
-            new LinkedHashMap<>();
+    /** A table or figure: the runs it needs, and how its section is made from their results. */
+    private record Piece(Function<PaperContext, List<? extends PaperRun<?>>> runs,
+            Function<PaperContext, Section> section) {
+    }
+
+    private static final Map<String, Piece> ALL = new LinkedHashMap<>();
 
     static {
-        ALL.put("fig4", BrakeFigure::fig4);
-        ALL.put("fig5a", EncounterFigures::fig5a);
-        ALL.put("fig5b", EncounterFigures::fig5b);
-        ALL.put("fig6", EncounterFigures::fig6);
-        ALL.put("fig7", PredictionFigures::fig7);
-        ALL.put("fig8", PredictionFigures::fig8);
-        ALL.put("table1", OverheadTables::table1);
-        ALL.put("table2", OverheadTables::table2);
-        ALL.put("table4", FleetTables::table4);
-        ALL.put("table5", FleetTables::table5);
-        ALL.put("fig16", FleetTables::fig16);
-        ALL.put("fig17", FleetTables::fig17);
-        ALL.put("fig18", FleetTables::fig18and19);
+        ALL.put("fig4", new Piece(BrakeFigure::runs, BrakeFigure::fig4));
+        ALL.put("fig5a", new Piece(EncounterFigures::fig5aRuns, EncounterFigures::fig5a));
+        ALL.put("fig5b", new Piece(EncounterFigures::fig5bRuns, EncounterFigures::fig5b));
+        ALL.put("fig6", new Piece(EncounterFigures::fig6Runs, EncounterFigures::fig6));
+        ALL.put("fig7", new Piece(PredictionFigures::runs, PredictionFigures::fig7));
+        ALL.put("fig8", new Piece(PredictionFigures::runs, PredictionFigures::fig8));
+        ALL.put("table1", new Piece(OverheadTables::table1Runs, OverheadTables::table1));
+        ALL.put("table2", new Piece(OverheadTables::table2Runs, OverheadTables::table2));
+        ALL.put("table4", new Piece(FleetStudy::runs, FleetTables::table4));
+        ALL.put("table5", new Piece(FleetStudy::runs, FleetTables::table5));
+        ALL.put("fig16", new Piece(FleetStudy::runs, FleetTables::fig16));
+        ALL.put("fig17", new Piece(FleetStudy::runs, FleetTables::fig17));
+        ALL.put("fig18", new Piece(FleetStudy::runs, FleetTables::fig18and19));
     }
 
     private PaperCatalogue() {
@@ -52,7 +56,12 @@ public final class PaperCatalogue {
         };
     }
 
+    /** Returns the runs section {@code key} needs. */
+    static List<? extends PaperRun<?>> runs(String key, PaperContext ctx) {
+        return ALL.get(key).runs().apply(ctx);
+    }
+
     static Section produce(String key, PaperContext ctx) {
-        return ALL.get(key).apply(ctx);
+        return ALL.get(key).section().apply(ctx);
     }
 }

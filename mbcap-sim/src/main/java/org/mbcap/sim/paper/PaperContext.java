@@ -20,11 +20,12 @@ import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioException;
 import org.mbcap.sim.scenario.ScenarioLoader;
 import org.mbcap.sim.scenario.UavSpec;
+import org.mbcap.sim.study.StudyResults;
 
 /**
  * What every reproduction shares: the repetitions, the seed, whether it is the quick variant
- * the test suite runs, the parallel runner, the paper's numbers, and the fleet results that
- * Table 4, Table 5 and Figures 16-19 all use (flown once).
+ * the test suite runs, the paper's numbers, the results of the study's runs once they are
+ * flown, and the fleet results that Table 4, Table 5 and Figures 16-19 all use.
  */
 final class PaperContext {
 
@@ -34,15 +35,25 @@ final class PaperContext {
     private final int reps;
     private final long seed;
     private final boolean quick;
-    private final Runs runs;
+    private final Optional<StudyResults> results;
     private final PaperReference reference = PaperReference.load();
     private FleetStudy fleets;
 
-    PaperContext(int reps, long seed, boolean quick, Runs runs) {
+    /** A context for listing the runs: no results yet. */
+    PaperContext(int reps, long seed, boolean quick) {
+        this(reps, seed, quick, Optional.empty());
+    }
+
+    private PaperContext(int reps, long seed, boolean quick, Optional<StudyResults> results) {
         this.reps = reps;
         this.seed = seed;
         this.quick = quick;
-        this.runs = runs;
+        this.results = results;
+    }
+
+    /** Returns this context with the results of the study's runs, to make the sections. */
+    PaperContext withResults(StudyResults flown) {
+        return new PaperContext(reps, seed, quick, Optional.of(flown));
     }
 
     int reps() {
@@ -58,8 +69,15 @@ final class PaperContext {
         return quick;
     }
 
-    Runs runs() {
-        return runs;
+    /** Returns what each of {@code runs} kept, in their order, from the recorded results. */
+    <T> List<T> results(List<PaperRun<T>> runs) {
+        StudyResults r = results.orElseThrow(() -> new IllegalStateException("the paper's "
+                + "sections are made from flown runs; this context only lists them"));
+        List<T> out = new ArrayList<>(runs.size());
+        for (PaperRun<T> run : runs) {
+            out.add(r.result(run.id(), run.type()));
+        }
+        return out;
     }
 
     PaperReference reference() {
@@ -112,10 +130,10 @@ final class PaperContext {
                 Optional.of(spec));
     }
 
-    /** Returns the fleet study, flying it the first time it is asked for. */
+    /** Returns the fleet study, read from the results the first time it is asked for. */
     synchronized FleetStudy fleets() {
         if (fleets == null) {
-            fleets = FleetStudy.fly(this);
+            fleets = FleetStudy.of(this);
         }
         return fleets;
     }

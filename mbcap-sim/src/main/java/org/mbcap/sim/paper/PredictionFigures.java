@@ -19,6 +19,7 @@ import org.mbcap.sim.export.TrackPoint;
 import org.mbcap.sim.export.UavTrack;
 import org.mbcap.sim.run.RunOptions;
 import org.mbcap.sim.run.RunOutputs;
+import org.mbcap.sim.run.SimulationResult;
 import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.UavSpec;
@@ -43,12 +44,31 @@ final class PredictionFigures {
             List<double[]> straight) {
     }
 
+    /**
+     * What one run keeps: its errors against the reported path and against the true path, and
+     * the spans of straight flight of its legs.
+     */
+    record Kept(PredictionErrors reported, PredictionErrors truth, List<double[]> straight) {
+    }
+
     private PredictionFigures() {
+    }
+
+    /** Returns the runs of Figures 7 and 8 (the same two). */
+    static List<PaperRun<Kept>> runs(PaperContext ctx) {
+        RunOptions all = new RunOptions(1, true, Optional.empty(), Optional.empty(),
+                () -> false);
+        List<PaperRun<Kept>> runs = new ArrayList<>();
+        for (Protocol p : List.of(Protocol.MBCAP_I, Protocol.MBCAP_E)) {
+            runs.add(PaperRun.of("prediction." + p.label() + ".seed" + ctx.seed(),
+                    scenario(p, ctx.seed()), all, Kept.class, PredictionFigures::kept));
+        }
+        return runs;
     }
 
     /** Reproduces Figures 7a and 7b. */
     static Section fig7(PaperContext ctx) {
-        Errors err = fly(ctx);
+        Errors err = errors(ctx);
         Csv csv = new Csv("protocol,t_s,max_error_m,mean_error_m");
         SvgPlot.Builder max = SvgPlot.builder("Fig. 7a. Maximum predicted location error")
                 .xAxis("Flight time", "s").yAxis("Maximum error", "m").yFromZero();
@@ -102,7 +122,7 @@ final class PredictionFigures {
 
     /** Reproduces Figure 8. */
     static Section fig8(PaperContext ctx) {
-        Errors err = fly(ctx);
+        Errors err = errors(ctx);
         Csv csv = new Csv("protocol,k,horizon_s,mean_error_m,max_error_m,samples");
         SvgPlot.Builder plot = SvgPlot.builder("Fig. 8. Mean predicted location error per "
                 + "position in the beacon").xAxis("Predicted position", "index k")
@@ -166,24 +186,20 @@ final class PredictionFigures {
         return spans;
     }
 
-    private static Errors fly(PaperContext ctx) {
-        List<Scenario> list = List.of(scenario(Protocol.MBCAP_I, ctx.seed()),
-                scenario(Protocol.MBCAP_E, ctx.seed()));
-        RunOptions all = new RunOptions(1, true, Optional.empty(), Optional.empty(),
-                () -> false);
-        List<Object[]> out = ctx.runs().map("errors", list, all, r -> {
-            UavTrack truth = RunOutputs.tracks(r).get(0);
-            UavTrack reported = new UavTrack(truth.id(), truth.label(), truth.plannedSpeed(),
-                    truth.plannedPath(), r.uavs().get(0).reportedTrack(), truth.states());
-            double hop = r.scenario().params().orElseThrow().hopTime();
-            var beacons = r.uavs().get(0).beacons();
-            return new Object[] {PredictionError.compute(reported, beacons, hop),
-                PredictionError.compute(truth, beacons, hop), straightSpans(truth)};
-        });
-        @SuppressWarnings("unchecked")
-        List<double[]> spans = (List<double[]>) out.get(1)[2];
-        return new Errors((PredictionErrors) out.get(0)[0], (PredictionErrors) out.get(1)[0],
-                (PredictionErrors) out.get(1)[1], spans);
+    private static Kept kept(SimulationResult r) {
+        UavTrack truth = RunOutputs.tracks(r).get(0);
+        UavTrack reported = new UavTrack(truth.id(), truth.label(), truth.plannedSpeed(),
+                truth.plannedPath(), r.uavs().get(0).reportedTrack(), truth.states());
+        double hop = r.scenario().params().orElseThrow().hopTime();
+        var beacons = r.uavs().get(0).beacons();
+        return new Kept(PredictionError.compute(reported, beacons, hop),
+                PredictionError.compute(truth, beacons, hop), straightSpans(truth));
+    }
+
+    private static Errors errors(PaperContext ctx) {
+        List<Kept> out = ctx.results(runs(ctx));
+        return new Errors(out.get(0).reported(), out.get(1).reported(), out.get(1).truth(),
+                out.get(1).straight());
     }
 
     private static Scenario scenario(Protocol p, long seed) {

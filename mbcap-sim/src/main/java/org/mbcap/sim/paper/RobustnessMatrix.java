@@ -1,7 +1,6 @@
 package org.mbcap.sim.paper;
 
 import java.io.IOException;
-import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -20,6 +19,7 @@ import org.mbcap.sim.export.SvgPlot;
 import org.mbcap.sim.faults.FaultInjector;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.run.RunOptions;
+import org.mbcap.sim.run.Simulation;
 import org.mbcap.sim.run.SimulationResult;
 import org.mbcap.sim.scenario.FaultSpec;
 import org.mbcap.sim.scenario.Protocol;
@@ -47,7 +47,7 @@ public final class RobustnessMatrix {
     }
 
     /** What one run gave. */
-    private record Run(long soft, long hard, double minSeparation, double[] flightTime,
+    record Run(long soft, long hard, double minSeparation, double[] flightTime,
             boolean finished, int failures, FaultInjector.Report faults) {
     }
 
@@ -55,11 +55,6 @@ public final class RobustnessMatrix {
     record Cell(Level level, int scenario, int reps, long soft, long hard, double minSeparation,
             double meanOverhead, int failures, int unfinished, long globalTimeouts,
             List<String> notes) {
-    }
-
-    /** What a study produced. */
-    public record Outcome(Path markdown, int runs, double simulatedSeconds, double wallSeconds,
-            boolean holds) {
     }
 
     private RobustnessMatrix() {
@@ -129,38 +124,51 @@ public final class RobustnessMatrix {
     }
 
     /**
-     * Flies the matrix: every level × scenario × repetition (seeds {@code seed},
-     * {@code seed + 1}, ...), writes the files into {@code out}, and tells whether what must
-     * hold holds.
+     * Returns the runs of the matrix: for each scenario, its flights without protocol and
+     * without faults, then every level; each repeated with seeds {@code seed}, {@code seed +
+     * 1}, ... The ids name scenario, level and seed, so the quick matrix's runs are the full
+     * one's.
      */
-    public static Outcome run(int reps, long seed, boolean quick, int threads, Path out,
-            PrintWriter progress) throws IOException {
-        long wallStart = System.nanoTime();
+    static List<PaperRun<Run>> runs(int reps, long seed, boolean quick) {
         List<Level> levels = levels(quick);
-        List<String> names = quick ? QUICK_SCENARIOS : SCENARIOS;
-        PaperContext ctx = new PaperContext(reps, seed, quick, null);
-        List<Scenario> runs = new ArrayList<>();
-        for (String name : names) {
+        PaperContext ctx = new PaperContext(reps, seed, quick);
+        RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
+                () -> false);
+        List<PaperRun<Run>> runs = new ArrayList<>();
+        for (String name : quick ? QUICK_SCENARIOS : SCENARIOS) {
             Scenario base = ctx.scenario(name).withProtocol(Protocol.MBCAP_E);
             for (long s : ctx.seeds()) {
-                runs.add(base.withProtocol(Protocol.NONE).withSeed(s));
+                runs.add(PaperRun.withRun(name + ".off.seed" + s, name + " without protocol "
+                        + "or faults, seed " + s, base.withProtocol(Protocol.NONE).withSeed(s),
+                        lean, Run.class, RobustnessMatrix::run));
             }
             for (Level l : levels) {
                 for (long s : ctx.seeds()) {
-                    runs.add(l.apply().apply(base.withSeed(s)));
+                    String level = l.fault() + "=" + levelText(l.level());
+                    runs.add(PaperRun.withRun(name + "." + level + ".seed" + s, name + ", "
+                            + "mbcap-e, " + l.fault() + " " + levelText(l.level()) + " ("
+                            + UNITS.get(l.fault()) + "), seed " + s, l.apply().apply(
+                                    base.withSeed(s)), lean, Run.class, RobustnessMatrix::run));
                 }
             }
         }
-        RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
-                () -> false);
-        List<Run> results;
-        double simulated;
-        try (Runs pool = new Runs(threads, progress)) {
-            results = pool.mapRuns("robustness", runs, lean, (sim, r) -> run(r,
-                    sim.faults().report()));
-            simulated = pool.simulatedSeconds();
-        }
-        progress.println();
+        return runs;
+    }
+
+    /** Returns a level as ids show it: whole numbers without decimals. */
+    private static String levelText(double v) {
+        return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v)
+                : Double.toString(v);
+    }
+
+    /**
+     * Writes the files of the matrix from the result of every run of {@link #runs} (in that
+     * order) into {@code out}, and tells whether what must hold holds.
+     */
+    static boolean write(List<Run> results, int reps, long seed, boolean quick, Path out)
+            throws IOException {
+        List<Level> levels = levels(quick);
+        List<String> names = quick ? QUICK_SCENARIOS : SCENARIOS;
         List<Cell> cells = new ArrayList<>();
         int k = 0;
         for (int sc = 0; sc < names.size(); sc++) {
@@ -188,16 +196,15 @@ public final class RobustnessMatrix {
         }
         RobustnessReport report = new RobustnessReport(cells, byFault, UNITS);
         write(out.resolve("robustness.md"), report.markdown(reps, seed, quick));
-        double wall = (System.nanoTime() - wallStart) / 1e9;
-        return new Outcome(out.resolve("robustness.md"), runs.size(), simulated, wall,
-                report.holds());
+        return report.holds();
     }
 
     private static int scenarioNumber(String name) {
         return name.charAt(1) - '0';
     }
 
-    private static Run run(SimulationResult r, FaultInjector.Report faults) {
+    private static Run run(Simulation sim, SimulationResult r) {
+        FaultInjector.Report faults = sim.faults().report();
         double[] t = new double[r.uavs().size()];
         boolean finished = true;
         for (int i = 0; i < t.length; i++) {
