@@ -98,20 +98,22 @@ public final class RecordMerge {
                 missing.add(run.id());
             }
         }
-        if (!otherBuilds.isEmpty()) {
-            throw new StudyException(otherBuilds(otherBuilds, found.size(), build));
+        List<String> parts = new ArrayList<>();
+        if (!missing.isEmpty()) {
+            parts.add(missing.size() + " have no record (" + first(missing) + ")");
         }
-        if (!missing.isEmpty() || !failed.isEmpty()) {
-            List<String> parts = new ArrayList<>();
-            if (!missing.isEmpty()) {
-                parts.add(missing.size() + " have no record (" + first(missing) + ")");
-            }
-            if (!failed.isEmpty()) {
-                parts.add(failed.size() + " failed (" + first(failed) + ")");
-            }
-            throw new StudyException("of the " + runs.size() + " runs of `"
-                    + study.definition().title() + "`, " + String.join(" and ", parts)
-                    + ": fly their shards again; `mbcap-sim status DIR` lists them");
+        if (!failed.isEmpty()) {
+            parts.add(failed.size() + " failed (" + first(failed) + ")");
+        }
+        String incomplete = "of the " + runs.size() + " runs of `" + study.definition().title()
+                + "`, " + String.join(" and ", parts);
+        if (!otherBuilds.isEmpty()) {
+            throw new StudyException(otherBuilds(otherBuilds, found.size(), build)
+                    + (parts.isEmpty() ? "" : "; and " + incomplete));
+        }
+        if (!parts.isEmpty()) {
+            throw new StudyException(incomplete + ": fly their shards again; `mbcap-sim status "
+                    + "DIR` lists them");
         }
         return new StudyResults(found);
     }
