@@ -22,6 +22,11 @@ public final class ExitCodes {
      * summary, metrics.json ({@code failure}) and events.jsonl ({@code flight_failed}) name it.
      */
     public static final int UAV_NOT_FLOWN = 6;
+    /**
+     * A study's records are incomplete or in the way: runs missing or failed, another study's
+     * or another build's records in the folder (merge, status, a shard).
+     */
+    public static final int INCOMPLETE = 7;
     /** The run was interrupted (Ctrl-C); outputs so far are written. */
     public static final int INTERRUPTED = 130;
 

@@ -85,11 +85,23 @@ public final class BrakeFigure {
         return o;
     }
 
+    /** What the run of Figure 4 keeps: the stops measured. */
+    record Measured(List<BrakeTest.Result> results) {
+    }
+
+    /** Returns the run of Figure 4: the brake test, one run though it flies no fleet. */
+    static List<PaperRun<Measured>> runs(PaperContext ctx) {
+        return List.of(new PaperRun<>("brake-test.mbcap-e", "the virtual copter's BRAKE stops "
+                + "at 1-15 m/s against MBCAP-e's brake fit", Measured.class,
+                () -> new PaperRun.Kept<>(new Measured(measure(PaperContext.PROFILE,
+                        MbcapParams.MBCAP_E.brakeModel(), 0.05)), 0)));
+    }
+
     /** Reproduces Figure 4 for the paper report, on the paper's profile. */
     static Section fig4(PaperContext ctx) {
         MbcapParams e = MbcapParams.MBCAP_E;
         VehicleProfile profile = PaperContext.PROFILE;
-        List<BrakeTest.Result> results = measure(profile, e.brakeModel(), 0.05);
+        List<BrakeTest.Result> results = ctx.results(runs(ctx)).get(0).results();
         BrakeModel own = BrakeTest.fit(results);
         double worst = worstError(results);
         double mean = meanError(results);
