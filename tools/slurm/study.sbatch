@@ -5,9 +5,10 @@
 #       STUDY ARGS... --out DIR
 #
 # Task K of N flies the runs whose index is K modulo N and records each in DIR (on a file
-# system every node shares). A task that failed or was killed is submitted again alone, with
-# --array=K and the same arguments, and flies only the runs it has no record of.
-# MBCAP_JAR (required) is the jar, MBCAP_JAVA (default: java on the PATH) the JVM.
+# system every node shares). A task that failed or was killed is submitted again alone with
+# MBCAP_SHARDS=N and --array=K (and the same arguments): it flies only the runs it has no
+# record of. MBCAP_JAR (required) is the jar, MBCAP_JAVA (default: java on the PATH) the JVM,
+# MBCAP_SHARDS (default: the array's task count) N.
 #SBATCH --job-name=mbcap-study
 #SBATCH --cpus-per-task=2
 set -euo pipefail
@@ -16,5 +17,5 @@ set -euo pipefail
 : "${MBCAP_JAR:?set MBCAP_JAR to mbcap-sim.jar on the shared file system}"
 # One JVM a task, flying its runs side by side on the CPUs Slurm gave the task.
 exec "${MBCAP_JAVA:-java}" -jar "$MBCAP_JAR" "$@" \
-    --shard "$SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT" \
+    --shard "$SLURM_ARRAY_TASK_ID/${MBCAP_SHARDS:-$SLURM_ARRAY_TASK_COUNT}" \
     --threads "${SLURM_CPUS_PER_TASK:-1}"

@@ -22,6 +22,7 @@ shift 2
 here="$(cd "$(dirname "$0")" && pwd)"
 export MBCAP_JAR="${MBCAP_JAR:-$(cd "$here/../.." && pwd)/mbcap-sim/target/mbcap-sim.jar}"
 [ -f "$MBCAP_JAR" ] || { echo "$0: no jar at $MBCAP_JAR (set MBCAP_JAR)" >&2; exit 2; }
+export MBCAP_SHARDS="$n"
 array=$(sbatch --parsable --array="0-$((n - 1))" --cpus-per-task="${MBCAP_CPUS:-2}" \
     --output="$dir/logs/study-%A_%a.out" "$here/study.sbatch" "$@" --out "$dir")
 array="${array%%;*}"

@@ -33,13 +33,19 @@ final class StudyCatalogue {
      */
     static Study rebuild(Manifest m) throws StudyException, ScenarioException {
         StudyDefinition d = m.study();
-        Study s = switch (d.kind()) {
-            case PaperStudy.KIND -> PaperStudy.of(d);
-            case RobustnessStudy.KIND -> RobustnessStudy.of(d);
-            case SweepStudy.KIND -> SweepStudy.of(d);
-            default -> throw new StudyException("study kind '" + d.kind() + "' is unknown to "
-                    + "this build (it knows " + String.join(", ", KINDS) + ")");
-        };
+        Study s;
+        try {
+            s = switch (d.kind()) {
+                case PaperStudy.KIND -> PaperStudy.of(d);
+                case RobustnessStudy.KIND -> RobustnessStudy.of(d);
+                case SweepStudy.KIND -> SweepStudy.of(d);
+                default -> throw new StudyException("study kind '" + d.kind() + "' is unknown "
+                        + "to this build (it knows " + String.join(", ", KINDS) + ")");
+            };
+        } catch (IllegalArgumentException e) {
+            throw new StudyException("study.json: the arguments of `" + d.title() + "` do not "
+                    + "make a study: " + e.getMessage());
+        }
         if (!s.definition().sameStudy(d)) {
             throw new StudyException("`" + d.title() + "` changed since its records were "
                     + "flown (" + d.arguments() + " then, " + s.definition().arguments()

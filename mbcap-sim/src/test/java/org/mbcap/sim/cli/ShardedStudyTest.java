@@ -143,6 +143,25 @@ class ShardedStudyTest {
                 + ": no such file\n");
     }
 
+    @Test
+    void aStudyJsonWhoseArgumentsMakeNoStudyIsSaidInOneLine(@TempDir Path dir)
+            throws IOException {
+        String out = dir.toString();
+        assertThat(CliRun.run("robustness", "--quick", "--reps", "1", "--shard", "0/9",
+                "--out", out).code()).isZero();
+        Path manifest = dir.resolve("study.json");
+        String json = Files.readString(manifest);
+        assertThat(json).contains("\"reps\" : 1,");
+        Files.writeString(manifest, json.replace("\"reps\" : 1,", "\"reps\" : 0,"));
+        for (String command : List.of("status", "merge")) {
+            CliRun r = CliRun.run(command, out);
+            assertThat(r.code()).as(command).isEqualTo(ExitCodes.INCOMPLETE);
+            assertThat(r.err()).as(command).contains("study.json: the arguments of `robustness "
+                    + "--reps 1 --seed 1 --quick` do not make a study: --reps must be >= 1")
+                    .hasLineCount(1);
+        }
+    }
+
     private static String[] with(String[] study, String... more) {
         List<String> all = new ArrayList<>(List.of(study));
         all.addAll(List.of(more));
