@@ -47,12 +47,13 @@ for s in s1-crosswind-headwind s1-crosswind-tailwind s2-headwind-headwind \
         s2-tailwind-tailwind; do
     runs+=("$s|$repo/scenarios/paper/$s.json|")
 done
+# fleet-300: builds before issue 19 fly it on two threads, so a baseline of theirs checks
+# that the one-thread engine gives the two-thread engine's outputs too.
 for s in random-100 random-200 random-100-5ghz random-100-unrestricted dense-60 \
-        faults-burst-latency-clock faults-link-radio signed-30 emergency-landing; do
-    runs+=("$s|$set_dir/$s.json|--threads 1")
+        faults-burst-latency-clock faults-link-radio signed-30 emergency-landing fleet-300; do
+    runs+=("$s|$set_dir/$s.json|")
 done
-runs+=("dense-60-i|$set_dir/dense-60.json|--threads 1 --protocol mbcap-i")
-runs+=("two-threads-300|$set_dir/two-threads-300.json|--threads 2")
+runs+=("dense-60-i|$set_dir/dense-60.json|--protocol mbcap-i")
 
 # Keeps what is compared: metrics.json without any wall-clock field, events.jsonl as is.
 normalise() {

@@ -82,12 +82,6 @@ public final class BenchCommand implements Callable<Integer> {
                     + "in this JVM).")
     private boolean fork;
 
-    @Option(names = "--threads", paramLabel = "1|2",
-            description = "Threads per run: 2 puts the protocol nodes' work on a second "
-                    + "thread, with the same results (default: as `run` chooses, 2 for fleets "
-                    + "of " + Simulation.TWO_THREADS_FROM + " or more on 2 or more cores).")
-    private Integer threads;
-
     /** A forked child prints its rows only, for the parent to pass on. */
     @Option(names = "--rows-only", hidden = true)
     private boolean rowsOnly;
@@ -98,9 +92,8 @@ public final class BenchCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         Optional<Protocol> p = Protocol.parse(protocol);
         if (p.isEmpty() || !(seconds > 0) || !(warmup >= 0)
-                || threads != null && (threads < 1 || threads > 2)
                 || sizes.stream().anyMatch(n -> n < 1)) {
-            err.println("mbcap-sim: bad --protocol, --seconds, --warmup, --threads or --uavs");
+            err.println("mbcap-sim: bad --protocol, --seconds, --warmup or --uavs");
             return ExitCodes.USAGE;
         }
         BenchFork children = fork ? BenchFork.ofThisJvm() : null;
@@ -112,7 +105,7 @@ public final class BenchCommand implements Callable<Integer> {
             out.println(children != null
                     ? "each size in a fresh JVM: " + String.join(" ", children.jvmArguments())
                     : "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
-            out.println("  UAVs   threads   sim s/wall s   wall s   sim s/cpu s   events/s"
+            out.println("  UAVs   sim s/wall s   wall s   sim s/cpu s   events/s"
                     + "   deliveries   peak heap   live heap   GC         steal");
             out.flush();
         }
@@ -128,8 +121,7 @@ public final class BenchCommand implements Callable<Integer> {
     private int forked(BenchFork children, int n, PrintWriter out, PrintWriter err) {
         List<String> args = List.of("--uavs", Integer.toString(n), "--seconds",
                 Double.toString(seconds), "--warmup", Double.toString(warmup), "--protocol",
-                protocol, "--seed", Long.toString(seed), "--threads",
-                Integer.toString(threadsFor(n)), "--no-fork", "--rows-only");
+                protocol, "--seed", Long.toString(seed), "--no-fork", "--rows-only");
         try {
             int code = children.run(args, line -> {
                 out.println(line);
@@ -151,36 +143,28 @@ public final class BenchCommand implements Callable<Integer> {
         }
     }
 
-    private int threadsFor(int n) {
-        return threads != null ? threads : Simulation.defaultThreads(n);
-    }
-
     private int measure(int n, Protocol p, PrintWriter out) {
-        int t = threadsFor(n);
-        warmUp(n, p, t);
+        warmUp(n, p);
         System.gc();
         resetPeaks();
-        Simulation sim = simulation(scenario(n, seconds, p, seed), t);
-        // CPU time of the threads that fly the run (this one and the worker's): on a shared
-        // host the wall figure falls with the load of others, this one much less. Both leave
-        // out the building of the fleet.
+        Simulation sim = simulation(scenario(n, seconds, p, seed));
+        // CPU time of the thread that flies the run: on a shared host the wall figure falls
+        // with the load of others, this one much less. Both leave out the building of the
+        // fleet.
         long cpuStart = CPU.getCurrentThreadCpuTime();
         Optional<String> stealFrom = HostSteal.sample();
         SimulationResult r = sim.run();
         OptionalDouble steal = HostSteal.share(stealFrom, HostSteal.sample());
-        double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart + sim.workerCpuNanos()) / 1e9;
+        double cpu = (CPU.getCurrentThreadCpuTime() - cpuStart) / 1e9;
         long peak = peakHeapBytes();
         // What the fleet needs, as against what the collector let the heap fill to.
         System.gc();
         long live = usedHeapBytes();
         Reference.reachabilityFence(sim);
-        // On two threads, the share of the simulated seconds flown with both in use.
-        String threads = t == 1 ? "1"
-                : String.format(Locale.ROOT, "2:%.0f%%", 100 * sim.shareOnTwoThreads());
         out.printf(Locale.ROOT,
-                "  %4d   %7s   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   "
+                "  %4d   %12.1f   %6.1f   %11.1f   %8.2fM   %10d   %6.0f MB   %6.0f MB   "
                         + "%-8s   %5s%n",
-                n, threads, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
+                n, r.realTimeFactor(), r.wallSeconds(), r.simulatedSeconds() / cpu,
                 r.schedulerEvents() / r.wallSeconds() / 1e6, r.channel().received(),
                 peak / 1e6, live / 1e6, BenchFork.collector(), steal.isPresent()
                         ? String.format(Locale.ROOT, "%.0f%%", 100 * steal.getAsDouble())
@@ -202,10 +186,10 @@ public final class BenchCommand implements Callable<Integer> {
      * is another seed's fleet of the same size, so what is measured is a fleet the JIT has not
      * seen, only its kind.
      */
-    private void warmUp(int n, Protocol p, int t) {
+    private void warmUp(int n, Protocol p) {
         long until = System.nanoTime() + Math.round(warmup * 1e9);
         for (long k = 1; warmup > 0 && System.nanoTime() < until; k++) {
-            simulation(scenario(n, seconds, p, seed + k), t).run();
+            simulation(scenario(n, seconds, p, seed + k)).run();
         }
     }
 
@@ -216,9 +200,9 @@ public final class BenchCommand implements Callable<Integer> {
                 Optional.of(RandomFleetSpec.paper(n)));
     }
 
-    private static Simulation simulation(Scenario s, int threads) {
+    private static Simulation simulation(Scenario s) {
         RunOptions quiet = new RunOptions(0, false, Optional.empty(), Optional.empty(),
-                () -> false, threads);
+                () -> false);
         return new Simulation(s, quiet);
     }
 

@@ -91,12 +91,6 @@ public final class RunCommand implements Callable<Integer> {
             description = "Output folder (default: mbcap-out/<scenario name>).")
     private Path out;
 
-    @Option(names = "--threads", paramLabel = "1|2", description = "Fast time: 2 puts the "
-            + "protocol nodes' work on a second thread, with the same outputs to the bit "
-            + "(default: 2 for fleets of " + Simulation.TWO_THREADS_FROM + " UAVs or more on a "
-            + "machine with 2 or more cores, else 1).")
-    private Integer threads;
-
     @Option(names = "--realtime", description = "Fly in real time on threads and the system "
             + "clock (three threads per UAV, as on a Raspberry Pi) instead of fast time.")
     private boolean realtime;
@@ -169,10 +163,6 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: " + e.getMessage());
             return ExitCodes.USAGE;
         }
-        if (threads != null && (threads < 1 || threads > 2 || realtime || viaMavlink)) {
-            err.println("mbcap-sim: --threads takes 1 or 2, in fast time only");
-            return ExitCodes.USAGE;
-        }
         if (udp && !realtime && !viaMavlink) {
             err.println("mbcap-sim: --udp needs --realtime or --via-mavlink");
             return ExitCodes.USAGE;
@@ -233,8 +223,7 @@ public final class RunCommand implements Callable<Integer> {
             int trackEvery = scenario.randomFleet().map(f -> f.uavs() > 50 ? 4 : 1).orElse(1);
             boolean beacons = scenario.randomFleet().map(f -> f.uavs() <= 10).orElse(true);
             RunOptions options = new RunOptions(trackEvery, beacons, Optional.of(events),
-                    Optional.of(this::progress), interrupted::get,
-                    threads != null ? threads : Simulation.defaultThreads(scenario));
+                    Optional.of(this::progress), interrupted::get);
             SimulationResult result;
             if (via.isPresent()) {
                 ViaMavlinkSimulation run = new ViaMavlinkSimulation(scenario, options, udp,
@@ -250,13 +239,7 @@ public final class RunCommand implements Callable<Integer> {
                 result = new RealTimeSimulation(scenario, options, udp, beaconPort,
                         controlSettings).run();
             } else {
-                Simulation sim = new Simulation(scenario, options);
-                if (sim.threads() == 2) {
-                    stdout.println("  fast time on two threads, with the same outputs as on one "
-                            + "(--threads 1)");
-                    stdout.flush();
-                }
-                result = sim.run();
+                result = new Simulation(scenario, options).run();
             }
             events.flush();
             endProgress(dir, !noReport && result.uavs().size() >= WRITING_NOTE_FROM);

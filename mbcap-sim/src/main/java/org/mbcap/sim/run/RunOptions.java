@@ -13,25 +13,9 @@ import org.mbcap.log.JsonlEventLog;
  * @param eventLog where events go, if anywhere
  * @param progress who hears about progress, if anyone
  * @param interrupted polled about every simulated second; true ends the run early
- * @param threads threads a fast-time run may fly on: 1, or 2 to put the protocol nodes' work
- *     on a second thread, with the same outputs to the bit (docs/performance.md, "Two
- *     threads")
  */
 public record RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEventLog> eventLog,
-        Optional<Progress> progress, BooleanSupplier interrupted, int threads) {
-
-    /** Checks the thread count. */
-    public RunOptions {
-        if (threads < 1 || threads > 2) {
-            throw new IllegalArgumentException("a run flies on 1 or 2 threads: " + threads);
-        }
-    }
-
-    /** As above, on one thread. */
-    public RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEventLog> eventLog,
-            Optional<Progress> progress, BooleanSupplier interrupted) {
-        this(trackEvery, recordBeacons, eventLog, progress, interrupted, 1);
-    }
+        Optional<Progress> progress, BooleanSupplier interrupted) {
 
     /** Receives progress reports, about once every two seconds of wall time. */
     @FunctionalInterface
@@ -52,11 +36,11 @@ public record RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEv
 
     /** Returns a copy with the given track recording. */
     public RunOptions withTrackEvery(int every) {
-        return new RunOptions(every, recordBeacons, eventLog, progress, interrupted, threads);
+        return new RunOptions(every, recordBeacons, eventLog, progress, interrupted);
     }
 
     /** Returns a copy recording beacons or not. */
     public RunOptions withRecordBeacons(boolean on) {
-        return new RunOptions(trackEvery, on, eventLog, progress, interrupted, threads);
+        return new RunOptions(trackEvery, on, eventLog, progress, interrupted);
     }
 }

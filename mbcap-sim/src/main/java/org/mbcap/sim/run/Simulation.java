@@ -32,10 +32,8 @@ import org.mbcap.sim.fleet.RunRecorder;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.radio.Endpoint;
-import org.mbcap.sim.radio.FrameReceivers;
 import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.FaultSpec;
-import org.mbcap.sim.scenario.RandomFleetSpec;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
@@ -46,15 +44,9 @@ import org.mbcap.sim.world.UavSetup;
  * virtual clock. Physics steps, telemetry at 4 Hz, beacons at 5 Hz, the state machine at 1 Hz
  * (each UAV with its own seeded phase) and the channel's deliveries are events; the collision
  * monitor watches ground truth every 100 ms. The same scenario and seed give the same run to
- * the bit, on one thread or on two ({@link RunOptions#threads()}).
+ * the bit.
  */
 public final class Simulation {
-
-    /**
-     * Fleets from this size fly on two threads by default: below it the hand-over between
-     * them costs more than the second core gives (docs/performance.md, "Two threads").
-     */
-    public static final int TWO_THREADS_FROM = 300;
 
     /** Ground truth is checked for collisions this often [ns]. */
     public static final long MONITOR_PERIOD = 100_000_000L;
@@ -81,17 +73,6 @@ public final class Simulation {
     private int[] takers = new int[16];
     /** Whether frames reach the inboxes through {@link #frameEnded}, a fleet-wide pass. */
     private final boolean batched;
-    /** A frame's repeat filter, dating and inbox appends, on the worker. */
-    private final FrameReceivers takeFrame = this::takeFrame;
-    /** Per UAV, the last job posted to the worker that touched its node. */
-    private final long[] lastJob;
-    /** The nodes' second thread while a two-thread run flies, else null. */
-    private NodeWorker nodeThread;
-    /** The second thread while it is in use ({@link ThreadChoice}), else null: run inline. */
-    private NodeWorker worker;
-    private ThreadChoice choice = new ThreadChoice(false);
-    private long secondStartedAt;
-    private long workerCpuNanos;
     private int flying;
     private boolean interrupted;
     private long wallStart;
@@ -129,16 +110,8 @@ public final class Simulation {
                 SimUav[] self = new SimUav[1];
                 int index = i;
                 ProtocolListener events = e -> {
-                    EventScheduler.Task record = t -> {
-                        recorder.onProtocolEvent(self[0], e);
-                        faults.onProtocolEvent(e);
-                    };
-                    if (worker != null && !worker.isCurrentThread()) {
-                        // The recorder is the worker's: it records in schedule order.
-                        worker.post(record, scheduler.now());
-                    } else {
-                        record.run(scheduler.now());
-                    }
+                    recorder.onProtocolEvent(self[0], e);
+                    faults.onProtocolEvent(e);
                 };
                 long id = s.id();
                 Copter seen = scenario.faults().linkDrop().filter(o -> o.uav() == id).isPresent()
@@ -168,9 +141,8 @@ public final class Simulation {
         // Every UAV attached in order, so a channel index is the UAV's index.
         this.batched = !faulty && !anyVerifies && repeats != null && attached == uavs.size();
         if (batched) {
-            channel.deliverFramesTo(this::frameEnded);
+            channel.deliverFramesTo(this::takeFrame);
         }
-        this.lastJob = new long[uavs.size()];
         this.monitor = CollisionMonitor.paper(ids);
         monitor.onClose(recorder::onCollision);
         schedule(params);
@@ -179,48 +151,24 @@ public final class Simulation {
     private void schedule(MbcapParams params) {
         long dtNanos = Math.round(scenario.physicsStep() * 1e9);
         double dt = dtNanos / 1e9;
-        int half = uavs.size() / 2;
-        EventScheduler.Task secondHalf = now -> advance(half, uavs.size(), now, dt);
-        scheduler.every(dtNanos, dtNanos, Phase.PHYSICS, now -> {
-            awaitNodes();
-            if (worker == null) {
-                advance(0, uavs.size(), now, dt);
-            } else {
-                // Each copter's step touches that copter only: half of them on each thread.
-                worker.post(secondHalf, now);
-                advance(0, half, now, dt);
-                worker.awaitAll();
-            }
-        });
+        scheduler.every(dtNanos, dtNanos, Phase.PHYSICS, now -> advance(now, dt));
         for (int index = 0; index < uavs.size(); index++) {
             SimUav u = uavs.get(index);
             int k = index;
             RandomGenerator phase = streams.stream("phase", u.id());
             long start = Math.round(u.setup().startDelay() * 1e9);
-            scheduler.at(start, Phase.PHYSICS, now -> {
-                awaitNodes();
-                takeOff(u, now);
-            });
+            scheduler.at(start, Phase.PHYSICS, now -> takeOff(u, now));
             long telemetryPeriod = u.copter().config().telemetryPeriodNanos();
-            EventScheduler.Task telemetry = now -> {
-                u.copter().sample(now);
-                u.sample(seconds(now), options.trackEvery());
-            };
             scheduler.every(start + phase.nextLong(telemetryPeriod), telemetryPeriod,
                     Phase.TELEMETRY, now -> {
-                        // Writes the node's motion, which its detector step reads, and the
-                        // copter's clock, which the step's commands are dated by.
-                        awaitUav(k);
-                        telemetry.run(now);
+                        u.copter().sample(now);
+                        u.sample(seconds(now), options.trackEvery());
                     });
             if (u.node().isPresent()) {
                 UavNode node = u.node().orElseThrow();
                 long beaconPeriod = params.beaconPeriodNanos();
                 scheduler.every(start + phase.nextLong(beaconPeriod), beaconPeriod,
                         Phase.BEACONING, now -> {
-                            // Reads the state its detector step writes, and writes the own
-                            // prediction that the step reads.
-                            awaitUav(k);
                             node.stepBeaconing(now);
                             if (options.recordBeacons()) {
                                 u.recordPrediction(this::seconds);
@@ -228,67 +176,24 @@ public final class Simulation {
                         });
                 long checkPeriod = params.riskCheckPeriodNanos();
                 Consumer<Listener> arrivals = l -> inbox.drainTo(k, l);
-                EventScheduler.Task detector = now -> {
-                    node.receive(arrivals);
-                    node.stepDetector(faulty ? now + faults.clockOffset(k, now) : now);
-                };
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
-                        Phase.DETECTOR, now -> onNode(k, detector, now));
+                        Phase.DETECTOR, now -> {
+                            node.receive(arrivals);
+                            node.stepDetector(faulty ? now + faults.clockOffset(k, now) : now);
+                        });
             }
         }
         scheduler.every(MONITOR_PERIOD, MONITOR_PERIOD, Phase.MONITOR, now -> {
-            if (worker == null) {
-                observe(now);
-            } else {
-                worker.post(this::observe, now);
-            }
+            observe(now);
             if (now % SECOND == 0) {
-                awaitNodes();
                 everySecond(now);
             }
         });
     }
 
-    /*
-     * On two threads (docs/performance.md, "Two threads") the worker runs, in schedule order: each
-     * detector step with the drain of its inbox, each frame's repeat filter, dating and appends to
-     * the inboxes, the monitor, the recorder's protocol events, and half of each physics step. The
-     * scheduler's thread keeps the event queue, the channel, telemetry, beaconing and the other
-     * half of the physics. It waits for the worker before what reads or writes the worker's state:
-     * before a UAV's telemetry sample or beacon, for that UAV's last detector step (which reads its
-     * motion and own prediction, writes its state and queues commands dated by the copter's clock);
-     * before physics (which applies the commands), take-off and the end-of-second checks, for
-     * everything. A command changes nothing a copter shows until a physics step applies it, and
-     * between physics steps the bodies stand still, so the channel and the monitor may read the
-     * fleet on either thread.
-     */
-
-    private void advance(int from, int to, long now, double dt) {
-        for (int i = from; i < to; i++) {
+    private void advance(long now, double dt) {
+        for (int i = 0; i < uavs.size(); i++) {
             uavs.get(i).copter().advance(now, dt);
-        }
-    }
-
-    /** Runs {@code task} of UAV {@code k} now, or posts it to the worker. */
-    private void onNode(int k, EventScheduler.Task task, long now) {
-        if (worker == null) {
-            task.run(now);
-        } else {
-            lastJob[k] = worker.post(task, now);
-        }
-    }
-
-    /** Waits until the worker has run UAV {@code k}'s last detector step, if there is one. */
-    private void awaitUav(int k) {
-        if (worker != null) {
-            worker.awaitDone(lastJob[k]);
-        }
-    }
-
-    /** Waits until the worker has run everything posted, if there is a worker. */
-    private void awaitNodes() {
-        if (worker != null) {
-            worker.awaitAll();
         }
     }
 
@@ -390,17 +295,6 @@ public final class Simulation {
      * The end of a frame, for a run without faults or signatures: the same as {@link
      * #deliver} to each receiver in turn, in one pass over them.
      */
-    private void frameEnded(long from, byte[] data, int length, long now, int[] receivers,
-            int count) {
-        if (worker != null) {
-            // Nothing on this thread reads the repeat filter, the dating or the inboxes, and
-            // a frame's bytes are its own (the channel copies each datagram it is given).
-            worker.post(takeFrame, from, data, length, now, receivers, count);
-        } else {
-            takeFrame(from, data, length, now, receivers, count);
-        }
-    }
-
     private void takeFrame(long from, byte[] data, int length, long now, int[] receivers,
             int count) {
         if (takers.length < count) {
@@ -450,12 +344,6 @@ public final class Simulation {
     }
 
     private void everySecond(long now) {
-        if (nodeThread != null) {
-            // Every job has run: the work may move between the threads here.
-            long wall = System.nanoTime();
-            worker = choice.second(wall - secondStartedAt) ? nodeThread : null;
-            secondStartedAt = wall;
-        }
         boolean allDone = uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
         if (allDone || options.interrupted().getAsBoolean()) {
             interrupted = !allDone;
@@ -479,26 +367,7 @@ public final class Simulation {
     public SimulationResult run() {
         wallStart = System.nanoTime();
         lastProgress = wallStart;
-        // Faults draw from their streams in events of both kinds, and signed beacons are
-        // checked per receiver on arrival: such runs fly on one thread.
-        boolean twoThreads = threads() == 2;
-        if (twoThreads) {
-            nodeThread = new NodeWorker("mbcap-nodes");
-            worker = nodeThread;
-            choice = new ThreadChoice(true);
-            secondStartedAt = wallStart;
-        }
-        try {
-            scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
-            awaitNodes();
-        } finally {
-            if (twoThreads) {
-                worker = null;
-                nodeThread.close();
-                workerCpuNanos = nodeThread.cpuNanos();
-                nodeThread = null;
-            }
-        }
+        scheduler.runUntil(Math.round(scenario.timeLimit() * 1e9));
         long end = scheduler.now();
         double t = seconds(end);
         for (int i = 0; i < uavs.size(); i++) {
@@ -507,40 +376,6 @@ public final class Simulation {
         }
         return SimulationResult.close(scenario, uavs, monitor, channel.stats(),
                 recorder.markers(), t, wallStart, interrupted, scheduler.executed());
-    }
-
-    /** Returns the threads a fast-time run of {@code scenario} flies on by default. */
-    public static int defaultThreads(Scenario scenario) {
-        return defaultThreads(scenario.randomFleet().map(RandomFleetSpec::uavs)
-                .orElse(scenario.uavs().size()));
-    }
-
-    /** Returns the threads a fast-time run of {@code uavs} UAVs flies on by default. */
-    public static int defaultThreads(int uavs) {
-        return uavs >= TWO_THREADS_FROM && Runtime.getRuntime().availableProcessors() >= 2
-                ? 2 : 1;
-    }
-
-    /**
-     * Returns the threads this run flies on: those its options ask for, except that runs with
-     * faults or signed beacons fly on one.
-     */
-    public int threads() {
-        return options.threads() == 2 && batched ? 2 : 1;
-    }
-
-    /**
-     * Returns the share of the simulated seconds flown with the second thread in use, 0 to 1:
-     * a two-thread run moves its work back to one thread while that is faster ({@link
-     * ThreadChoice}).
-     */
-    public double shareOnTwoThreads() {
-        return choice.shareOnTwo();
-    }
-
-    /** Returns the CPU time of the second thread, after a two-thread run [ns]; else 0. */
-    public long workerCpuNanos() {
-        return workerCpuNanos;
     }
 
     private double seconds(long nanos) {

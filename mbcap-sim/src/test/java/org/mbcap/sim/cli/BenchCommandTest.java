@@ -17,42 +17,27 @@ class BenchCommandTest {
         // a run shorter than one shows no steal figure at all ("-").
         CliRun o = run("bench", "--uavs", "10,20", "--seconds", "3000", "--warmup", "1",
                 "--no-fork");
-        CliRun two = run("bench", "--uavs", "10,20", "--seconds", "3000", "--warmup", "1",
-                "--no-fork", "--threads", "2");
-        assertThat(two.code()).as(two.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains(
                 "mbcap-e, seed 1, 3000 s simulated per size after at least 1 s (wall) of "
                         + "warm-up on other seeds",
                 "in this JVM (--no-fork), " + BenchFork.collector() + " collector");
         List<String> rows = rows(o);
-        List<String> twoRows = rows(two);
         assertThat(rows).hasSize(2);
-        assertThat(twoRows).hasSize(2);
         for (int i = 0; i < 2; i++) {
             String[] f = rows.get(i).trim().split("\\s+");
             assertThat(Integer.parseInt(f[0])).isEqualTo(i == 0 ? 10 : 20);
-            // Small fleets fly on one thread unless asked.
-            assertThat(f[1]).as("threads").isEqualTo("1");
-            double wallRate = Double.parseDouble(f[2]);
-            double cpuRate = Double.parseDouble(f[4]);
+            double wallRate = Double.parseDouble(f[1]);
+            double cpuRate = Double.parseDouble(f[3]);
             assertThat(wallRate).as(Arrays.toString(f)).isGreaterThan(1);
             // One thread flies the run, timed over the same span: it cannot have used much
             // more CPU than wall time (the two clocks differ by microseconds here).
             assertThat(cpuRate).as(Arrays.toString(f)).isGreaterThan(wallRate * 0.8);
-            assertThat(Long.parseLong(f[6])).as("deliveries").isPositive();
-            assertThat(Double.parseDouble(f[7])).as("peak heap").isPositive();
-            assertThat(Double.parseDouble(f[9])).as("live heap").isPositive();
-            assertThat(f[11]).isEqualTo(BenchFork.collector());
-            assertThat(f[12]).as("steal").matches("\\d+%");
-            String[] g = twoRows.get(i).trim().split("\\s+");
-            // Two threads, and the share of the simulated seconds flown with both in use.
-            assertThat(g[1]).as("threads").matches("2:\\d+%");
-            // The same fleet on two threads: the same run, frame for frame.
-            assertThat(g[6]).as("deliveries on two threads").isEqualTo(f[6]);
-            // Two threads' CPU over the same wall span: at most about twice the wall time.
-            assertThat(Double.parseDouble(g[4])).as(Arrays.toString(g))
-                    .isGreaterThan(Double.parseDouble(g[2]) * 0.4);
+            assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
+            assertThat(Double.parseDouble(f[6])).as("peak heap").isPositive();
+            assertThat(Double.parseDouble(f[8])).as("live heap").isPositive();
+            assertThat(f[10]).isEqualTo(BenchFork.collector());
+            assertThat(f[11]).as("steal").matches("\\d+%");
         }
     }
 
@@ -68,10 +53,10 @@ class BenchCommandTest {
         assertThat(rows).as(o.out()).hasSize(1);
         String[] f = rows.get(0).trim().split("\\s+");
         assertThat(f[0]).isEqualTo("12");
-        assertThat(Long.parseLong(f[6])).as("deliveries").isPositive();
+        assertThat(Long.parseLong(f[5])).as("deliveries").isPositive();
         // Reported by the child from its own collector beans: it did run on Parallel GC.
-        assertThat(f[11]).isEqualTo("Parallel");
-        assertThat(f[12]).as("steal").matches("\\d+%");
+        assertThat(f[10]).isEqualTo("Parallel");
+        assertThat(f[11]).as("steal").matches("\\d+%");
     }
 
     @Test
@@ -106,13 +91,6 @@ class BenchCommandTest {
     void refusesANegativeWarmUp() {
         CliRun o = run("bench", "--uavs", "3", "--warmup", "-1");
         assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
-        assertThat(o.err()).contains("bad --protocol, --seconds, --warmup, --threads or --uavs");
-    }
-
-    @Test
-    void refusesAThreadCountOtherThanOneOrTwo() {
-        CliRun o = run("bench", "--uavs", "3", "--threads", "3");
-        assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
-        assertThat(o.err()).contains("--threads");
+        assertThat(o.err()).contains("bad --protocol, --seconds, --warmup or --uavs");
     }
 }

@@ -87,17 +87,9 @@ class RunCommandTest {
                 .code()).isZero();
         assertThat(run("run", scenario, "--seed", "8", "--no-report", "--out", c.toString())
                 .code()).isZero();
-        Path two = dir.resolve("two");
-        CliRun onTwo = run("run", scenario, "--seed", "7", "--no-report", "--threads", "2",
-                "--out", two.toString());
-        assertThat(onTwo.code()).isZero();
-        assertThat(onTwo.out()).contains("fast time on two threads");
-        assertThat(run("run", scenario, "--seed", "7", "--no-report", "--out", a.toString())
-                .out()).doesNotContain("two threads");
         for (String f : new String[] {"metrics.json", "events.jsonl"}) {
             assertThat(Files.readAllBytes(a.resolve(f))).as(f)
-                    .isEqualTo(Files.readAllBytes(b.resolve(f)))
-                    .isEqualTo(Files.readAllBytes(two.resolve(f)));
+                    .isEqualTo(Files.readAllBytes(b.resolve(f)));
         }
         assertThat(Files.readAllBytes(c.resolve("events.jsonl")))
                 .isNotEqualTo(Files.readAllBytes(a.resolve("events.jsonl")));
@@ -121,17 +113,6 @@ class RunCommandTest {
         assertThat(o.err()).contains("bad.json: uavs[0].speed: must be within 0-15 m/s, was 20")
                 .contains("scenarios/README.md");
         assertThat(dir.resolve("o")).doesNotExist();
-    }
-
-    @Test
-    void threadsAreForFastTimeOnlyAndOneOrTwo(@TempDir Path dir) {
-        for (String[] args : new String[][] {{"--threads", "3"}, {"--threads", "2",
-                "--realtime"}}) {
-            CliRun o = run(concat(new String[] {"run", "--demo", "--out", dir.toString()},
-                    args));
-            assertThat(o.code()).as(String.join(" ", args)).isEqualTo(ExitCodes.USAGE);
-            assertThat(o.err()).contains("--threads takes 1 or 2, in fast time only");
-        }
     }
 
     private static String[] concat(String[] a, String[] b) {

@@ -92,51 +92,20 @@ class SimulationTest {
         assertThat(c.events()).isNotEqualTo(a.events());
     }
 
-    @Test
-    void aRunOnTwoThreadsIsTheSameRunToTheBit() throws Exception {
-        // Dense enough that most UAVs meet: risks, stops, moving aside, overtaking, the monitor
-        // and the recorder all see work, on whichever thread the run gives them.
-        Scenario dense = randomFleet("rf-dense", 5, 600,
-                new RandomFleetSpec(60, 1500, 100, 250, 500, 0.75, 12, 30, 10));
-        Run one = runWithEvents(dense, 1);
-        Run two = runWithEvents(dense, 2);
-        assertThat(one.metrics().fleet().risksDetected()).isGreaterThan(20);
-        assertThat(one.events().lines().filter(l -> l.contains("\"state\"")).count())
-                .isGreaterThan(50);
-        assertThat(one.workerCpuNanos()).isZero();
-        assertThat(two.workerCpuNanos()).as("the second thread ran").isPositive();
-        // The run tries one thread after 30 s (ThreadChoice): the work moved between the
-        // threads mid-run at least once, and the outputs must not show it.
-        assertThat(two.shareOnTwo()).isStrictlyBetween(0.0, 1.0);
-        // Line by line first: a difference then names the first event that moved.
-        assertThat(two.events().lines().toList())
-                .containsExactlyElementsOf(one.events().lines().toList());
-        assertThat(two.metrics()).isEqualTo(one.metrics());
-        Run faceToFace = runWithEvents(example("face-to-face"), 2);
-        assertThat(faceToFace.events()).isEqualTo(runWithEvents(example("face-to-face"), 1)
-                .events());
-    }
-
-    private record Run(RunMetrics metrics, String events, long workerCpuNanos,
-            double shareOnTwo) {
+    private record Run(RunMetrics metrics, String events) {
     }
 
     private static Run runWithEvents(Scenario s) throws Exception {
-        return runWithEvents(s, 1);
-    }
-
-    private static Run runWithEvents(Scenario s, int threads) throws Exception {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         RunMetrics m;
         Simulation sim;
         try (JsonlEventLog log = new JsonlEventLog(bytes, 0, JsonlEventLog.Flush.BUFFERED)) {
             RunOptions o = new RunOptions(1, true, Optional.of(log), Optional.empty(),
-                    () -> false, threads);
+                    () -> false);
             sim = new Simulation(s, o);
             m = RunMetrics.of(sim.run());
         }
-        return new Run(m, bytes.toString(StandardCharsets.UTF_8), sim.workerCpuNanos(),
-                sim.shareOnTwoThreads());
+        return new Run(m, bytes.toString(StandardCharsets.UTF_8));
     }
 
     /** The random-fleet example under MBCAP-e with another fleet, seed and time limit. */
