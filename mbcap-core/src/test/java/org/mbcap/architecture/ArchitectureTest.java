@@ -10,8 +10,10 @@ import com.tngtech.archunit.lang.ArchRule;
 
 /**
  * Keeps the protocol pure (ARCHITECTURE.md): no clock reads, no sleeping and no sockets in
- * {@code protocol} and {@code beacon}; the core knows nothing of the simulator, the deployment
- * jar or the companion; the packages form no cycle.
+ * {@code protocol} and {@code beacon}; no locks, atomics, volatile fields or threads in
+ * {@code protocol} (the node serialises a UAV's inputs, the rules are a plain function); the
+ * packages form no cycle. That the core knows nothing of the simulator, the deployment jar or
+ * the companion Maven already keeps: they are not on its classpath.
  */
 @AnalyzeClasses(packages = "org.mbcap", importOptions = ImportOption.DoNotIncludeTests.class)
 class ArchitectureTest {
@@ -46,11 +48,7 @@ class ArchitectureTest {
                     "org.mbcap.net..");
 
     @ArchTest
-    static final ArchRule coreKnowsNoApplication = noClasses()
-            .that().resideInAPackage("org.mbcap..")
-            .should().dependOnClassesThat().resideInAnyPackage("org.mbcap.sim..",
-                    "org.mbcap.uav..", "org.mbcap.companion..")
-            .because("dependencies point core <- uav <- sim, core <- companion");
+    static final ArchRule protocolUsesNoConcurrency = ProtocolConcurrency.RULE;
 
     @ArchTest
     static final ArchRule packagesFormNoCycle = slices()

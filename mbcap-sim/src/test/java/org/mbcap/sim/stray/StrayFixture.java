@@ -1,0 +1,5 @@
+package org.mbcap.sim.stray;
+
+/** A deliberate violation for {@code SimLayersTest}: a package the layering does not name. */
+public final class StrayFixture {
+}
