@@ -74,10 +74,4 @@ public record Beacon(long senderId, int event, ProtocolState state, boolean land
     public static boolean isNewerEvent(int candidate, int reference) {
         return (short) (candidate - reference) > 0;
     }
-
-    /** Returns a copy with another age, as a resend of the same prediction would carry. */
-    public Beacon withAge(long newAgeNanos) {
-        return new Beacon(senderId, event, state, landing, idAvoiding, plannedSpeed, speed,
-                newAgeNanos, points);
-    }
 }

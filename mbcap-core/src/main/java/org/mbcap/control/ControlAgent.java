@@ -32,7 +32,7 @@ import org.mbcap.runtime.UavNode;
  * <pre>{@code
  * ControlSocket socket = ControlSocket.open(broadcast, ControlProtocol.DEFAULT_PORT);
  * ControlAgent agent = new ControlAgent(new AgentSetup(id, copter, Optional.of(node), plan,
- *         Experiment.direct(copter, plannedSpeed), false, version),
+ *         experiment, false, version),
  *         ControlSecurity.signed(FleetKey.read(keyFile)), socket, clock, InstantSource.system());
  * ControlEndpoint endpoint = ControlEndpoint.start(socket, List.of(agent), clock);
  * // ... fly; endpoint.close() on shutdown

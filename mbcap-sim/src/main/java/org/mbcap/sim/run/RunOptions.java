@@ -33,14 +33,4 @@ public record RunOptions(int trackEvery, boolean recordBeacons, Optional<JsonlEv
     public static RunOptions quiet() {
         return new RunOptions(1, true, Optional.empty(), Optional.empty(), () -> false);
     }
-
-    /** Returns a copy with the given track recording. */
-    public RunOptions withTrackEvery(int every) {
-        return new RunOptions(every, recordBeacons, eventLog, progress, interrupted);
-    }
-
-    /** Returns a copy recording beacons or not. */
-    public RunOptions withRecordBeacons(boolean on) {
-        return new RunOptions(trackEvery, on, eventLog, progress, interrupted);
-    }
 }

@@ -100,27 +100,6 @@ public record Scenario(String source, String name, String description, long seed
                 faults, beaconAuth);
     }
 
-    /** Returns a copy with another wind. */
-    public Scenario withWind(Wind newWind) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, newWind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth);
-    }
-
-    /** Returns a copy with other UAVs. */
-    public Scenario withUavs(List<UavSpec> newUavs) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, copterParams, newUavs,
-                randomFleet, faults, beaconAuth);
-    }
-
-    /** Returns a copy setting ArduPilot parameters on every copter. */
-    public Scenario withCopterParams(Map<String, Double> params) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet,
-                faults, beaconAuth);
-    }
-
     /** Returns a copy injecting {@code newFaults}. */
     public Scenario withFaults(FaultSpec newFaults) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
@@ -128,24 +107,10 @@ public record Scenario(String source, String name, String description, long seed
                 randomFleet, newFaults, beaconAuth);
     }
 
-    /** Returns a copy with beacons signed as {@code auth} says. */
-    public Scenario withBeaconAuth(BeaconAuthSpec auth) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
-                randomFleet, faults, auth);
-    }
-
     /** Returns a copy with another GPS error on every UAV. */
     public Scenario withGpsError(GpsErrorModel newGpsError) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, newGpsError, copterParams, uavs,
                 randomFleet, faults, beaconAuth);
-    }
-
-    /** Returns a copy with another channel. */
-    public Scenario withChannel(ChannelConfig newChannel) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, newChannel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth);
     }
 }
