@@ -116,39 +116,11 @@ public record Scenario(String source, String name, String description, long seed
                 faults, beaconAuth, vehicle);
     }
 
-    /** Returns a copy with another wind. */
-    public Scenario withWind(Wind newWind) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, newWind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth, vehicle);
-    }
-
-    /** Returns a copy with other UAVs. */
-    public Scenario withUavs(List<UavSpec> newUavs) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, copterParams, newUavs,
-                randomFleet, faults, beaconAuth, vehicle);
-    }
-
-    /** Returns a copy setting ArduPilot parameters on every copter. */
-    public Scenario withCopterParams(Map<String, Double> params) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, params, uavs, randomFleet,
-                faults, beaconAuth, vehicle);
-    }
-
     /** Returns a copy injecting {@code newFaults}. */
     public Scenario withFaults(FaultSpec newFaults) {
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
                 randomFleet, newFaults, beaconAuth, vehicle);
-    }
-
-    /** Returns a copy with beacons signed as {@code auth} says. */
-    public Scenario withBeaconAuth(BeaconAuthSpec auth) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
-                randomFleet, faults, auth, vehicle);
     }
 
     /** Returns a copy with another GPS error on every UAV. */
@@ -163,12 +135,5 @@ public record Scenario(String source, String name, String description, long seed
         return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
                 timeLimit, physicsStep, channel, wind, gpsError, copterParams, uavs,
                 randomFleet, faults, beaconAuth, profile);
-    }
-
-    /** Returns a copy with another channel. */
-    public Scenario withChannel(ChannelConfig newChannel) {
-        return new Scenario(source, name, description, seed, protocol, paramOverrides, origin,
-                timeLimit, physicsStep, newChannel, wind, gpsError, copterParams,
-                uavs, randomFleet, faults, beaconAuth, vehicle);
     }
 }
