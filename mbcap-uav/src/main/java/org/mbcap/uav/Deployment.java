@@ -301,19 +301,30 @@ public final class Deployment {
                 return stoppedOr(ExitCodes.UNAVAILABLE, notReady.get());
             }
             GeoPoint home = copter.home().orElseThrow();
-            UtmProjection projection = copter.projection().orElseThrow();
             Mission mission = settings.mission();
-            FlightPlan plan = FlightPlans.from(new Mission(Optional.of(home), mission.items(),
-                    mission.plannedSpeed()), projection, home.altitude(),
-                    settings.config().rtlAltitude());
-            double speed = mission.plannedSpeed().orElse(settings.config().plannedSpeed());
-            recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
-                    "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
-                    projection.toString());
+            // Before anything is planned or sent: a mission from another continent cannot
+            // even be projected into the home's UTM plane.
             Optional<String> refused = preflight(mission, home);
             if (refused.isPresent()) {
                 return stoppedOr(ExitCodes.PREFLIGHT_REFUSED, refused.get());
             }
+            UtmProjection projection = copter.projection().orElseThrow();
+            FlightPlan plan;
+            try {
+                plan = FlightPlans.from(new Mission(Optional.of(home), mission.items(),
+                        mission.plannedSpeed()), projection, home.altitude(),
+                        settings.config().rtlAltitude());
+            } catch (IllegalArgumentException farOff) {
+                String why = "the mission cannot be flown from this home (" + projection
+                        + "): " + farOff.getMessage();
+                status(why);
+                return stoppedOr(ExitCodes.BAD_INPUT, why);
+            }
+            double speed = mission.plannedSpeed().orElse(settings.config().plannedSpeed());
+            recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
+                    "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
+                    projection.toString());
+
             if (!upload(MissionItems.forUpload(mission, home))) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }

@@ -139,7 +139,7 @@ public final class FlightSteps {
      */
     public Optional<String> awaitCanFly(MavlinkCopter copter, double timeoutSeconds) {
         long start = clock.nanoTime();
-        Reporter reporter = new Reporter(start);
+        Reporter reporter = new Reporter(start, REPORT_SECONDS);
         boolean ok = await(() -> {
             if (copter.ekfPositionOk()) {
                 return true;
@@ -173,7 +173,8 @@ public final class FlightSteps {
         long start = clock.nanoTime();
         long deadline = startupTimeout > 0 ? start + nanos(startupTimeout) : Long.MAX_VALUE;
         copter.setSpeed(speed);  // planned; sent once AUTO has started (MavlinkCopter)
-        Reporter reporter = new Reporter(start);
+        // The first refusal is shown at once: a person sees why nothing happens.
+        Reporter reporter = new Reporter(start, 0);
         while (true) {
             long attempt = clock.nanoTime();
             Optional<String> refusal = armedAndTakingOff(copter, altitude);
@@ -373,9 +374,10 @@ public final class FlightSteps {
         private final long start;
         private long next;
 
-        Reporter(long start) {
+        /** Reports from {@code firstAfter} s after {@code start} on. */
+        Reporter(long start, double firstAfter) {
             this.start = start;
-            this.next = start + nanos(REPORT_SECONDS);
+            this.next = start + nanos(firstAfter);
         }
 
         void report(MavlinkCopter copter, String fallback) {

@@ -103,6 +103,9 @@ class UavJarIT {
                     "--fleet-key", keyFile.toString(), "--require-auth", "--control-port",
                     Integer.toString(controlPort)).start();
             Thread beaconReader = readBeacons(listener);
+            assertThat(TestVehicle.await(30, () -> out(dir).contains("flight controller link "
+                    + "up"))).as(out(dir)).isTrue();
+            long linkUpAt = System.nanoTime();
 
             // The mission goes up as ArduCopter asks for it (MISSION_REQUEST, 8 items).
             assertThat(vehicle.awaitEvent("uploaded 8 plain_requests 8 int_requests 0", 30))
@@ -145,8 +148,12 @@ class UavJarIT {
                     instanceof Ack a && a.requestId() == 77 && a.outcome() == Outcome.DONE))
                     .as("setup acknowledged; jar says: %s", out(dir)).isTrue();
 
-            // The flight controller falls silent for 5 s: the jar reports the lost link (no
-            // heartbeat for 3 s) and carries on once it is back.
+            // Once the link is steady (five heartbeats in a row, 1 Hz here; before that a
+            // boot gap of a real autopilot is tolerated) the flight controller falls silent
+            // for 5 s: the jar reports the lost link (no heartbeat for 3 s) and carries on
+            // once it is back.
+            long steadyAt = linkUpAt + TimeUnit.SECONDS.toNanos(6);
+            Thread.sleep(Math.max(0, (steadyAt - System.nanoTime()) / 1_000_000));
             vehicle.send("silent 5");
             assertThat(TestVehicle.await(8, () -> out(dir).contains("flight controller link "
                     + "LOST: no heartbeat for 3."))).as(out(dir)).isTrue();
@@ -203,6 +210,156 @@ class UavJarIT {
         JsonNode run = json.readTree(logs.resolve("run.json").toFile());
         assertThat(run.get("uav").asLong()).isEqualTo(UAV_ID);
         assertThat(run.get("protocol").isObject()).isTrue();
+    }
+
+    private static Path quadMission() {
+        return ScriptedVehicle.moduleDir().resolveSibling(
+                "scenarios/examples/missions/quad.waypoints");
+    }
+
+    private ProcessBuilder autostart(Path dir, int fcPort, String... more) {
+        List<String> args = new ArrayList<>(List.of("--fc", "tcp:127.0.0.1:" + fcPort,
+                "--mission", quadMission().toString(), "--broadcast", "127.255.255.255:"
+                        + freeUdp(), "--id", Long.toString(UAV_ID), "--log",
+                dir.resolve("logs").toString(), "--insecure", "--control-port",
+                Integer.toString(freeUdp()), "--autostart"));
+        args.addAll(List.of(more));
+        return java(dir, args.toArray(String[]::new));
+    }
+
+    private static int freeUdp() {
+        try {
+            return ScriptedVehicle.freeUdpPort();
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    /**
+     * Issue 17 §1, 6, 7: a starting autopilot refuses the first arms ("PreArm: Need 3D Fix");
+     * the jar tries again, shows why, takes off, sends the planned speed once AUTO has
+     * started (refused before it by ArduCopter 4.x), flies the mission, lands, and closes its
+     * logs cleanly, path.csv complete. About 40 s.
+     */
+    @Test
+    void aFullFlightWaitsThroughPreArmRefusalsAndEndsCleanly(@TempDir Path dir)
+            throws Exception {
+        int fcPort = ScriptedVehicle.freeTcpPort();
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, HOME);
+        vehicle.send("prearm 3 PreArm: Need 3D Fix");
+        vehicle.send("ekf 831");
+        assertThat(vehicle.awaitEvent("ekf 831", 5)).isPresent();
+        jar = autostart(dir, fcPort).start();
+        assertThat(jar.waitFor(150, TimeUnit.SECONDS)).as(out(dir)).isTrue();
+        assertThat(jar.exitValue()).as(out(dir)).isEqualTo(ExitCodes.OK);
+
+        assertThat(vehicle.events("arm_refused")).hasSize(3);
+        assertThat(vehicle.events("armed True")).hasSize(1);
+        assertThat(vehicle.events("speed")).isNotEmpty()
+                .allMatch(e -> e.equals("speed 5.0 0 AUTO"));
+        assertThat(vehicle.events("landed_disarmed")).hasSize(1);
+        // Never a disarm from the jar (the copter disarmed itself on the ground).
+        assertThat(vehicle.events("armed False")).isEmpty();
+        String said = out(dir);
+        assertThat(said).contains("mbcap-uav: waiting for the autopilot: PreArm: Need 3D Fix (")
+                .contains("mbcap-uav: landed and disarmed").contains("(exit 0)")
+                .doesNotContain("ClosedByInterrupt").doesNotContain("cannot write")
+                .doesNotContain("cannot close the logs").doesNotContain("Exception");
+
+        Path logs = dir.resolve("logs");
+        ObjectMapper json = new ObjectMapper();
+        List<JsonNode> events = new ArrayList<>();
+        for (String line : lines(logs.resolve("events.jsonl"))) {
+            events.add(json.readTree(line));
+        }
+        assertThat(events).anyMatch(e -> e.get("event").asText().equals("statustext")
+                && e.get("text").asText().equals("PreArm: Need 3D Fix"));
+        JsonNode last = events.get(events.size() - 1);
+        assertThat(last.get("event").asText()).isEqualTo("shutdown");
+        assertThat(last.get("exit_code").asInt()).isZero();
+        List<String> path = lines(logs.resolve("path.csv"));
+        for (String row : path.subList(1, path.size())) {
+            assertThat(row.split(",", -1)).as(row).hasSize(10);
+        }
+        assertThat(path.get(path.size() - 1)).contains(",false,");
+        assertThat(path).anyMatch(r -> r.contains(",AUTO,true,"));
+    }
+
+    /**
+     * Issue 17 §6: a flight controller that reboots in flight is reported as that, and the
+     * jar exits 6, not "landed and disarmed (exit 0)". About 25 s.
+     */
+    @Test
+    void aRebootInFlightIsReportedAndExitsSix(@TempDir Path dir) throws Exception {
+        int fcPort = ScriptedVehicle.freeTcpPort();
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, HOME);
+        vehicle.send("ekf 831");
+        assertThat(vehicle.awaitEvent("ekf 831", 5)).isPresent();
+        jar = autostart(dir, fcPort).start();
+        assertThat(TestVehicle.await(60, () -> out(dir).contains("flying the mission in AUTO")))
+                .as(out(dir)).isTrue();
+        Thread.sleep(2000);  // a few SYSTEM_TIMEs of the flight
+        vehicle.send("reboot");
+        assertThat(jar.waitFor(60, TimeUnit.SECONDS)).as(out(dir)).isTrue();
+        assertThat(jar.exitValue()).as(out(dir)).isEqualTo(ExitCodes.FLIGHT_FAILED);
+        assertThat(out(dir)).contains("the flight controller REBOOTED")
+                .contains("mbcap-uav: the flight controller rebooted in flight")
+                .contains("(exit 6)").doesNotContain("landed and disarmed");
+        assertThat(String.join("\n", lines(dir.resolve("logs").resolve("events.jsonl"))))
+                .contains("\"event\":\"fc_rebooted\"").contains("\"event\":\"flight_failed\"");
+    }
+
+    /**
+     * Issue 17 §5: --autostart on a copter already flying its mission is refused before
+     * anything is sent to it: no upload, no mode change, no take-off, no disarm. Exit 5.
+     */
+    @Test
+    void aCopterAlreadyFlyingIsRefusedAndLeftAlone(@TempDir Path dir) throws Exception {
+        int fcPort = ScriptedVehicle.freeTcpPort();
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, HOME);
+        vehicle.send("fly 30 3");
+        assertThat(vehicle.awaitEvent("flying", 5)).isPresent();
+        jar = autostart(dir, fcPort).start();
+        assertThat(jar.waitFor(60, TimeUnit.SECONDS)).as(out(dir)).isTrue();
+        assertThat(jar.exitValue()).as(out(dir)).isEqualTo(ExitCodes.PREFLIGHT_REFUSED);
+        assertThat(out(dir)).contains("mbcap-uav: refused to start: the copter is armed "
+                + "already (mode AUTO): land and disarm it first").contains("(exit 5)");
+        assertThat(vehicle.events("upload_count")).isEmpty();
+        assertThat(vehicle.events("mode")).isEmpty();
+        assertThat(vehicle.events("takeoff")).isEmpty();
+        assertThat(vehicle.events("armed")).isEmpty();
+        assertThat(vehicle.events("speed")).isEmpty();
+    }
+
+    /**
+     * Issue 17 §5: a Valencia mission for a flight controller whose home is at CMAC (another
+     * continent) is refused before the upload, and flown only with --force.
+     */
+    @Test
+    void aMissionFarFromHomeIsRefusedUnlessForced(@TempDir Path dir) throws Exception {
+        int fcPort = ScriptedVehicle.freeTcpPort();  // home on another continent
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, "-35.363261,149.165230,584");
+        Path first = Files.createDirectories(dir.resolve("first"));
+        jar = autostart(first, fcPort).start();
+        assertThat(jar.waitFor(60, TimeUnit.SECONDS)).as(out(first)).isTrue();
+        assertThat(jar.exitValue()).as(out(first)).isEqualTo(ExitCodes.PREFLIGHT_REFUSED);
+        assertThat(out(first)).containsPattern("mbcap-uav: refused to start: the mission's "
+                + "first waypoint \\(39\\.482594, -0\\.346265\\) is 17\\d{3} km from the flight "
+                + "controller's home \\(-35\\.363261, 149\\.165230\\), more than the 1000 m "
+                + "allowed").contains("(--force flies it anyway)");
+        assertThat(vehicle.events("upload_count")).isEmpty();
+        vehicle.close();
+
+        // A home 5 km north of the mission: refused as well, and flown with --force.
+        fcPort = ScriptedVehicle.freeTcpPort();
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, "39.527594,-0.346265,20");
+        Path forced = Files.createDirectories(dir.resolve("forced"));
+        jar = autostart(forced, fcPort, "--force").start();
+        assertThat(vehicle.awaitEvent("upload_count", 30)).as(out(forced)).isPresent();
+        assertThat(out(forced)).contains("mbcap-uav: warning (--force): the mission's first "
+                + "waypoint (39.482594, -0.346265) is 5004 m from the flight controller's home");
+        jar.destroy();
+        assertThat(jar.waitFor(15, TimeUnit.SECONDS)).isTrue();
     }
 
     @Test

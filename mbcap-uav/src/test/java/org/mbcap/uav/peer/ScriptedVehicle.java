@@ -92,7 +92,7 @@ public final class ScriptedVehicle implements AutoCloseable {
         Path log = Files.createTempFile(logDir, "scripted-vehicle-", ".log");
         ProcessBuilder pb = new ProcessBuilder(python().toString(), "-u",
                 module.resolve("src/test/resources/pymavlink/scripted_vehicle.py").toString(),
-                "--connect", connect, "--home", home, "--clock-rate",
+                "--connect", connect, "--home=" + home, "--clock-rate",
                 Double.toString(clockRate))
                 .redirectError(log.toFile());
         pb.environment().put("MAVLINK20", "1");
