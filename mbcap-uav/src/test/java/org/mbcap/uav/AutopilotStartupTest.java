@@ -199,7 +199,9 @@ class AutopilotStartupTest {
         FlightSteps.Outcome end = steps().flyUntilLanded(copter, mission, plan);
         assertThat(end.end()).isEqualTo(FlightSteps.End.FAILED);
         assertThat(end.reason()).isEqualTo("the flight controller rebooted in flight");
-        assertThat(events).anyMatch(e -> e instanceof CopterEvent.Rebooted);
+        // The event is told to listeners just after the count moves (outside the lock).
+        assertThat(TestVehicle.await(2, () -> events.stream()
+                .anyMatch(e -> e instanceof CopterEvent.Rebooted))).as("%s", events).isTrue();
         assertThat(copter.stats().reboots()).isEqualTo(1);
     }
 
