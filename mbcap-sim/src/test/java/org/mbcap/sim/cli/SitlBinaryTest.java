@@ -42,6 +42,11 @@ class SitlBinaryTest {
 
     private static final String BASE_PORT = "6160";
     private static final int FIRST = 40;
+    /**
+     * The speed-up asked: low enough that a loaded 2-core host (load 20 seen while the suite
+     * ran) starting two stand-in JVMs keeps the vehicle-time timeouts (link, upload) met.
+     */
+    private static final String SPEEDUP = "4";
 
 
     /** Writes the stand-in arducopter; {@code failing} instance exits 3 at once. */
@@ -89,9 +94,9 @@ class SitlBinaryTest {
         Path binary = fakeArducopter(dir, -1);
         Path out = dir.resolve("out");
         CliRun o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
-                "--speedup", "10", "--base-port", BASE_PORT, "--out", out.toString());
+                "--speedup", SPEEDUP, "--base-port", BASE_PORT, "--out", out.toString());
         assertThat(o.code()).as(o.out() + o.err()).isEqualTo(ExitCodes.OK);
-        assertThat(o.out()).contains("--via-mavlink runs in real time sped up 10.0x")
+        assertThat(o.out()).contains("--via-mavlink runs in real time sped up 4.0x")
                 .contains("arducopter SITL processes; UAV 1 on tcp:127.0.0.1:6160, UAV 2 on "
                         + "tcp:127.0.0.1:6170")
                 .contains("All UAVs finished").contains("0 soft (< 5 m), 0 hard (< 4 m)");
@@ -101,10 +106,10 @@ class SitlBinaryTest {
             int k = FIRST + i;
             Path args = out.resolve("sitl").resolve("sitl-" + k).resolve("args.txt");
             String line = Files.readString(args).strip();
-            String expected = String.join(" ", SitlProcesses.commandLine(binary, k, 10,
+            String expected = String.join(" ", SitlProcesses.commandLine(binary, k, 4,
                     Optional.empty(), homes.get(i)).subList(1, 9));
             assertThat(line.substring(line.indexOf(' ') + 1)).isEqualTo(expected);
-            assertThat(expected).startsWith("-S -I" + k + " --model + --speedup 10 --home ");
+            assertThat(expected).startsWith("-S -I" + k + " --model + --speedup 4 --home ");
             assertThat(alive(pidOf(args))).as("SITL instance %d still running", i).isFalse();
         }
         assertThat(out.resolve("metrics.json")).isNotEmptyFile();
@@ -120,23 +125,23 @@ class SitlBinaryTest {
         Path binary = fakeArducopter(dir, -1, 0.5);
         Path out = dir.resolve("out");
         CliRun o = run("run", scenario.toString(), "--sitl-binary", binary.toString(),
-                "--speedup", "10", "--base-port", BASE_PORT, "--out", out.toString(),
+                "--speedup", SPEEDUP, "--base-port", BASE_PORT, "--out", out.toString(),
                 "--no-report");
         assertThat(o.code()).as(o.out() + o.err()).isEqualTo(ExitCodes.OK);
-        // The run kept the autopilots' time (5x; 10x only until their clocks are first
-        // heard, while the processes start), not the 10x asked, and says so.
-        assertThat(o.out()).containsPattern("simulated in [0-9.]+ s wall time \\([4-7]x real "
-                + "time\\)").containsPattern("Speed-up: asked 10x, the autopilots' clocks ran "
-                        + "[45]\\.\\d\\dx").contains("WARNING: the autopilots ran")
-                .contains("behind the 10x asked; the run kept their time (try a lower "
+        // The run kept the autopilots' time (2x; 4x only until their clocks are first
+        // heard, while the processes start), not the 4x asked, and says so.
+        assertThat(o.out()).containsPattern("simulated in [0-9.]+ s wall time \\([1-3]x real "
+                + "time\\)").containsPattern("Speed-up: asked 4x, the autopilots' clocks ran "
+                        + "[12]\\.\\d\\dx").contains("WARNING: the autopilots ran")
+                .contains("behind the 4x asked; the run kept their time (try a lower "
                         + "--speedup)");
         JsonNode speedup = new ObjectMapper().readTree(out.resolve("run.json").toFile())
                 .get("run").get("speedup");
-        assertThat(speedup.get("asked").asDouble()).isEqualTo(10);
-        assertThat(speedup.get("achieved").asDouble()).isCloseTo(5, within(0.5));
+        assertThat(speedup.get("asked").asDouble()).isEqualTo(4);
+        assertThat(speedup.get("achieved").asDouble()).isCloseTo(2, within(0.3));
         assertThat(speedup.get("lagging").asBoolean()).isTrue();
         assertThat(speedup.get("runFollowedTheAutopilots").asBoolean()).isTrue();
-        assertThat(speedup.get("autopilots").get("1").asDouble()).isCloseTo(5, within(0.5));
+        assertThat(speedup.get("autopilots").get("1").asDouble()).isCloseTo(2, within(0.3));
     }
 
     @Test

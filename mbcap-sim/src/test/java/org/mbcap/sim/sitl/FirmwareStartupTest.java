@@ -18,11 +18,12 @@ import org.mbcap.runtime.Clock;
  * ArduCopter SITL data nobody here wrote ({@code sitl/arducopter-measured-boot.json}) and
  * watched by pymavlink ({@code boot_watch.py}: streams by REQUEST_DATA_STREAM, GUIDED, an arm
  * a second from the first heartbeat, as the measurement did). The full default start-up, at
- * 4x: about 11 s of wall time a version.
+ * 2x: about 23 s of wall time a version. (At 4x, a host at load 20 delayed the watcher by
+ * more than the 1.1 s of vehicle time the arm's timing allows.)
  */
 class FirmwareStartupTest {
 
-    private static final double SPEEDUP = 4;
+    private static final double SPEEDUP = 2;
 
     private static JsonNode measured(String version) throws Exception {
         return new ObjectMapper().readTree(Path.of("src/test/resources/sitl/"
@@ -49,6 +50,24 @@ class FirmwareStartupTest {
             return new ObjectMapper().readTree(line.substring("RESULT ".length()));
         }
     }
+
+    /**
+     * The heartbeat gaps [t, length] that are a boot silence: longer than {@link #SILENCE}.
+     * boot_watch.py lists every gap over 1.5 s of vehicle time; at 4x a loaded 2-core host
+     * that stalls the copter's thread for 0.4 s of wall time makes one of those too.
+     */
+    private static List<JsonNode> silences(JsonNode r) {
+        List<JsonNode> out = new ArrayList<>();
+        r.get("gaps").forEach(g -> {
+            if (g.get(1).asDouble() > SILENCE) {
+                out.add(g);
+            }
+        });
+        return out;
+    }
+
+    /** Longer than any 4.7 gap measured (1.0 s), shorter than 3.5.7's silence (3.1 s) [s]. */
+    private static final double SILENCE = 2.0;
 
     private static List<Integer> acks(JsonNode r, int command) {
         List<Integer> out = new ArrayList<>();
@@ -77,8 +96,8 @@ class FirmwareStartupTest {
         assertThat(r.get("ekf_pos_horiz_abs").asDouble())
                 .isLessThanOrEqualTo(r.get("first_accepted_arm").asDouble());
         // One silence, after the third heartbeat, 3.2 s between heartbeats.
-        JsonNode gaps = r.get("gaps");
-        assertThat(gaps).hasSize(1);
+        List<JsonNode> gaps = silences(r);
+        assertThat(gaps).as("%s", r.get("gaps")).hasSize(1);
         JsonNode gap = m.get("hb_gaps_over_1.5s_boot").get("brake").get(0);
         assertThat(gaps.get(0).get(0).asDouble()).isCloseTo(gap.get(0).asDouble()
                 - m.get("connect_s").get("mean").asDouble(), within(0.3));
@@ -123,7 +142,7 @@ class FirmwareStartupTest {
                 .isCloseTo(afterConnect(m, "home_position_s"), within(1.2));
         assertThat(r.get("first_accepted_arm").asDouble())
                 .isCloseTo(afterConnect(m, "armable_s"), within(1.1));
-        assertThat(r.get("gaps")).isEmpty();
+        assertThat(silences(r)).as("%s", r.get("gaps")).isEmpty();
         assertThat(r.get("prearm")).extracting(JsonNode::asText).contains(
                 "PreArm: GPS 1: Bad fix", "PreArm: AHRS: waiting for home",
                 "PreArm: Need Position Estimate");
