@@ -18,6 +18,7 @@ import org.mbcap.control.Outcome;
 import org.mbcap.control.StatusReport;
 import org.mbcap.control.Target;
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -307,6 +308,43 @@ class UavJarIT {
                 .contains("(exit 6)").doesNotContain("landed and disarmed");
         assertThat(String.join("\n", lines(dir.resolve("logs").resolve("events.jsonl"))))
                 .contains("\"event\":\"fc_rebooted\"").contains("\"event\":\"flight_failed\"");
+    }
+
+    /**
+     * Issue 17 §3: against a SITL whose clock runs 3x the wall (as with --speedup), the jar's
+     * times follow the flight controller's clock (SYSTEM_TIME), not the wall, and it says so.
+     */
+    @Test
+    void theJarsTimesFollowTheFlightControllersClock(@TempDir Path dir) throws Exception {
+        int fcPort = ScriptedVehicle.freeTcpPort();
+        vehicle = ScriptedVehicle.start("tcpin:127.0.0.1:" + fcPort, HOME, 3.0);
+        jar = java(dir, "--fc", "tcp:127.0.0.1:" + fcPort, "--mission",
+                quadMission().toString(), "--broadcast", "127.255.255.255:" + freeUdp(),
+                "--id", Long.toString(UAV_ID), "--log", dir.resolve("logs").toString(),
+                "--insecure", "--control-port", Integer.toString(freeUdp())).start();
+        assertThat(TestVehicle.await(30, () -> out(dir).contains("ready: waiting for the "
+                + "start command"))).as(out(dir)).isTrue();
+        long wall0 = System.nanoTime();
+        Thread.sleep(8000);  // SYSTEM_TIME at 1 Hz: the rate is measured
+        double wall = (System.nanoTime() - wall0) / 1e9;
+        jar.destroy();
+        assertThat(jar.waitFor(15, TimeUnit.SECONDS)).isTrue();
+
+        ObjectMapper json = new ObjectMapper();
+        List<JsonNode> events = new ArrayList<>();
+        for (String line : lines(dir.resolve("logs").resolve("events.jsonl"))) {
+            events.add(json.readTree(line));
+        }
+        JsonNode stats = events.stream().filter(e -> e.get("event").asText()
+                .equals("link_stats")).findFirst().orElseThrow();
+        assertThat(stats.get("fc_clock_rate").asDouble()).as("%s", stats)
+                .isCloseTo(3.0, within(0.3));
+        // From the ready line to the shutdown: about 3x the wall seconds slept, not 1x.
+        double ready = events.stream().filter(e -> e.get("event").asText().equals("ready"))
+                .findFirst().orElseThrow().get("t").asDouble();
+        double end = events.get(events.size() - 1).get("t").asDouble();
+        assertThat(end - ready).as("vehicle s over %.1f wall s", wall).isGreaterThan(2 * wall);
+        assertThat(out(dir)).contains("the flight controller's clock ran at ");
     }
 
     /**
