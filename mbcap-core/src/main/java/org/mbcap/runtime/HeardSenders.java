@@ -1,6 +1,7 @@
 package org.mbcap.runtime;
 
 import java.util.Map;
+import java.util.Optional;
 import java.util.TreeMap;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.atomic.AtomicLong;
@@ -21,6 +22,7 @@ public final class HeardSenders {
 
     private final int maxSenders;
     private final Map<Long, LongAdder> counts = new ConcurrentHashMap<>();
+    private final Map<Long, GapHistogram> gaps = new ConcurrentHashMap<>();
     private final AtomicLong others = new AtomicLong();
 
     /** Counts up to {@code maxSenders} senders apart. */
@@ -31,8 +33,8 @@ public final class HeardSenders {
         this.maxSenders = maxSenders;
     }
 
-    /** Counts one accepted beacon of {@code sender}. */
-    public void count(long sender) {
+    /** Counts one accepted beacon of {@code sender}, received at {@code nowNanos}. */
+    public void count(long sender, long nowNanos) {
         LongAdder n = counts.get(sender);
         if (n == null) {
             if (counts.size() >= maxSenders) {
@@ -40,8 +42,15 @@ public final class HeardSenders {
                 return;
             }
             n = counts.computeIfAbsent(sender, k -> new LongAdder());
+            gaps.putIfAbsent(sender, new GapHistogram());
         }
         n.increment();
+        gaps.get(sender).event(nowNanos);
+    }
+
+    /** Returns the gaps between the accepted beacons of {@code sender}, if it is held. */
+    public Optional<GapHistogram> gaps(long sender) {
+        return Optional.ofNullable(gaps.get(sender));
     }
 
     /** Returns the beacons accepted from each sender held, by id. */

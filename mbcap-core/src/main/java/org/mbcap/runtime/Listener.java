@@ -156,7 +156,7 @@ public final class Listener {
         HeardSenders h = heard;
         if (h != null && (offer == BeaconTable.Offer.STORED
                 || offer == BeaconTable.Offer.OUTDATED)) {
-            h.count(sender);
+            h.count(sender, now);
         }
     }
 

@@ -84,6 +84,8 @@ class ListenerTest {
             listener.onDatagram(b, 0, b.length, 30 * SECOND);
         }
         assertThat(heard.snapshot()).isEqualTo(java.util.Map.of(1L, 2L, 2L, 2L, 3L, 2L));
+        assertThat(heard.gaps(1).orElseThrow().gaps()).isEqualTo(1);
+        assertThat(heard.gaps(4)).isEmpty();
         assertThat(heard.others()).as("the beacons of senders 4-6, beyond the bound")
                 .isEqualTo(6);
         byte[] own = CODEC.encode(beacon(7, 0, p));

@@ -35,10 +35,12 @@ import org.mbcap.log.AtomicFiles;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.mission.FlightPlans;
 import org.mbcap.mission.Mission;
+import org.mbcap.net.Radio;
 import org.mbcap.net.UdpBroadcastRadio;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.protocol.ProtocolEvent;
 import org.mbcap.runtime.Clock;
+import org.mbcap.runtime.GapHistogram;
 import org.mbcap.runtime.HeardSenders;
 import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.ThreadedRunner;
@@ -266,6 +268,10 @@ public final class Deployment {
                         .append(' ').append(r.getKey());
             }
         }
+        GapHistogram sent = flight.sentGaps;
+        fields.addAll(List.of("sent_gap_p50_ms", millis(sent.quantileNanos(0.5)),
+                "sent_gap_p99_ms", millis(sent.quantileNanos(0.99)), "sent_gap_max_ms",
+                millis(sent.maxNanos())));
         recorder.record(now, "beacon_stats", fields.toArray());
         // Only accepted beacons are counted by sender, and at most HeardSenders' bound of
         // them: a flood under fresh ids made this line 100 kB (issue 23, attack 8).
@@ -273,8 +279,10 @@ public final class Deployment {
         int listed = 0;
         Map<Long, Long> heard = flight.heard.snapshot();
         for (Map.Entry<Long, Long> e : heard.entrySet()) {
+            GapHistogram g = flight.heard.gaps(e.getKey()).orElseGet(GapHistogram::new);
             recorder.record(now, "beacons_from", "sender", e.getKey(), "datagrams",
-                    e.getValue());
+                    e.getValue(), "gap_p50_ms", millis(g.quantileNanos(0.5)), "gap_p99_ms",
+                    millis(g.quantileNanos(0.99)), "gap_max_ms", millis(g.maxNanos()));
             if (listed++ < STATUS_SENDERS) {
                 from.append(from.length() == 0 ? "" : ", ").append(e.getValue())
                         .append(" from ").append(e.getKey());
@@ -288,9 +296,15 @@ public final class Deployment {
             from.append(" and ").append(flight.heard.others()).append(" from senders beyond "
                     + HeardSenders.DEFAULT_MAX_SENDERS);
         }
-        status("beacons: " + radio.sentCount() + " sent; heard " + (from.length() == 0
+        status("beacons: " + radio.sentCount() + " sent (gaps p50 " + millis(sent.quantileNanos(
+                0.5)) + " ms, p99 " + millis(sent.quantileNanos(0.99)) + " ms, max "
+                + millis(sent.maxNanos()) + " ms); heard " + (from.length() == 0
                 ? "nobody" : from) + "; " + s.stored() + " stored, " + s.rejectedTotal()
                 + " rejected" + (reasons.length() == 0 ? "" : reasons + ")"));
+    }
+
+    private static long millis(long nanos) {
+        return Math.round(nanos / 1e6);
     }
 
     private void record(FlightRecorder recorder, CopterStats stats, int code, String outcome) {
@@ -319,6 +333,7 @@ public final class Deployment {
         private final ReplayKeeper keeper;
         private UavNode node;
         private final HeardSenders heard = new HeardSenders(HeardSenders.DEFAULT_MAX_SENDERS);
+        private final GapHistogram sentGaps = new GapHistogram();
         private RemoteControl remote = RemoteControl.NONE;
         private String outcome = "stopped";
 
@@ -353,7 +368,12 @@ public final class Deployment {
             if (!upload(MissionItems.forUpload(mission, home))) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }
-            node = new UavNode(settings.uavId(), settings.params(), copter, radio, plan,
+            // Each send is timed: the period must hold under a flood (issue 23, item 1).
+            Radio timed = (data, offset, length) -> {
+                sentGaps.event(clock.nanoTime());
+                radio.broadcast(data, offset, length);
+            };
+            node = new UavNode(settings.uavId(), settings.params(), copter, timed, plan,
                     speed, this::onProtocolEvent, beaconSecurity(keeper.epoch()));
             // What it heard before a restart is a replay now (issue 23, attack 4).
             node.listener().verifier().ifPresent(keeper::keep);
