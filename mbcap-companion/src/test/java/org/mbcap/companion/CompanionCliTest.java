@@ -89,6 +89,37 @@ class CompanionCliTest {
         assertThat(port.err()).contains("--port must be 1-65535");
     }
 
+    /**
+     * Issue 23, item 10: {@code --timeout 1e308} overflowed the deadline and sent nothing,
+     * {@code --broadcast ::1} and {@code --id -3} were accepted. Each is now one line, exit 2,
+     * before anything is sent.
+     */
+    @Test
+    void durationsOutOfBoundsAnIpv6BroadcastAndANegativeIdAreRefusedInOneLine() {
+        java.util.Map<String[], String> bad = new java.util.LinkedHashMap<>();
+        bad.put(new String[] {"land", "--all", "--insecure", "--timeout", "1e308"},
+                "--timeout must be more than 0 and at most 3600 seconds, was 1.0E308");
+        bad.put(new String[] {"land", "--all", "--insecure", "--retry", "9", "--timeout", "5"},
+                "--retry must be more than 0 and at most 5 seconds, was 9.0");
+        bad.put(new String[] {"land", "--id", "-3", "--insecure"},
+                "--id -3: UAV ids are positive");
+        bad.put(new String[] {"status", "--insecure", "--broadcast", "::1"},
+                "--broadcast ::1: an IPv4 broadcast address is needed");
+        bad.put(new String[] {"discover", "--insecure", "--listen", "NaN"},
+                "--listen must be more than 0");
+        bad.put(new String[] {"status", "--insecure", "--watch", "--for", "-1"},
+                "--for must be more than 0");
+        bad.put(new String[] {"beacons", "--for", "1e300"}, "--for must be more than 0");
+        bad.put(new String[] {"beacons", "--id", "0"}, "--id 0: UAV ids are positive");
+        for (java.util.Map.Entry<String[], String> e : bad.entrySet()) {
+            Cli.Result r = Cli.run(e.getKey());
+            String what = String.join(" ", e.getKey());
+            assertThat(r.code()).as(what).isEqualTo(ExitCodes.USAGE);
+            assertThat(r.err()).as(what).startsWith("mbcap-companion: " + e.getValue());
+            assertThat(r.err().strip().lines().count()).as(what).isEqualTo(1);
+        }
+    }
+
     @Test
     void withNoUavOnTheAirCommandsSayWhoDidNotAnswer(@TempDir Path dir) throws Exception {
         Path key = dir.resolve("fleet.key");

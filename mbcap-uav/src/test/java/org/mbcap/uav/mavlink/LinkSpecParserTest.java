@@ -18,6 +18,8 @@ class LinkSpecParserTest {
         "udpin:14550                | udpin:14550",
         "udpin:0.0.0.0:14550        | udpin:14550",
         "udpin:127.0.0.1:0          | udpin:127.0.0.1:0",
+        "udpin:14550@10.0.0.5       | udpin:14550@10.0.0.5",
+        "udpin:0.0.0.0:14550@h:9    | udpin:14550@h:9",
     })
     void readsEveryForm(String text, String normalised) {
         assertThat(LinkSpecParser.parse(text).text()).isEqualTo(normalised);
@@ -34,6 +36,7 @@ class LinkSpecParserTest {
         "tcp:host:0                | port must be 1..65535: 0",
         "udp:host:x                | port 'x' is not a number",
         "udpin:                    | port '' is not a number",
+        "udpin:14550@              | the peer after @ needs a host",
     })
     void rejectsWithOneLineNamingTheProblem(String text, String reason) {
         assertThatThrownBy(() -> LinkSpecParser.parse(text))
