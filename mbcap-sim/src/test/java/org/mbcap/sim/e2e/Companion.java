@@ -1,6 +1,7 @@
 package org.mbcap.sim.e2e;
 
 import java.io.IOException;
+import java.time.InstantSource;
 import java.util.HashSet;
 import java.util.Optional;
 import java.util.Set;
@@ -14,6 +15,7 @@ import org.mbcap.control.ControlSecurity;
 import org.mbcap.control.ControlSocket;
 import org.mbcap.control.Envelope;
 import org.mbcap.control.FleetKey;
+import org.mbcap.control.MessageCounter;
 import org.mbcap.control.Outcome;
 import org.mbcap.control.Target;
 
@@ -30,13 +32,20 @@ final class Companion {
 
     private final ControlSocket socket;
     private final ControlCodec codec;
-    private long counter;
+    /** From the wall clock, as mbcap-companion's: a UAV remembers counters across restarts. */
+    private final MessageCounter counter = new MessageCounter(InstantSource.system());
     private long requestId = 100;
+    private volatile byte[] firstSent;
 
     /** Commands through {@code socket}, signing with {@code key}. */
     Companion(ControlSocket socket, FleetKey key) {
         this.socket = socket;
         this.codec = new ControlCodec(ControlSecurity.signed(key));
+    }
+
+    /** Returns the datagram the last command was first sent in: what an eavesdropper keeps. */
+    byte[] lastCommandSent() {
+        return firstSent.clone();
     }
 
     /**
@@ -54,12 +63,16 @@ final class Companion {
         }
         byte[] buf = new byte[ControlProtocol.MAX_DATAGRAM_BYTES + 1];
         long deadline = System.nanoTime() + ACK_TIMEOUT_NANOS;
-        long sendAt = System.nanoTime();
+        long start = System.nanoTime();
+        long sendAt = start;
         while (!waiting.isEmpty() && System.nanoTime() < deadline) {
             if (System.nanoTime() >= sendAt) {
-                byte[] data = codec.encode(new Envelope(ID, ++counter,
+                byte[] data = codec.encode(new Envelope(ID, counter.next(),
                         System.currentTimeMillis(), new Command(request, action, target)));
                 socket.broadcast(data, 0, data.length);
+                if (sendAt == start) {
+                    firstSent = data;
+                }
                 sendAt += 1_000_000_000L;
             }
             Optional<ControlSocket.Received> r = socket.receive(buf, 200);
