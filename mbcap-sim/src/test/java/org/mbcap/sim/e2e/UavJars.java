@@ -17,7 +17,7 @@ import org.mbcap.sim.experiment.UavSpec;
 import org.mbcap.sim.sitl.HomeLocation;
 
 /**
- * What the attack suite (FloodIT, ReplayAcrossRestartsIT) needs to run deployment jars in
+ * What the attack tests (FloodSoak, FloodIT, ReplayAcrossRestartsIT) need to run deployment jars in
  * namespaces: the jar (by default this build's; {@code -Dmbcap.uav.jar=PATH} runs another, to
  * show an attack succeeding against an older build), reading their logs, small waits.
  */
