@@ -71,9 +71,11 @@ class RunControlTest {
         assertThat(badKey.code()).isEqualTo(ExitCodes.BAD_INPUT);
         assertThat(badKey.err()).contains(junk.toString()).contains("keygen");
 
+        // With a key, --insecure only adds unsigned beacons (issue 23): the key is still read.
         Outcome2 both = run("run", HOP, "--realtime", "--fleet-key", junk.toString(),
                 "--insecure", "--out", dir.toString());
-        assertThat(both.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(both.code()).isEqualTo(ExitCodes.BAD_INPUT);
+        assertThat(both.err()).contains(junk.toString());
 
         Outcome2 port = run("run", HOP, "--realtime", "--insecure", "--control-port", "70000",
                 "--out", dir.toString());
