@@ -60,7 +60,7 @@ import org.mbcap.sim.world.CollisionMonitor;
  * minute (or hung), and without {@code --require-auth} the phantom made UAV 1 stop.
  *
  * <p>The flood starts once both are ready on the ground and lasts {@code
- * -Dmbcap.flood.seconds} ({@value #DEFAULT_SECONDS} s in the suite: about {@value
+ * -Dmbcap.flood.seconds} ({@value #DEFAULT_SECONDS} s by default: about {@value
  * #GROUND_SECONDS} s on the ground, then the whole flight); {@code -Dmbcap.flood.seconds=300}
  * is the five-minute soak of docs/security.md, {@code -Dmbcap.flood.rate} sets the rate, and
  * {@code -Dmbcap.uav.jar=PATH} flies another build. It prints the figures docs/security.md
