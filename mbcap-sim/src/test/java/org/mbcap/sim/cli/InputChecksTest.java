@@ -61,7 +61,7 @@ class InputChecksTest {
 
     @Test
     void theBeaconPortMayNotBeTheControlPort(@TempDir Path dir) throws Exception {
-        int port = org.mbcap.sim.experiment.RealTimeSimulation.freeUdpPort();
+        int port = org.mbcap.sim.run.RealTimeSimulation.freeUdpPort();
         CliRun o = run("run", "--demo", "--realtime", "--udp", "--udp-port",
                 Integer.toString(port), "--insecure", "--control-port",
                 Integer.toString(port), "--out", dir.toString());

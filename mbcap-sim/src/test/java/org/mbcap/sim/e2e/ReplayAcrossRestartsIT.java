@@ -36,9 +36,9 @@ import org.mbcap.control.Target;
 import org.mbcap.mission.QgcWplWriter;
 import org.mbcap.protocol.ProtocolActivity;
 import org.mbcap.runtime.Clock;
-import org.mbcap.sim.experiment.Scenario;
-import org.mbcap.sim.experiment.ScenarioLoader;
-import org.mbcap.sim.experiment.UavSpec;
+import org.mbcap.sim.scenario.Scenario;
+import org.mbcap.sim.scenario.ScenarioLoader;
+import org.mbcap.sim.scenario.UavSpec;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlServer;
 

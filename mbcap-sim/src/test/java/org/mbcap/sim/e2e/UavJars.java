@@ -13,7 +13,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.geo.GeoPoint;
-import org.mbcap.sim.experiment.UavSpec;
+import org.mbcap.sim.scenario.UavSpec;
 import org.mbcap.sim.sitl.HomeLocation;
 
 /**
