@@ -16,8 +16,12 @@ import org.mbcap.geo.GeoPoint;
  */
 final class KmlLineStrings {
 
-    /** Holds the positions of one {@code <LineString>} element and the line it starts on. */
-    record LineString(List<GeoPoint> points, int line) {
+    /**
+     * Holds the positions of one {@code <LineString>} element, the line it starts on, and its
+     * {@code <altitudeMode>} (KML 2.2 §10.7.3.4, or gx:altitudeMode) with the line of that
+     * element; the mode is empty when the element is absent (KML's default, clampToGround).
+     */
+    record LineString(List<GeoPoint> points, int line, String altitudeMode, int modeLine) {
     }
 
     /** Holds the paths found and the last line of the document. */
@@ -70,6 +74,9 @@ final class KmlLineStrings {
         int lineStringLine = 0;
         KmlCoordinates coordinates = null;
         List<GeoPoint> points = null;
+        StringBuilder mode = null;
+        String altitudeMode = "";
+        int modeLine = 0;
         while (xml.hasNext()) {
             // The end of the previous event is where text of the next one starts.
             int before = line();
@@ -81,6 +88,8 @@ final class KmlLineStrings {
                         depth = 0;
                         lineStringLine = line;
                         points = null;
+                        altitudeMode = "";
+                        modeLine = 0;
                     }
                 } else {
                     depth++;
@@ -90,21 +99,30 @@ final class KmlLineStrings {
                                     "<LineString> has more than one <coordinates>");
                         }
                         coordinates = new KmlCoordinates(file, line);
+                    } else if (depth == 1 && "altitudeMode".equals(xml.getLocalName())) {
+                        mode = new StringBuilder();
+                        modeLine = line;
                     }
                 }
             } else if (isText(event) && depth == 1 && coordinates != null) {
                 coordinates.append(xml.getText(), before);
+            } else if (isText(event) && depth == 1 && mode != null) {
+                mode.append(xml.getText());
             } else if (event == XMLStreamConstants.END_ELEMENT && depth != OUTSIDE) {
                 if (depth == 1 && coordinates != null) {
                     points = coordinates.points();
                     coordinates = null;
+                }
+                if (depth == 1 && mode != null) {
+                    altitudeMode = mode.toString().trim();
+                    mode = null;
                 }
                 if (depth == 0) {
                     if (points == null) {
                         throw new MissionFormatException(file, lineStringLine,
                                 "<LineString> has no <coordinates>");
                     }
-                    paths.add(new LineString(points, lineStringLine));
+                    paths.add(new LineString(points, lineStringLine, altitudeMode, modeLine));
                 }
                 depth--;
             }

@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import javax.xml.stream.XMLInputFactory;
@@ -19,16 +20,27 @@ import org.mbcap.geo.GeoPoint;
 import org.mbcap.mission.KmlLineStrings.LineString;
 
 /**
- * Reads Google Earth KML files in which every {@code <LineString>} is the path of one UAV
- * (reference §9.2).
+ * Reads Google Earth and QGroundControl KML files in which every {@code <LineString>} is the
+ * path of one UAV (reference §9.2), honouring the path's {@code <altitudeMode>} (KML 2.2
+ * §10.7.3.4):
+ * <ul>
+ * <li>relativeToGround: altitudes are above home. The first coordinate becomes the take-off at
+ *     that position, every later one a waypoint, in frame GLOBAL_RELATIVE_ALT; KML has no home,
+ *     so {@link Mission#home()} is empty and home is the first coordinate.
+ * <li>clampToGround (KML's default, what Google Earth writes for a path drawn on the map): the
+ *     altitudes are ignored, as Google Earth draws the path on the ground; the path is flown at
+ *     the minimum altitude.
+ * <li>absolute: altitudes are above mean sea level. The first coordinate is home, on the
+ *     ground, as QGroundControl's KML export starts its flight path
+ *     ({@code KMLPlanDomDocument::_addFlightPath}); the take-off climbs there to the second
+ *     coordinate's height and the later coordinates are waypoints in frame GLOBAL (AMSL).
+ * </ul>
+ * The {@link KmlMissionOptions} raise low altitudes, set the hover delay and may append a LAND
+ * or RTL. What the reader changes (altitudes raised or ignored) is said in the mission's
+ * warnings, one line per path.
  *
- * <p>The first coordinate becomes the take-off at that position, every later one a waypoint;
- * all items use frame GLOBAL_RELATIVE_ALT, so altitudes are above home. The
- * {@link KmlMissionOptions} raise low altitudes, set the hover delay and may append a LAND or
- * RTL. KML has no home, so {@link Mission#home()} is empty.
- *
- * <p>Differs from ArduSim: low altitudes are raised without a warning (a library does not
- * print), and there is no altitude override (KMLOVERRIDEALTITUDE).
+ * <p>Differs from ArduSim: ArduSim reads every altitude as relative, whatever the mode, and has
+ * an altitude override (KMLOVERRIDEALTITUDE), which mbcap does not.
  */
 public final class KmlMissionReader {
 
@@ -154,7 +166,7 @@ public final class KmlMissionReader {
         }
         List<Mission> missions = new ArrayList<>(scan.paths().size());
         for (LineString path : scan.paths()) {
-            missions.add(mission(path.points()));
+            missions.add(mission(file, path));
         }
         return missions;
     }
@@ -167,14 +179,47 @@ public final class KmlMissionReader {
         return missions(file, scan).get(0);
     }
 
-    /** Turns the points of one path into a mission (reference §9.2, simulation variant). */
-    private Mission mission(List<GeoPoint> points) {
-        List<MissionItem> items = new ArrayList<>(points.size() + 1);
-        items.add(MissionItem.of(MissionCommand.TAKEOFF, MissionFrame.GLOBAL_RELATIVE_ALT,
-                raised(points.get(0))));
-        for (GeoPoint point : points.subList(1, points.size())) {
-            items.add(new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL_RELATIVE_ALT,
-                    raised(point), options.waypointDelay(), 0, 0, 0, true));
+    /** Turns one path into a mission (reference §9.2, simulation variant). */
+    private Mission mission(Path file, LineString path) throws MissionFormatException {
+        String mode = path.altitudeMode().isEmpty() ? "clampToGround" : path.altitudeMode();
+        List<String> warnings = new ArrayList<>();
+        List<MissionItem> items = new ArrayList<>(path.points().size() + 1);
+        Optional<GeoPoint> home = Optional.empty();
+        List<GeoPoint> points = path.points();
+        String where = file + ":" + path.line() + ": ";
+        switch (mode) {
+            case "relativeToGround" -> {
+                relative(points, items);
+                if (points.stream().anyMatch(p -> p.altitude() < options.minimumAltitude())) {
+                    warnings.add(where + "altitudes below " + metres(options.minimumAltitude())
+                            + " above home are raised to it (the KML minimum altitude)");
+                }
+            }
+            case "clampToGround" -> {
+                List<GeoPoint> ground = new ArrayList<>(points.size());
+                for (GeoPoint p : points) {
+                    ground.add(new GeoPoint(p.latitudeDeg(), p.longitudeDeg(), 0));
+                }
+                relative(ground, items);
+                warnings.add(where + "altitudeMode clampToGround" + (path.altitudeMode()
+                        .isEmpty() ? " (the KML default)" : "") + ": the path lies on the"
+                        + " ground" + (points.stream().anyMatch(p -> p.altitude() != 0)
+                        ? " and its altitudes are ignored" : "") + "; it is flown at "
+                        + metres(options.minimumAltitude()) + " above home (the KML minimum"
+                        + " altitude); give <altitudeMode>relativeToGround</altitudeMode> or"
+                        + " absolute to fly other altitudes");
+            }
+            case "absolute" -> {
+                GeoPoint ground = points.get(0);
+                home = Optional.of(ground);
+                absolute(ground, points, items, warnings, where);
+            }
+            case "relativeToSeaFloor", "clampToSeaFloor" -> throw new MissionFormatException(
+                    file, path.modeLine(), "altitudeMode " + mode + " measures from the sea"
+                    + " floor; a copter path needs relativeToGround, clampToGround or absolute");
+            default -> throw new MissionFormatException(file, path.modeLine(), "altitudeMode "
+                    + MissionFormatException.quote(mode) + " is none of relativeToGround,"
+                    + " clampToGround and absolute");
         }
         switch (options.missionEnd()) {
             case LAND -> items.add(end(MissionCommand.LAND));
@@ -183,7 +228,50 @@ public final class KmlMissionReader {
                 // Reference §9.2: the default appends nothing.
             }
         }
-        return new Mission(items);
+        return new Mission(home, items, Optional.empty(), warnings);
+    }
+
+    /** Adds the take-off at the first point and a waypoint at each later one, above home. */
+    private void relative(List<GeoPoint> points, List<MissionItem> items) {
+        items.add(MissionItem.of(MissionCommand.TAKEOFF, MissionFrame.GLOBAL_RELATIVE_ALT,
+                raised(points.get(0))));
+        for (GeoPoint point : points.subList(1, points.size())) {
+            items.add(new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL_RELATIVE_ALT,
+                    raised(point), options.waypointDelay(), 0, 0, 0, true));
+        }
+    }
+
+    /**
+     * Adds a take-off at home to the second point's height above home, then a waypoint in frame
+     * GLOBAL at each later point, none lower than the minimum altitude above home.
+     */
+    private void absolute(GeoPoint ground, List<GeoPoint> points, List<MissionItem> items,
+            List<String> warnings, String where) {
+        double lowest = ground.altitude() + options.minimumAltitude();
+        double climb = Math.max(options.minimumAltitude(),
+                points.get(1).altitude() - ground.altitude());
+        items.add(MissionItem.of(MissionCommand.TAKEOFF, MissionFrame.GLOBAL_RELATIVE_ALT,
+                new GeoPoint(ground.latitudeDeg(), ground.longitudeDeg(), climb)));
+        boolean raised = false;
+        for (GeoPoint point : points.subList(1, points.size())) {
+            double alt = point.altitude();
+            if (alt < lowest) {
+                alt = lowest;
+                raised = true;
+            }
+            items.add(new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL,
+                    new GeoPoint(point.latitudeDeg(), point.longitudeDeg(), alt),
+                    options.waypointDelay(), 0, 0, 0, true));
+        }
+        warnings.add(where + "altitudeMode absolute: home is the first coordinate, on the"
+                + " ground at " + metres(ground.altitude()) + " above sea level, and the path is"
+                + " flown at its altitudes above sea level"
+                + (raised ? "; those below " + metres(options.minimumAltitude())
+                        + " above home are raised to it" : ""));
+    }
+
+    private static String metres(double value) {
+        return NumberText.format(value) + " m";
     }
 
     /** Returns the KML end item: all zeros and autocontinue off, as ArduSim appends it. */

@@ -23,13 +23,15 @@ final class QgcPlanParser {
     private final JsonParser json;
 
     private Optional<GeoPoint> home = Optional.empty();
-    private Optional<Double> cruiseSpeed = Optional.empty();
+    private final boolean guidedTakeoff;
+    private Optional<Double> hoverSpeed = Optional.empty();
     private List<LocatedItem> items;
     private int itemsLine;
 
-    QgcPlanParser(Path file, JsonParser json) {
+    QgcPlanParser(Path file, JsonParser json, boolean guidedTakeoff) {
         this.file = file;
         this.json = json;
+        this.guidedTakeoff = guidedTakeoff;
     }
 
     /** Reads the whole document and returns its mission. */
@@ -69,7 +71,8 @@ final class QgcPlanParser {
         if (!sawMission) {
             throw reject(rootLine, "no \"mission\" object");
         }
-        return new Mission(home, MissionRules.check(file, items, itemsLine), cruiseSpeed);
+        MissionRules.Checked checked = MissionRules.check(file, items, itemsLine, guidedTakeoff);
+        return new Mission(home, checked.items(), hoverSpeed, checked.warnings());
     }
 
     private void checkFileType() throws IOException, MissionFormatException {
@@ -87,7 +90,7 @@ final class QgcPlanParser {
             json.nextToken();
             switch (name) {
                 case "version" -> checkVersion();
-                case "cruiseSpeed" -> cruiseSpeed();
+                case "hoverSpeed" -> hoverSpeed();
                 case "plannedHomePosition" -> home = Optional.of(home());
                 case "items" -> items();
                 default -> json.skipChildren();
@@ -107,12 +110,16 @@ final class QgcPlanParser {
         }
     }
 
-    private void cruiseSpeed() throws IOException, MissionFormatException {
-        double speed = number("cruiseSpeed");
+    /**
+     * Reads the multicopter speed. QGroundControl writes two: hoverSpeed for multicopters and
+     * cruiseSpeed for fixed wings (MissionSettingsItem); the copter flies hoverSpeed.
+     */
+    private void hoverSpeed() throws IOException, MissionFormatException {
+        double speed = number("hoverSpeed");
         if (!(speed > 0)) {
-            throw reject(line(), "cruiseSpeed must be > 0 m/s, found " + speed);
+            throw reject(line(), "hoverSpeed must be > 0 m/s, found " + speed);
         }
-        cruiseSpeed = Optional.of(speed);
+        hoverSpeed = Optional.of(speed);
     }
 
     private GeoPoint home() throws IOException, MissionFormatException {
@@ -141,7 +148,7 @@ final class QgcPlanParser {
         items = new ArrayList<>();
         while (json.nextToken() != JsonToken.END_ARRAY) {
             expect(JsonToken.START_OBJECT, "each mission item");
-            items.add(new QgcPlanItem(file, json).read());
+            items.addAll(new QgcPlanItem(file, json).read());
         }
     }
 

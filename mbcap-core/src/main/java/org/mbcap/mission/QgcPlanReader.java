@@ -15,12 +15,12 @@ import java.util.regex.Pattern;
 
 /**
  * Reads QGroundControl {@code .plan} files (JSON, {@code "fileType": "Plan"}, mission version 2):
- * the planned home, the cruise speed and the simple items of the mission. Geofence and rally
- * points are skipped.
+ * the planned home, the multicopter speed (hoverSpeed) and the items of the mission. Geofence
+ * and rally points are skipped.
  *
  * <p>The items must follow the same rules as QGC WPL text (reference §9.1). Survey and corridor
- * scans ({@code ComplexItem}) are rejected rather than expanded: QGroundControl computes their
- * waypoints itself, and mbcap would have to repeat that exactly to predict the same path.
+ * scans ({@code ComplexItem}) become the items QGroundControl generated for them and saved in
+ * the file, which are what it uploads to the copter.
  */
 public final class QgcPlanReader {
 
@@ -36,10 +36,18 @@ public final class QgcPlanReader {
     private QgcPlanReader() {
     }
 
-    /** Reads the plan in {@code file}. */
+    /** Reads the plan in {@code file}; it must start with a take-off. */
     public static Mission read(Path file) throws MissionFormatException {
+        return read(file, false);
+    }
+
+    /**
+     * Reads the plan in {@code file}; with {@code guidedTakeoff} it may lack a take-off item
+     * (the copter is flown up in GUIDED first).
+     */
+    public static Mission read(Path file, boolean guidedTakeoff) throws MissionFormatException {
         try (InputStream in = Files.newInputStream(file)) {
-            return read(file, in);
+            return read(file, in, guidedTakeoff);
         } catch (IOException e) {
             throw MissionFormatException.cannotRead(file, e);
         }
@@ -50,22 +58,23 @@ public final class QgcPlanReader {
      * in errors. Does not close {@code in}.
      */
     public static Mission read(String name, InputStream in) throws MissionFormatException {
-        return read(Path.of(name), in);
+        return read(Path.of(name), in, false);
     }
 
     /** Reads a plan from {@code in}, naming it {@code name} in errors. Does not close it. */
     public static Mission read(String name, Reader in) throws MissionFormatException {
         Path file = Path.of(name);
         try (JsonParser json = JSON.createParser(in)) {
-            return parse(file, json);
+            return parse(file, json, false);
         } catch (IOException e) {
             throw MissionFormatException.cannotRead(file, e);
         }
     }
 
-    private static Mission read(Path file, InputStream in) throws MissionFormatException {
+    private static Mission read(Path file, InputStream in, boolean guidedTakeoff)
+            throws MissionFormatException {
         try (JsonParser json = JSON.createParser(in)) {
-            return parse(file, json);
+            return parse(file, json, guidedTakeoff);
         } catch (CharConversionException e) {
             // Thrown while detecting the encoding, before there is a parser to ask for a line.
             throw new MissionFormatException(file, 1, "not JSON text: " + e.getMessage(), e);
@@ -84,10 +93,10 @@ public final class QgcPlanReader {
                 .lines().findFirst().orElse("syntax error");
     }
 
-    private static Mission parse(Path file, JsonParser json)
+    private static Mission parse(Path file, JsonParser json, boolean guidedTakeoff)
             throws IOException, MissionFormatException {
         try {
-            return new QgcPlanParser(file, json).plan();
+            return new QgcPlanParser(file, json, guidedTakeoff).plan();
         } catch (JsonProcessingException e) {
             JsonLocation where = e.getLocation() != null ? e.getLocation() : json.currentLocation();
             throw new MissionFormatException(file, where.getLineNr(),

@@ -43,11 +43,19 @@ public final class QgcWplReader {
     private QgcWplReader() {
     }
 
-    /** Reads the mission in {@code file}, decoded as UTF-8. */
+    /** Reads the mission in {@code file}, decoded as UTF-8; it must start with a take-off. */
     public static Mission read(Path file) throws MissionFormatException {
+        return read(file, false);
+    }
+
+    /**
+     * Reads the mission in {@code file}, decoded as UTF-8; with {@code guidedTakeoff} it may
+     * lack a take-off item (the copter is flown up in GUIDED first).
+     */
+    public static Mission read(Path file, boolean guidedTakeoff) throws MissionFormatException {
         try (Reader in = new InputStreamReader(Files.newInputStream(file),
                 StandardCharsets.UTF_8)) {
-            return read(file, in);
+            return read(file, in, guidedTakeoff);
         } catch (IOException e) {
             throw MissionFormatException.cannotRead(file, e);
         }
@@ -58,7 +66,7 @@ public final class QgcWplReader {
      * embedded resources). Does not close {@code in}.
      */
     public static Mission read(String name, InputStream in) throws MissionFormatException {
-        return read(Path.of(name), new InputStreamReader(in, StandardCharsets.UTF_8));
+        return read(Path.of(name), new InputStreamReader(in, StandardCharsets.UTF_8), false);
     }
 
     /**
@@ -66,19 +74,20 @@ public final class QgcWplReader {
      * {@code in}.
      */
     public static Mission read(String name, Reader in) throws MissionFormatException {
-        return read(Path.of(name), in);
+        return read(Path.of(name), in, false);
     }
 
-    private static Mission read(Path file, Reader in) throws MissionFormatException {
+    private static Mission read(Path file, Reader in, boolean guidedTakeoff)
+            throws MissionFormatException {
         BufferedReader lines = new BufferedReader(in);
         try {
-            return parse(file, lines);
+            return parse(file, lines, guidedTakeoff);
         } catch (IOException e) {
             throw MissionFormatException.cannotRead(file, e);
         }
     }
 
-    private static Mission parse(Path file, BufferedReader lines)
+    private static Mission parse(Path file, BufferedReader lines, boolean guidedTakeoff)
             throws IOException, MissionFormatException {
         checkHeader(file, lines.readLine());
         int lineNumber = 1;
@@ -104,8 +113,10 @@ public final class QgcWplReader {
             throw new MissionFormatException(file, lineNumber,
                     "no home line (seq 0) after the header");
         }
-        return new Mission(Optional.of(home), MissionRules.check(file, items, lineNumber),
-                Optional.empty());
+        MissionRules.Checked checked = MissionRules.check(file, items, lineNumber,
+                guidedTakeoff);
+        return new Mission(Optional.of(home), checked.items(), Optional.empty(),
+                checked.warnings());
     }
 
     private static void checkHeader(Path file, String header) throws MissionFormatException {

@@ -34,11 +34,59 @@ class KmlMissionReaderTest {
                         new GeoPoint(39.4823467, -0.3471219, 5)),
                 waypoint(39.4838021, -0.3449125, 5, 0),
                 waypoint(39.4852113, -0.3427317, 5, 0));
+        // The sample has no altitudeMode: KML's clampToGround, so its 25 m is ignored.
         assertThat(missions.get(1).items()).containsExactly(
                 MissionItem.of(MissionCommand.TAKEOFF, RELATIVE,
                         new GeoPoint(39.4822517, -0.3428102, 5)),
-                waypoint(39.4837456, -0.3448830, 25, 0),
+                waypoint(39.4837456, -0.3448830, 5, 0),
                 waypoint(39.4853390, -0.3470025, 5, 0));
+        assertThat(missions.get(1).warnings()).singleElement().asString()
+                .startsWith(QgcWplReaderTest.resource("mbcap.kml") + ":40: altitudeMode"
+                        + " clampToGround (the KML default): the path lies on the ground and its"
+                        + " altitudes are ignored; it is flown at 5 m above home");
+    }
+
+    @Test
+    void relativeToGroundFliesTheAltitudesAboveHomeRaisingLowOnes() throws Exception {
+        Mission mission = new KmlMissionReader().readSingle(NAME, new StringReader(
+                kml("1,2,10 3,4,2 5,6,30", "relativeToGround")));
+        assertThat(mission.home()).isEmpty();
+        assertThat(mission.items()).extracting(item -> item.position().altitude())
+                .containsExactly(10.0, 5.0, 30.0);
+        assertThat(mission.items()).extracting(MissionItem::frame).containsOnly(RELATIVE);
+        assertThat(mission.warnings()).containsExactly(NAME + ":3: altitudes below 5 m above"
+                + " home are raised to it (the KML minimum altitude)");
+    }
+
+    /** QGroundControl's KML export: home on the ground first, then the path above sea level. */
+    @Test
+    void absoluteAltitudesAreAboveSeaLevelWithHomeTheFirstCoordinate() throws Exception {
+        Mission mission = new KmlMissionReader().readSingle(NAME, new StringReader(
+                kml("1,2,488 1,2,518 3,4,519 5,6,490", "absolute")));
+        assertThat(mission.home()).contains(new GeoPoint(2, 1, 488));
+        assertThat(mission.items()).containsExactly(
+                MissionItem.of(MissionCommand.TAKEOFF, RELATIVE, new GeoPoint(2, 1, 30)),
+                new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL,
+                        new GeoPoint(2, 1, 518), 0, 0, 0, 0, true),
+                new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL,
+                        new GeoPoint(4, 3, 519), 0, 0, 0, 0, true),
+                new MissionItem(MissionCommand.WAYPOINT, MissionFrame.GLOBAL,
+                        new GeoPoint(6, 5, 493), 0, 0, 0, 0, true));
+        assertThat(mission.warnings()).singleElement().asString().contains("home is the first"
+                + " coordinate, on the ground at 488 m above sea level", "raised");
+    }
+
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', textBlock = """
+            relativeToSeaFloor | altitudeMode relativeToSeaFloor measures from the sea floor
+            onTheMoon | altitudeMode 'onTheMoon' is none of relativeToGround, clampToGround and\
+             absolute
+            """)
+    void otherAltitudeModeIsRejectedAtItsElement(String mode, String reason) {
+        String kml = "<kml>\n<Placemark>\n<LineString>\n<altitudeMode>" + mode
+                + "</altitudeMode>\n<coordinates>1,2 3,4</coordinates>\n</LineString>\n"
+                + "</Placemark>\n</kml>\n";
+        checkRejected(kml, 4, reason);
     }
 
     @Test
@@ -60,6 +108,7 @@ class KmlMissionReaderTest {
     void lineStringIsFoundWhateverTheNamespace(String open, String close, String prefix)
             throws Exception {
         String kml = open + "<" + prefix + "Placemark><" + prefix + "LineString><" + prefix
+                + "altitudeMode>relativeToGround</" + prefix + "altitudeMode><" + prefix
                 + "coordinates>1,2,10 3,4,20</" + prefix + "coordinates></" + prefix
                 + "LineString></" + prefix + "Placemark>" + close;
         assertThat(new KmlMissionReader().readSingle(NAME, new StringReader(kml)).items())
@@ -73,7 +122,7 @@ class KmlMissionReaderTest {
         KmlMissionOptions options = KmlMissionOptions.DEFAULTS.withMinimumAltitude(12)
                 .withWaypointDelay(3).withMissionEnd(MissionEnd.LAND);
         Mission mission = new KmlMissionReader(options).readSingle(NAME,
-                new StringReader(kml("1,2,-4 3,4,11.5 5,6,40")));
+                new StringReader(kml("1,2,-4 3,4,11.5 5,6,40", "relativeToGround")));
         assertThat(mission.items()).containsExactly(
                 MissionItem.of(MissionCommand.TAKEOFF, RELATIVE, new GeoPoint(2, 1, 12)),
                 waypoint(4, 3, 12, 3),
@@ -105,7 +154,8 @@ class KmlMissionReaderTest {
     @Test
     void textSplitByCommentAndCdataStillParses() throws Exception {
         Mission mission = new KmlMissionReader().readSingle(NAME,
-                new StringReader(kml("1,2,10 <!-- start --> <![CDATA[3,4,20]]> 5,6,30")));
+                new StringReader(kml("1,2,10 <!-- start --> <![CDATA[3,4,20]]> 5,6,30",
+                        "relativeToGround")));
         assertThat(mission.items()).extracting(item -> item.position().altitude())
                 .containsExactly(10.0, 20.0, 30.0);
     }
@@ -189,6 +239,12 @@ class KmlMissionReaderTest {
     private static String kml(String coordinates) {
         return "<kml>\n<Placemark>\n<LineString>\n<coordinates>" + coordinates
                 + "</coordinates>\n</LineString>\n</Placemark>\n</kml>\n";
+    }
+
+    /** Returns the KML document of {@link #kml(String)} with the path's altitudeMode. */
+    private static String kml(String coordinates, String altitudeMode) {
+        return kml(coordinates).replace("<coordinates>", "<altitudeMode>" + altitudeMode
+                + "</altitudeMode><coordinates>");
     }
 
     private static void checkRejected(String kml, int line, String reason) {

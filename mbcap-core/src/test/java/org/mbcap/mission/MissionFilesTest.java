@@ -35,10 +35,11 @@ class MissionFilesTest {
     void kmlFileIsReadAsOneMissionWithTheGivenOptions() throws Exception {
         Path kml = dir.resolve("uav.kml");
         Mission written = new KmlMissionReader().readSingle("in.kml", new StringReader(
-                "<kml><LineString><coordinates>1,2,10 3,4,20</coordinates></LineString></kml>"));
+                "<kml><LineString><altitudeMode>relativeToGround</altitudeMode>"
+                        + "<coordinates>1,2,10 3,4,20</coordinates></LineString></kml>"));
         KmlMissionWriter.write(List.of(written), kml);
 
-        assertThat(MissionFiles.read(kml)).isEqualTo(written);
+        assertThat(MissionFiles.read(kml).items()).isEqualTo(written.items());
         assertThat(MissionFiles.read(kml, KmlMissionOptions.DEFAULTS
                 .withMissionEnd(MissionEnd.RTL)).items()).last()
                 .extracting(MissionItem::command).isEqualTo(MissionCommand.RETURN_TO_LAUNCH);
@@ -53,12 +54,43 @@ class MissionFilesTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = {"mission.json", "mission.kmz", "mission", "waypoints"})
+    @ValueSource(strings = {"mission.json", "mission.kmx", "mission", "waypoints"})
     void otherExtensionIsRejectedListingTheAcceptedOnes(String name) {
         MissionFormatException e = catchThrowableOfType(MissionFormatException.class,
                 () -> MissionFiles.read(dir.resolve(name)));
         assertThat(e.line()).isZero();
-        assertThat(e.reason()).contains(".waypoints", ".txt", ".plan", ".kml");
+        assertThat(e.reason()).contains(".waypoints", ".txt", ".plan", ".kml", ".kmz");
+    }
+
+    @Test
+    void kmzIsReadFromItsDocKml() throws Exception {
+        Path kmz = dir.resolve("path.kmz");
+        try (var zip = new java.util.zip.ZipOutputStream(Files.newOutputStream(kmz))) {
+            zip.putNextEntry(new java.util.zip.ZipEntry("files/icon.png"));
+            zip.write(new byte[] {1, 2, 3});
+            zip.putNextEntry(new java.util.zip.ZipEntry("doc.kml"));
+            zip.write(("<kml><LineString><altitudeMode>relativeToGround</altitudeMode>"
+                    + "<coordinates>1,2,10 3,4,20</coordinates></LineString></kml>")
+                    .getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        }
+        Mission mission = MissionFiles.read(kmz);
+        assertThat(mission.items()).extracting(item -> item.position().altitude())
+                .containsExactly(10.0, 20.0);
+    }
+
+    @Test
+    void kmzWithoutKmlOrNotZipIsRejectedAtLineZero() throws Exception {
+        Path notZip = Files.writeString(dir.resolve("text.kmz"), "<kml/>");
+        MissionFormatException e = catchThrowableOfType(MissionFormatException.class,
+                () -> MissionFiles.read(notZip));
+        assertThat(e.getMessage()).isEqualTo(notZip + ":0: the KMZ holds no .kml file");
+        Path badKml = dir.resolve("bad.kmz");
+        try (var zip = new java.util.zip.ZipOutputStream(Files.newOutputStream(badKml))) {
+            zip.putNextEntry(new java.util.zip.ZipEntry("doc.kml"));
+            zip.write("<kml>\n<LineString>".getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        }
+        e = catchThrowableOfType(MissionFormatException.class, () -> MissionFiles.read(badKml));
+        assertThat(e.getMessage()).startsWith(badKml + "!/doc.kml:2: not well-formed XML");
     }
 
     @ParameterizedTest

@@ -27,7 +27,8 @@ class QgcPlanReaderTest {
         Mission mission = QgcPlanReader.read(QgcWplReaderTest.resource("survey-area.plan"));
 
         assertThat(mission.home()).contains(new GeoPoint(39.482594, -0.346265, 12.37));
-        assertThat(mission.plannedSpeed()).contains(15.0);
+        // hoverSpeed (5), not cruiseSpeed (15, QGroundControl's fixed-wing speed).
+        assertThat(mission.plannedSpeed()).contains(5.0);
         assertThat(mission.items()).extracting(MissionItem::command).containsExactly(
                 MissionCommand.TAKEOFF, MissionCommand.WAYPOINT, MissionCommand.WAYPOINT,
                 MissionCommand.SPLINE_WAYPOINT, MissionCommand.RETURN_TO_LAUNCH);
@@ -75,7 +76,11 @@ class QgcPlanReaderTest {
             {"type": "SimpleItem", "command": 177, "frame": 2, "params": [1, 2, 0, 0, 0, 0, 0], \
             "autoContinue": true} | 7 | command 177
             {"complexItemType": "survey", "polygon": [[1, 2], [3, 4]], "type": "ComplexItem", \
-            "version": 5} | 7 | complex items (Survey/Corridor) are not supported; convert them
+            "version": 5} | 7 | complex item 'survey' holds no generated items
+            {"complexItemType": "StructureScan", "type": "ComplexItem", \
+            "TransectStyleComplexItem": {"Items": []}} | 7 | complex item 'StructureScan' holds no
+            {"type": "ComplexItem", "TransectStyleComplexItem": {"Items": [[1]]}} | 7 | \
+            each item of TransectStyleComplexItem.Items must be a JSON object
             {"type": "Waypoint", "command": 16} | 7 | type 'Waypoint' is not supported
             {"command": 16, "frame": 3} | 7 | mission item has no "type"
             [16, 3] | 7 | each mission item must be a JSON object, found an array
@@ -100,7 +105,7 @@ class QgcPlanReaderTest {
             `%2 "params": [0, 0, 0, 0, 95, -0.3, 9], "autoContinue": true}` | 7 | latitude 95.0
             `%2 "params": [0, 0, 0, 0, 39.5, 200, 9], "autoContinue": true}` | 7 | longitude 200.0
             `{"type": "SimpleItem", "command": 21, "frame": 2, "params": [0, 0, 0, 0, 0, 0, 0], \
-            "autoContinue": true}` | 7 | 21 (LAND) is allowed only as the last item
+            "autoContinue": true}` | 7 | 21 (LAND) is allowed only as the last navigation item
             `{"type": "SimpleItem", "command": 16, "command": 16}` | 7 | Duplicate field 'command'
             """)
     void badItemIsRejectedAtItsLine(String badItem, int line, String reason) {
@@ -119,7 +124,7 @@ class QgcPlanReaderTest {
                 "doJumpId": 3,""", """
                 "complexItemType": "survey", "polygon": [[1, 2], [3, 4]],""")
                 .replaceFirst("(?s)(\"complexItemType.*?)\"SimpleItem\"", "$1\"ComplexItem\"");
-        checkRejected(complex, 77, "complex items (Survey/Corridor) are not supported");
+        checkRejected(complex, 77, "complex item 'survey' holds no generated items");
     }
 
     /**
@@ -148,8 +153,9 @@ class QgcPlanReaderTest {
     void unsupportedCommandIsRejectedAtTheLineOfTheCommandToken() throws Exception {
         String text = Files.readString(QgcWplReaderTest.resource("survey-area.plan"));
         // The second item's object opens on line 58; its command is on line 63.
-        String doChangeSpeed = text.replaceFirst("\"command\": 16,", "\"command\": 178,");
-        checkRejected(doChangeSpeed, 63, "command 178 is not supported");
+        String doJump = text.replaceFirst("\"command\": 16,", "\"command\": 177,");
+        checkRejected(doJump, 63, "command 177 is not supported: DO_JUMP repeats part of the"
+                + " mission");
     }
 
     @ParameterizedTest(name = "{2}")
@@ -166,9 +172,9 @@ class QgcPlanReaderTest {
             {"fileType": "Plan", "mission": {"items": []}} | 1 | mission has no items
             {"fileType": "Plan", "mission": {"items": [%T]}} | 1 | \
             at least one waypoint after the take-off
-            {"fileType": "Plan", "mission": {"cruiseSpeed": 0}} | 1 | cruiseSpeed must be > 0 m/s
-            {"fileType": "Plan", "mission": {"cruiseSpeed": "fast"}} | 1 | \
-            cruiseSpeed must be a number
+            {"fileType": "Plan", "mission": {"hoverSpeed": 0}} | 1 | hoverSpeed must be > 0 m/s
+            {"fileType": "Plan", "mission": {"hoverSpeed": "fast"}} | 1 | \
+            hoverSpeed must be a number
             {"fileType": "Plan",\\n"mission": {"plannedHomePosition": [1, 2]}} | 2 | \
             found 2 elements
             {"fileType": "Plan", "mission": {"plannedHomePosition": [1, 2, 3, 4]}} | 1 | \

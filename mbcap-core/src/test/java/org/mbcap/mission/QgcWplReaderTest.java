@@ -98,7 +98,7 @@ class QgcWplReaderTest {
     @ParameterizedTest(name = "line {1}: {2}")
     @CsvSource(delimiter = ';', textBlock = """
             H|T|W|3 0 0 177 2 1 0 0 0 0 0 1|4 0 0 16 0 0 0 0 1 1 1 1 ; 5 ; command 177
-            H|T|W|3 0 0 178 0 5 -1 0 0 0 0 1 ; 5 ; command 178
+            H|T|W|3 0 0 179 0 5 -1 0 0 0 0 1 ; 5 ; command 179 is not supported: DO_SET_HOME
             H|T|W|3 0 0 21 0 0 0 0 0 0 0 1|4 0 0 16 0 0 0 0 1 1 1 1 ; 5 ; 21 (LAND) is allowed only
             H|T|W|3 0 0 20 0 0 0 0 0 0 0 1|4 0 0 16 0 0 0 0 1 1 1 1 ; 5 ; 20 (RETURN_TO_LAUNCH) is
             H|T|W|3 0 3 22 0 0 0 0 39.5 -0.3 10 1 ; 5 ; 22 (TAKEOFF) is allowed only as the first
