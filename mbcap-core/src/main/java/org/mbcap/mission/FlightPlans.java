@@ -140,7 +140,8 @@ public final class FlightPlans {
         double direction = item.param3() < 0 ? 1 : -1;  // counter-clockwise: angle grows
         double dx = from.x() - centre.x();
         double dy = from.y() - centre.y();
-        double start = Math.hypot(dx, dy) < SAME_POINT ? Math.PI : Math.atan2(dy, dx);
+        // At the centre ArduCopter starts behind the vehicle: south of a north-facing copter.
+        double start = Math.hypot(dx, dy) < SAME_POINT ? -Math.PI / 2 : Math.atan2(dy, dx);
         int steps = (int) Math.ceil(item.param1() * POINTS_PER_TURN);
         UtmPoint end = plan.add(seq, onCircle(centre, radius, start));
         for (int k = 1; k <= steps; k++) {

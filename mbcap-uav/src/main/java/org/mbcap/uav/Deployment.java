@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.OptionalDouble;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Future;
 import java.util.concurrent.TimeoutException;
@@ -292,7 +293,8 @@ public final class Deployment {
             Mission mission = settings.mission();
             FlightPlan plan = FlightPlans.from(new Mission(Optional.of(home), mission.items(),
                     mission.plannedSpeed()), projection, home.altitude(),
-                    settings.config().rtlAltitude());
+                    settings.config().rtlAltitude(), settings.config().takeoffAltitude()
+                            .map(OptionalDouble::of).orElse(OptionalDouble.empty()));
             double speed = mission.plannedSpeed().orElse(settings.config().plannedSpeed());
             recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
                     "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
@@ -393,7 +395,7 @@ public final class Deployment {
         }
 
         private int flyUntilLanded(Mission mission, FlightPlan plan) {
-            if (!steps.flyUntilLanded(copter, mission, plan)) {
+            if (!steps.flyUntilLanded(copter, mission, plan, settings.config().end())) {
                 status("stopped in flight: the flight controller goes on with its mission");
                 return stoppedOr(ExitCodes.OK, "stopped in flight");
             }

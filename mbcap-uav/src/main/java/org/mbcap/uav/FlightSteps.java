@@ -1,6 +1,5 @@
 package org.mbcap.uav;
 
-import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.ExecutionException;
@@ -13,8 +12,6 @@ import java.util.function.Supplier;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.mission.Mission;
-import org.mbcap.mission.MissionCommand;
-import org.mbcap.mission.MissionItem;
 import org.mbcap.runtime.Clock;
 import org.mbcap.uav.mavlink.CommandResult;
 import org.mbcap.uav.mavlink.MavlinkCopter;
@@ -59,8 +56,7 @@ public final class FlightSteps {
     /** Returns the take-off altitude: the mission's own, else {@code configured}, else WP1's. */
     public static double takeoffAltitude(Mission mission, FlightPlan plan,
             Optional<Double> configured) {
-        MissionItem first = mission.items().get(0);
-        if (first.command() == MissionCommand.TAKEOFF) {
+        if (mission.startsWithTakeoff()) {
             return plan.point(0).z();
         }
         return configured.orElse(plan.point(0).z());
@@ -104,23 +100,23 @@ public final class FlightSteps {
     }
 
     /**
-     * Waits until the copter has landed and disarmed with its link up, commanding LAND once
-     * the plan is finished if the mission does not end on the ground itself.
+     * Waits until the copter has landed and disarmed with its link up; once the plan is
+     * finished, a mission that does not end on the ground itself lands or returns home as
+     * {@code end} says, or holds there (HOLD: until the pilot takes over or a stop).
      *
      * @return true once landed, false on a stop
      */
-    public boolean flyUntilLanded(MavlinkCopter copter, Mission mission, FlightPlan plan) {
-        List<MissionItem> items = mission.items();
-        MissionCommand last = items.get(items.size() - 1).command();
-        boolean endsOnGround = last == MissionCommand.LAND
-                || last == MissionCommand.RETURN_TO_LAUNCH;
-        boolean[] landCommanded = {false};
+    public boolean flyUntilLanded(MavlinkCopter copter, Mission mission, FlightPlan plan,
+            FlightEnd end) {
+        boolean act = !mission.endsOnGround() && end != FlightEnd.HOLD;
+        boolean[] commanded = {false};
         return await(() -> {
-            if (!endsOnGround && !landCommanded[0]
-                    && plan.isFinished(copter.lastReachedSeq())) {
-                landCommanded[0] = copter.land();  // the mission ends in the air
-                if (landCommanded[0]) {
-                    status.accept("mission finished: landing");
+            if (act && !commanded[0] && plan.isFinished(copter.lastReachedSeq())) {
+                // the mission ends in the air
+                commanded[0] = end == FlightEnd.RTL ? copter.returnToLaunch() : copter.land();
+                if (commanded[0]) {
+                    status.accept("mission finished: " + (end == FlightEnd.RTL
+                            ? "returning home" : "landing"));
                 }
             }
             return !copter.armed() && copter.linkUp();

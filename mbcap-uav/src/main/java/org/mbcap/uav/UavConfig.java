@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Iterator;
+import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
 import org.mbcap.geo.UtmProjection;
@@ -23,7 +24,9 @@ import org.mbcap.uav.mavlink.MavlinkCopterConfig;
  * {
  *   "protocol": {"riskDistance": 25},   parameter overrides of the --protocol preset
  *   "plannedSpeed": 5.0,                m/s, when the mission file has none
- *   "takeoffAltitude": 10.0,            m above home, when the mission has no take-off item
+ *   "takeoffAltitude": 10.0,            m above home: asks for the GUIDED take-off a mission
+ *                                       without a take-off item needs (else it is refused)
+ *   "end": "land",                      land, rtl or hold when the mission ends in the air
  *   "rtlAltitude": 15.0,                m, ArduCopter RTL_ALT, for a final RTL item
  *   "startupTimeout": 0,                s to wait for heartbeat, home and GPS; 0 = forever
  *   "heartbeatTimeout": 3.0,            s without a heartbeat before the link counts as lost
@@ -35,25 +38,26 @@ import org.mbcap.uav.mavlink.MavlinkCopterConfig;
  *
  * @param protocolOverrides overrides of the protocol preset's parameters, or empty
  * @param plannedSpeed planned speed when the mission file states none [m/s]
- * @param takeoffAltitude take-off altitude when the mission has no take-off item [m], or empty
- *     for the first waypoint's altitude
+ * @param takeoffAltitude take-off altitude when the mission has no take-off item [m], or empty:
+ *     such a mission is then refused, as ArduCopter refuses AUTO on the ground
+ * @param end what the UAV does when the mission ends in the air
  * @param rtlAltitude ArduCopter's RTL_ALT [m]
  * @param startupTimeout longest wait for the flight controller to be ready [s], 0 for ever
  * @param copter how the MAVLink copter talks to the flight controller
  */
 public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpeed,
         Optional<Double> takeoffAltitude, double rtlAltitude, double startupTimeout,
-        MavlinkCopterConfig copter) {
+        MavlinkCopterConfig copter, FlightEnd end) {
 
-    /** The defaults: 5 m/s, RTL at 15 m, wait for ever, ArduPilot's MAVLink defaults. */
+    /** The defaults: 5 m/s, RTL at 15 m, wait for ever, ArduPilot's MAVLink defaults, land. */
     public static final UavConfig DEFAULTS = new UavConfig(Optional.empty(), 5.0,
-            Optional.empty(), 15.0, 0, MavlinkCopterConfig.DEFAULTS);
+            Optional.empty(), 15.0, 0, MavlinkCopterConfig.DEFAULTS, FlightEnd.LAND);
 
     private static final ObjectMapper JSON = new ObjectMapper();
     private static final Set<String> FIELDS = Set.of("protocol", "plannedSpeed",
             "takeoffAltitude", "rtlAltitude", "startupTimeout", "heartbeatTimeout",
             "gcsSystemId", "gcsComponentId", "vehicleSystemId", "positionRate", "utmZone",
-            "utmNorth");
+            "utmNorth", "end");
 
     /** Checks the values. */
     public UavConfig {
@@ -62,6 +66,7 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
             throw new IllegalArgumentException("plannedSpeed, rtlAltitude and takeoffAltitude "
                     + "must be > 0 and startupTimeout >= 0");
         }
+        Objects.requireNonNull(end, "end");
     }
 
     /** Returns the preset {@code base} with this config's overrides applied. */
@@ -122,9 +127,16 @@ public record UavConfig(Optional<JsonNode> protocolOverrides, double plannedSpee
                         : Optional.empty());
         Optional<Double> takeoff = tree.has("takeoffAltitude")
                 ? Optional.of(number(tree, "takeoffAltitude", 0)) : Optional.empty();
+        FlightEnd end = d.end();
+        if (tree.has("end")) {
+            JsonNode e = tree.get("end");
+            end = FlightEnd.parse(e.isTextual() ? e.asText() : "").orElseThrow(() ->
+                    new IllegalArgumentException("'end' must be \"land\", \"rtl\" or"
+                            + " \"hold\""));
+        }
         return new UavConfig(overrides, number(tree, "plannedSpeed", d.plannedSpeed()),
                 takeoff, number(tree, "rtlAltitude", d.rtlAltitude()),
-                number(tree, "startupTimeout", d.startupTimeout()), copter);
+                number(tree, "startupTimeout", d.startupTimeout()), copter, end);
     }
 
     private static double number(JsonNode tree, String name, double fallback) {

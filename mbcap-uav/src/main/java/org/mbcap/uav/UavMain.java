@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mbcap.mission.Mission;
 import org.mbcap.mission.MissionFiles;
+import org.mbcap.mission.MissionReadOptions;
 import org.mbcap.mission.MissionFormatException;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.uav.mavlink.LinkSpec;
@@ -179,15 +180,21 @@ public final class UavMain implements Callable<Integer> {
         Mission read;
         UavConfig settings;
         try {
-            read = MissionFiles.read(mission);
             settings = config == null ? UavConfig.DEFAULTS : UavConfig.load(config);
             params = settings.params(params);
+            // The jar always takes off in GUIDED; a mission without a take-off item needs the
+            // altitude for it, asked for with takeoffAltitude (else refused, as ArduCopter).
+            read = MissionFiles.read(mission, MissionReadOptions.DEFAULTS
+                    .withGuidedTakeoff(settings.takeoffAltitude().isPresent()));
         } catch (MissionFormatException e) {
             err.println("mbcap-uav: --mission " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         } catch (IllegalArgumentException e) {
             err.println("mbcap-uav: --config " + e.getMessage());
             return ExitCodes.BAD_INPUT;
+        }
+        for (String warning : read.warnings()) {
+            spec.commandLine().getOut().println("mbcap-uav: warning: " + warning);
         }
         Path dir = log != null ? log : Path.of("mbcap-logs", LocalDateTime.now().format(
                 DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss", Locale.ROOT)));

@@ -203,6 +203,7 @@ public final class RunCommand implements Callable<Integer> {
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
                         .orElse(scenario.uavs().size() + " UAVs"));
         controlSettings.ifPresent(c -> stdout.println(control.describe(c)));
+        MissionNotes.print(scenario, stdout);
         CollectorTip.forRun(scenario.randomFleet().map(f -> f.uavs())
                 .orElse(scenario.uavs().size()), !realtime && via.isEmpty(),
                 BenchFork.collector(), BenchFork.hugePagesOffered()).ifPresent(err::println);

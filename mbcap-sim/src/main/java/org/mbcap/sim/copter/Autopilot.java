@@ -18,7 +18,7 @@ import org.mbcap.geo.PlanarGeometry;
  */
 final class Autopilot {
 
-    enum Horizontal { IDLE, NAV, STOP, HOLD }
+    enum Horizontal { IDLE, NAV, STOP, HOLD, CIRCLE }
 
     enum Vertical { GROUND, NAV, HOLD, DESCEND }
 
@@ -33,6 +33,7 @@ final class Autopilot {
 
     private final Airframe body;
     private final WaypointNavigator nav = new WaypointNavigator();
+    private final CircleNavigator circle = new CircleNavigator();
     private MissionSequencer mission;
     private final ReturnHome rtl;
     private CopterMission plan;
@@ -98,6 +99,10 @@ final class Autopilot {
 
     WaypointNavigator nav() {
         return nav;
+    }
+
+    CircleNavigator circle() {
+        return circle;
     }
 
     FlightMode mode() {
@@ -317,6 +322,16 @@ final class Autopilot {
         vertical = Vertical.NAV;
     }
 
+    /**
+     * Circles as {@code circle} was started, holding altitude {@code z} (a LOITER_TURNS once
+     * the copter is on the circle).
+     */
+    void followCircle(double z) {
+        horizontal = Horizontal.CIRCLE;
+        vertical = Vertical.HOLD;
+        holdZ = z;
+    }
+
     /** Tells whether the copter is within WPNAV_RADIUS of a point (and near its altitude). */
     boolean within(double x, double y, double z) {
         return PlanarGeometry.hypot(x - body.x, y - body.y) <= config.wpRadius()
@@ -394,6 +409,17 @@ final class Autopilot {
             double s2 = scaler * scaler;
             ax = nav.ax * s2 + VEL_XY_P * (nav.vx * scaler + cx - body.vx);
             ay = nav.ay * s2 + VEL_XY_P * (nav.vy * scaler + cy - body.vy);
+        } else if (horizontal == Horizontal.CIRCLE) {
+            circle.advance(dt);
+            double cx = POS_XY_P * (circle.px - body.x);
+            double cy = POS_XY_P * (circle.py - body.y);
+            double c = PlanarGeometry.hypot(cx, cy);
+            if (c > MAX_CORRECTION_XY) {
+                cx *= MAX_CORRECTION_XY / c;
+                cy *= MAX_CORRECTION_XY / c;
+            }
+            ax = circle.ax + VEL_XY_P * (circle.vx + cx - body.vx);
+            ay = circle.ay + VEL_XY_P * (circle.vy + cy - body.vy);
         } else if (horizontal == Horizontal.HOLD) {
             double cx = POS_XY_P * (holdX - body.x);
             double cy = POS_XY_P * (holdY - body.y);

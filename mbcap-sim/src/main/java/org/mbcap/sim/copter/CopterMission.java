@@ -26,6 +26,16 @@ public record CopterMission(UtmPoint home, List<Leg> legs) {
     public static final int NAV_TAKEOFF = 22;
     /** MAV_CMD_NAV_SPLINE_WAYPOINT. */
     public static final int NAV_SPLINE_WAYPOINT = 82;
+    /** MAV_CMD_NAV_LOITER_UNLIM. */
+    public static final int NAV_LOITER_UNLIM = 17;
+    /** MAV_CMD_NAV_LOITER_TURNS. */
+    public static final int NAV_LOITER_TURNS = 18;
+    /** MAV_CMD_NAV_LOITER_TIME. */
+    public static final int NAV_LOITER_TIME = 19;
+    /** MAV_CMD_NAV_DELAY. */
+    public static final int NAV_DELAY = 93;
+    /** MAV_CMD_DO_CHANGE_SPEED. */
+    public static final int DO_CHANGE_SPEED = 178;
 
     /**
      * One mission item as plain data, the way a mission file or a MISSION_ITEM carries it,
@@ -33,16 +43,26 @@ public record CopterMission(UtmPoint home, List<Leg> legs) {
      *
      * @param seq sequence number (home is 0 and is not an item)
      * @param command the MAV_CMD number
-     * @param param1 hold time [s] for waypoints, ignored otherwise
+     * @param param1 hold time [s] for waypoints and loiters, turns for NAV_LOITER_TURNS,
+     *     seconds for NAV_DELAY, the speed type for DO_CHANGE_SPEED
+     * @param param2 the speed [m/s] for DO_CHANGE_SPEED, ignored otherwise
+     * @param param3 the radius [m] for NAV_LOITER_TURNS (negative: counter-clockwise; 0:
+     *     CIRCLE_RADIUS), ignored otherwise
      * @param position the item's point in UTM; for a take-off only z (the altitude) is used;
      *     empty when the item has no coordinates (a LAND at the current position)
      */
-    public record Item(int seq, int command, double param1, Optional<UtmPoint> position) {
+    public record Item(int seq, int command, double param1, double param2, double param3,
+            Optional<UtmPoint> position) {
         /** Checks the fields are present. */
         public Item {
             if (position == null) {
                 throw new IllegalArgumentException("position is required (may be empty)");
             }
+        }
+
+        /** Creates an item whose param2 and param3 do not matter. */
+        public Item(int seq, int command, double param1, Optional<UtmPoint> position) {
+            this(seq, command, param1, 0, 0, position);
         }
     }
 
@@ -63,8 +83,10 @@ public record CopterMission(UtmPoint home, List<Leg> legs) {
     /**
      * Builds a mission from MAVLink-style items: NAV_TAKEOFF (22; altitude from the
      * position's z), NAV_WAYPOINT (16; param1 = hold seconds), NAV_SPLINE_WAYPOINT (82), NAV_LAND
-     * (21; at its position if it has one) and NAV_RETURN_TO_LAUNCH (20). Other commands (DO_*
-     * items) are skipped: they do not move the copter. Items need not be sorted.
+     * (21; at its position if it has one), NAV_RETURN_TO_LAUNCH (20), the loiters (17 for
+     * ever, 18 circles, 19 param1 seconds), NAV_DELAY (93) and DO_CHANGE_SPEED (178). Other
+     * commands (camera, ROI, ...) are skipped: they do not move the copter. Items need not be
+     * sorted.
      *
      * @throws IllegalArgumentException if a waypoint or take-off has no position, or two items
      *     share a sequence number
@@ -83,6 +105,20 @@ public record CopterMission(UtmPoint home, List<Leg> legs) {
                 case NAV_LAND -> legs.add(item.position().map(p -> Leg.landAt(item.seq(), p))
                         .orElseGet(() -> Leg.land(item.seq())));
                 case NAV_RETURN_TO_LAUNCH -> legs.add(Leg.returnToLaunch(item.seq()));
+                case NAV_LOITER_TIME -> legs.add(Leg.loiter(item.seq(), required(item),
+                        Math.max(0, item.param1())));
+                case NAV_LOITER_UNLIM -> legs.add(Leg.loiter(item.seq(), required(item),
+                        Double.POSITIVE_INFINITY));
+                case NAV_LOITER_TURNS -> legs.add(Leg.circle(item.seq(), required(item),
+                        item.param3(), Math.max(0, item.param1())));
+                case NAV_DELAY -> legs.add(Leg.delay(item.seq(), Math.max(0, item.param1())));
+                case DO_CHANGE_SPEED -> {
+                    int type = (int) item.param1();
+                    // ArduCopter's do_change_speed ignores a speed <= 0 and unknown types.
+                    if (item.param2() > 0 && type == item.param1() && type >= 0 && type <= 3) {
+                        legs.add(Leg.speed(item.seq(), type, item.param2()));
+                    }
+                }
                 default -> {
                     // DO_* and CONDITION_* items do not move the copter.
                 }

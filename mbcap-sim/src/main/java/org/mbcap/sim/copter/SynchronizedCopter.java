@@ -103,6 +103,11 @@ public final class SynchronizedCopter implements Copter {
         return copter.startMission();
     }
 
+    /** See {@link VirtualCopter#takeoffThenMission}. */
+    public synchronized boolean takeoffThenMission(double z) {
+        return copter.takeoffThenMission(z);
+    }
+
     @Override
     public synchronized boolean setSpeed(double speed) {
         return copter.setSpeed(speed);

@@ -115,7 +115,26 @@ public final class VirtualCopter implements Copter {
             autopilot.step((now - t) * 1e-9);
         }
         this.now = Math.max(this.now, now);
+        if (!Double.isNaN(autoAbove) && autopilot.body().z >= autoAbove) {
+            autoAbove = Double.NaN;
+            resumeMission();
+        }
         recordState();
+    }
+
+    /**
+     * Flies a mission after a GUIDED take-off, as an operator does for a mission without a
+     * take-off item (ArduCopter refuses AUTO on the ground then, "Auto: Missing Takeoff Cmd"):
+     * GUIDED, take off to {@code z} in the run's plane, and AUTO once 90 % up, as the deployment
+     * jar's FlightSteps.takeOff does; false unless armed and on the ground.
+     */
+    public boolean takeoffThenMission(double z) {
+        if (!setGroundMode(FlightMode.GUIDED) || !takeoff(z)) {
+            return false;
+        }
+        double ground = mission.home().z();
+        autoAbove = ground + 0.9 * (z - ground);
+        return true;
     }
 
     /**
@@ -342,6 +361,9 @@ public final class VirtualCopter implements Copter {
         }
         return enqueue(Command.DISARM);
     }
+
+    /** The altitude at which a GUIDED take-off switches to AUTO, or NaN. */
+    private double autoAbove = Double.NaN;
 
     @Override
     public boolean startMission() {

@@ -9,6 +9,7 @@ import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.mission.FlightPlans;
 import org.mbcap.mission.Mission;
+import org.mbcap.mission.MissionCommand;
 import org.mbcap.mission.MissionItem;
 import org.mbcap.mission.PlanWaypoint;
 import org.mbcap.sim.copter.CopterMission;
@@ -74,38 +75,55 @@ public final class FleetBuilder {
         return new UavSetup(id, speed, 0, cm, new FlightPlan(plan, wps.size()), path);
     }
 
-    /** A mission from a file or inline waypoints. */
+    /**
+     * A mission from a file or inline waypoints, flown where ArduCopter flies each item
+     * (FlightPlans says where): the take-off at home, lat/lon 0 and altitude 0 where the copter
+     * is, a LAND with coordinates at the altitude it is at; items that move nothing are left
+     * out by {@link CopterMission#fromItems}.
+     */
     static UavSetup fromMission(UavSpec u, UtmProjection projection, double reference) {
         Mission m = u.mission();
         GeoPoint homeGeo = m.home().orElse(m.items().get(0).position());
         double homeAboveReference = m.home().map(GeoPoint::altitude).orElse(reference)
                 - reference;
         UtmPoint home = projection.toUtm(homeGeo).withZ(homeAboveReference);
-        FlightPlan plan = FlightPlans.from(m, projection, reference, RTL_ALTITUDE);
+        FlightPlan plan = FlightPlans.from(m, projection, reference, RTL_ALTITUDE,
+                u.guidedTakeoff());
         List<CopterMission.Item> items = new ArrayList<>();
         List<MissionItem> mi = m.items();
+        UtmPoint at = u.guidedTakeoff().isPresent()
+                ? home.withZ(homeAboveReference + u.guidedTakeoff().getAsDouble()) : home;
         for (int i = 0; i < mi.size(); i++) {
             MissionItem item = mi.get(i);
+            MissionCommand command = item.command();
             Optional<UtmPoint> position = Optional.empty();
-            if (item.hasCoordinates()) {
-                UtmPoint p = projection.toUtm(item.position());
+            if (command == MissionCommand.TAKEOFF) {
+                position = Optional.of(home.withZ(homeAboveReference
+                        + item.position().altitude()));
+            } else if (command.fliesToPosition()) {
+                UtmPoint xy = item.hasCoordinates() ? projection.toUtm(item.position()) : at;
                 double alt = item.position().altitude();
-                double z = switch (item.frame()) {
+                double z = alt == 0 ? at.z() : switch (item.frame()) {
                     case GLOBAL, GLOBAL_INT -> alt - reference;
                     default -> alt + homeAboveReference;
                 };
-                position = Optional.of(p.withZ(z));
-            } else if (item.command() == org.mbcap.mission.MissionCommand.TAKEOFF) {
-                position = Optional.of(home.withZ(homeAboveReference
-                        + item.position().altitude()));
+                position = Optional.of(xy.withZ(z));
+            } else if (command == MissionCommand.LAND && item.hasCoordinates()) {
+                position = Optional.of(projection.toUtm(item.position()).withZ(at.z()));
             }
-            items.add(new CopterMission.Item(i + 1, item.command().id(), item.param1(),
-                    position));
+            if (position.isPresent()) {
+                at = position.get();
+            } else if (command == MissionCommand.RETURN_TO_LAUNCH) {
+                at = home;
+            }
+            items.add(new CopterMission.Item(i + 1, command.id(), item.param1(), item.param2(),
+                    item.param3(), position));
         }
         CopterMission cm = CopterMission.fromItems(home, items);
         List<UtmPoint> path = new ArrayList<>();
         path.add(home);
         plan.waypoints().forEach(w -> path.add(w.point()));
-        return new UavSetup(u.id(), u.speed(), u.startDelay(), cm, plan, path);
+        return new UavSetup(u.id(), u.speed(), u.startDelay(), cm, plan, path,
+                u.guidedTakeoff());
     }
 }

@@ -20,6 +20,7 @@ import org.mbcap.sim.fleet.RunRecorder;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.world.UavSetup;
+import org.mbcap.uav.FlightEnd;
 import org.mbcap.uav.FlightSteps;
 import org.mbcap.uav.mavlink.CopterStats;
 import org.mbcap.uav.mavlink.LinkSpecParser;
@@ -178,14 +179,16 @@ final class MavlinkFlight {
         uav.tookOff(recorder.seconds(now));
         recorder.record(now, setup.id(), "takeoff");
         double altitude = FlightSteps.takeoffAltitude(mission, setup.flightPlan(),
-                Optional.empty());
+                setup.guidedTakeoff().isPresent()
+                        ? Optional.of(setup.guidedTakeoff().getAsDouble()) : Optional.empty());
         Optional<String> failed = steps.takeOff(copter, altitude, setup.speed());
         if (failed.isPresent()) {
             failure = failed.get();
             return;
         }
         flown = true;
-        if (steps.flyUntilLanded(copter, mission, setup.flightPlan())) {
+        // The scenario's "end" is in the mission already: a mission that ends in the air holds.
+        if (steps.flyUntilLanded(copter, mission, setup.flightPlan(), FlightEnd.HOLD)) {
             long end = clock.nanoTime();
             uav.finished(recorder.seconds(end));
             recorder.record(end, setup.id(), "finished");

@@ -232,7 +232,12 @@ public final class RealTimeSimulation {
                         started[i] = true;
                         c.setSpeed(u.setup().speed());
                         c.arm();
-                        c.startMission();
+                        if (u.setup().guidedTakeoff().isPresent()) {
+                            c.takeoffThenMission(u.setup().copterMission().home().z()
+                                    + u.setup().guidedTakeoff().getAsDouble());
+                        } else {
+                            c.startMission();
+                        }
                         u.tookOff(recorder.seconds(now));
                         recorder.record(now, u.id(), "takeoff");
                     }

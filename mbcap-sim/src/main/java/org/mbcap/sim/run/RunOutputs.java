@@ -205,6 +205,11 @@ public final class RunOutputs {
             n.put("speed", u.speed());
             n.put("mission", u.missionSource());
             n.put("startDelay", u.startDelay());
+            u.guidedTakeoff().ifPresent(a -> n.put("guidedTakeoff", a));
+            if (!u.notes().isEmpty()) {
+                ArrayNode notes = n.putArray("notes");
+                u.notes().forEach(notes::add);
+            }
         }
         if (result != null) {
             ObjectNode run = m.putObject("run");

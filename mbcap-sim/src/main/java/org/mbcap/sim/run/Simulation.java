@@ -294,7 +294,12 @@ public final class Simulation {
         VirtualCopter c = u.copter();
         c.setSpeed(u.setup().speed());
         c.arm();
-        c.startMission();
+        if (u.setup().guidedTakeoff().isPresent()) {
+            c.takeoffThenMission(c.mission().home().z()
+                    + u.setup().guidedTakeoff().getAsDouble());
+        } else {
+            c.startMission();
+        }
         u.tookOff(seconds(now));
         flying++;
         recorder.record(now, u.id(), "takeoff");

@@ -18,6 +18,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.OptionalDouble;
 import java.util.Set;
 import java.util.TreeMap;
 import org.mbcap.geo.GeoPoint;
@@ -29,6 +30,7 @@ import org.mbcap.mission.MissionFiles;
 import org.mbcap.mission.MissionFormatException;
 import org.mbcap.mission.MissionFrame;
 import org.mbcap.mission.MissionItem;
+import org.mbcap.mission.MissionReadOptions;
 import org.mbcap.protocol.MbcapParamsJson;
 import org.mbcap.sim.copter.GpsErrorModel;
 import org.mbcap.sim.copter.VirtualCopter;
@@ -43,8 +45,20 @@ import org.mbcap.sim.radio.RangeModel;
  */
 public final class ScenarioLoader {
 
-    /** Where inline waypoints are measured from unless the scenario says: UPV, Valencia. */
+    /**
+     * Where inline waypoints are measured from unless the scenario says or a mission file gives
+     * a home: UPV, Valencia.
+     */
     public static final GeoPoint DEFAULT_ORIGIN = new GeoPoint(39.482594, -0.346265, 0);
+
+    /**
+     * The speed of a mission that states none [m/s]: ArduCopter 3.5.7's WPNAV_SPEED default
+     * (mavlink-notes §2.7), the paper's copters, and the deployment jar's plannedSpeed.
+     */
+    public static final double DEFAULT_SPEED = 5.0;
+
+    /** The fastest the virtual copter flies [m/s] (CopterConfig's WPNAV_SPEED range). */
+    private static final double MAX_SPEED = 15.0;
 
     private static final ObjectMapper JSON = JsonMapper.builder()
             .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION).build();
@@ -94,7 +108,7 @@ public final class ScenarioLoader {
         Protocol protocol = Protocol.parse(f.text("protocol", "mbcap-e")).orElseThrow(() ->
                 f.fail("protocol", "must be mbcap-e, mbcap-i or none"));
         ObjectNode overrides = paramOverrides(f);
-        GeoPoint origin = origin(f);
+        Optional<GeoPoint> givenOrigin = origin(f);
         double altitude = f.number("altitude", 30, 1, 500, " m");
         double timeLimit = f.number("timeLimit", 3600, 1, 30 * 86_400, " s");
         double physicsStep = f.number("physicsStep", 0.05, 0.005, 0.1, " s");
@@ -108,7 +122,10 @@ public final class ScenarioLoader {
             throw f.fail("", "give either \"uavs\" (a list) or \"randomFleet\", not "
                     + (listed ? "both" : "neither"));
         }
-        List<UavSpec> uavs = listed ? uavs(f, file, origin, altitude) : List.of();
+        Listed fleetOf = listed ? uavs(f, file, givenOrigin, altitude)
+                : new Listed(List.of(), givenOrigin.orElse(DEFAULT_ORIGIN));
+        List<UavSpec> uavs = fleetOf.uavs();
+        GeoPoint origin = fleetOf.origin();
         Optional<RandomFleetSpec> fleet = random ? Optional.of(randomFleet(f)) : Optional.empty();
         FaultSpec faults = FaultFields.faults(f);
         BeaconAuthSpec auth = FaultFields.beaconAuth(f);
@@ -134,16 +151,16 @@ public final class ScenarioLoader {
         return overrides;
     }
 
-    private static GeoPoint origin(JsonFields f) throws ScenarioException {
+    private static Optional<GeoPoint> origin(JsonFields f) throws ScenarioException {
         Optional<JsonFields> o = f.object("origin");
         if (o.isEmpty()) {
-            return DEFAULT_ORIGIN;
+            return Optional.empty();
         }
         JsonFields g = o.get();
         g.allowOnly("lat", "lon", "alt");
-        return new GeoPoint(g.requiredNumber("lat", -80, 84, " deg"),
+        return Optional.of(new GeoPoint(g.requiredNumber("lat", -80, 84, " deg"),
                 g.requiredNumber("lon", -180, 180, " deg"), g.number("alt", 0, -500, 9000,
-                        " m"));
+                        " m")));
     }
 
     private static ChannelConfig channel(JsonFields f) throws ScenarioException {
@@ -247,15 +264,24 @@ public final class ScenarioLoader {
         }
     }
 
-    private static List<UavSpec> uavs(JsonFields f, Path file, GeoPoint origin, double altitude)
-            throws ScenarioException {
-        List<UavSpec> out = new ArrayList<>();
+    /** The listed UAVs and the run's origin, given or taken from the first mission. */
+    private record Listed(List<UavSpec> uavs, GeoPoint origin) {
+    }
+
+    /** One listed UAV once its fields and mission file are read. */
+    private record Entry(JsonFields fields, long id, Optional<Mission> file, String source,
+            OptionalDouble guided) {
+    }
+
+    private static Listed uavs(JsonFields f, Path file, Optional<GeoPoint> givenOrigin,
+            double altitude) throws ScenarioException {
+        List<Entry> entries = new ArrayList<>();
         Set<Long> ids = new HashSet<>();
         List<JsonNode> nodes = f.array("uavs");
-        UtmProjection projection = UtmProjection.forHome(origin);
         for (int i = 0; i < nodes.size(); i++) {
             JsonFields u = new JsonFields(file, "uavs[" + i + "]", nodes.get(i));
-            u.allowOnly("id", "speed", "mission", "waypoints", "startDelay", "end");
+            u.allowOnly("id", "speed", "mission", "waypoints", "startDelay", "end",
+                    "guidedTakeoff");
             if (!u.has("id")) {
                 throw u.fail("id", "is required");
             }
@@ -270,37 +296,148 @@ public final class ScenarioLoader {
                 throw u.fail("", "give either \"mission\" (a file) or \"waypoints\", not "
                         + (u.has("mission") ? "both" : "neither"));
             }
-            Mission mission;
-            String source;
+            OptionalDouble guided = u.has("guidedTakeoff")
+                    ? OptionalDouble.of(u.number("guidedTakeoff", 10, 1, 500, " m"))
+                    : OptionalDouble.empty();
             if (u.has("mission")) {
                 Path missionFile = resolve(file, u.requiredText("mission"));
                 try {
-                    mission = MissionFiles.read(missionFile);
+                    Mission mission = MissionFiles.read(missionFile,
+                            MissionReadOptions.DEFAULTS.withGuidedTakeoff(guided.isPresent()));
+                    entries.add(new Entry(u, id, Optional.of(mission), missionFile.toString(),
+                            guided));
                 } catch (MissionFormatException e) {
                     throw u.fail("mission", e.getMessage());
                 }
-                source = missionFile.toString();
+            } else {
+                entries.add(new Entry(u, id, Optional.empty(), "inline", guided));
+            }
+        }
+        List<String> originNote = new ArrayList<>();
+        GeoPoint origin = givenOrigin.orElseGet(() -> originOf(entries, originNote));
+        UtmProjection projection = UtmProjection.forHome(origin);
+        List<UavSpec> out = new ArrayList<>();
+        for (Entry e : entries) {
+            JsonFields u = e.fields();
+            List<String> notes = new ArrayList<>(originNote);
+            originNote.clear();
+            Mission mission;
+            if (e.file().isPresent()) {
+                notes.addAll(e.file().get().warnings());
+                mission = withEnd(u, e.file().get(), notes);
             } else {
                 mission = inlineMission(u, projection, origin, altitude);
-                source = "inline";
             }
-            double speed;
-            if (u.has("speed")) {
-                speed = u.number("speed", 0, 0, 15, " m/s");
-                if (speed <= 0) {
-                    throw u.fail("speed", "must be within 0-15 m/s and above 0, was " + speed);
-                }
-            } else if (mission.plannedSpeed().isPresent()
-                    && mission.plannedSpeed().get() <= 15) {
-                speed = mission.plannedSpeed().get();
-            } else {
-                throw u.fail("speed", "is required (the mission states no speed within 0-15 "
-                        + "m/s)");
-            }
-            out.add(new UavSpec(id, speed, mission, source, u.number("startDelay", 0, 0, 86_400,
-                    " s")));
+            double speed = speed(u, mission, notes);
+            notes.addAll(speedChanges(u, mission));
+            out.add(new UavSpec(e.id(), speed, mission, e.source(), u.number("startDelay", 0, 0,
+                    86_400, " s"), e.guided(), notes));
         }
-        return out;
+        return new Listed(out, origin);
+    }
+
+    /**
+     * Returns the home of the first listed mission file, so that a file from anywhere on Earth
+     * flies as it is; the default origin when every UAV flies inline waypoints.
+     */
+    private static GeoPoint originOf(List<Entry> entries, List<String> note) {
+        for (Entry e : entries) {
+            if (e.file().isPresent()) {
+                Mission m = e.file().get();
+                GeoPoint home = m.home().orElseGet(() -> {
+                    GeoPoint first = m.items().get(0).position();
+                    return new GeoPoint(first.latitudeDeg(), first.longitudeDeg(), 0);
+                });
+                note.add(e.fields().path() + ": no \"origin\" given; the run's origin is this"
+                        + " mission's home, " + String.format(Locale.ROOT, "%.7f, %.7f, %.1f m",
+                        home.latitudeDeg(), home.longitudeDeg(), home.altitude()));
+                return home;
+            }
+        }
+        return DEFAULT_ORIGIN;
+    }
+
+    /**
+     * Applies "end" to a mission file: a mission that ends in the air lands there ("land", the
+     * default, as the deployment jar and ArduSim end an experiment), returns home ("rtl") or
+     * holds in AUTO as ArduCopter does ("hold"). A file that ends on the ground keeps its end.
+     */
+    private static Mission withEnd(JsonFields u, Mission mission, List<String> notes)
+            throws ScenarioException {
+        String end = u.text("end", "land");
+        if (!end.equals("land") && !end.equals("rtl") && !end.equals("hold")) {
+            throw u.fail("end", "must be land, rtl or hold, was " + end);
+        }
+        MissionItem last = mission.lastNavigation().orElseThrow();
+        if (mission.endsOnGround() || last.command() == MissionCommand.LOITER_UNLIMITED) {
+            String own = last.command() == MissionCommand.LAND ? "land"
+                    : last.command() == MissionCommand.RETURN_TO_LAUNCH ? "rtl" : "hold";
+            if (u.has("end") && !end.equals(own)) {
+                throw u.fail("end", "the mission file ends with " + last.command().describe()
+                        + (own.equals("hold") ? ", where the copter holds for ever" : "")
+                        + "; remove \"end\" or change the file's last item");
+            }
+            return mission;
+        }
+        if (!u.has("end")) {
+            notes.add(u.path() + ": the mission ends in the air; the UAV lands at its last"
+                    + " waypoint (\"end\": \"land\", the default; \"rtl\" or \"hold\" as"
+                    + " ArduCopter holds in AUTO)");
+        }
+        return switch (end) {
+            case "land" -> mission.withItem(MissionItem.of(MissionCommand.LAND,
+                    MissionFrame.GLOBAL_RELATIVE_ALT, new GeoPoint(0, 0, 0)));
+            case "rtl" -> mission.withItem(MissionItem.of(MissionCommand.RETURN_TO_LAUNCH,
+                    MissionFrame.GLOBAL_RELATIVE_ALT, new GeoPoint(0, 0, 0)));
+            default -> mission;
+        };
+    }
+
+    /**
+     * Returns the planned speed: "speed", else the mission's own (a {@code .plan}'s hoverSpeed),
+     * else ArduCopter's default, said in one line.
+     */
+    private static double speed(JsonFields u, Mission mission, List<String> notes)
+            throws ScenarioException {
+        if (u.has("speed")) {
+            double speed = u.number("speed", 0, 0, 15, " m/s");
+            if (speed <= 0) {
+                throw u.fail("speed", "must be within 0-15 m/s and above 0, was " + speed);
+            }
+            return speed;
+        }
+        if (mission.plannedSpeed().isPresent()) {
+            double own = mission.plannedSpeed().get();
+            if (own <= MAX_SPEED) {
+                return own;
+            }
+            notes.add(u.path() + ": the mission's speed " + metres(own) + "/s is above the"
+                    + " virtual copter's " + metres(MAX_SPEED) + "/s; it flies at "
+                    + metres(MAX_SPEED) + "/s");
+            return MAX_SPEED;
+        }
+        notes.add(u.path() + ": the mission states no speed; it flies at "
+                + metres(DEFAULT_SPEED) + "/s, ArduCopter's WPNAV_SPEED default (3.5.7, the"
+                + " paper's copters; 4.x's is 10 m/s); give \"speed\" for another");
+        return DEFAULT_SPEED;
+    }
+
+    /** Says which DO_CHANGE_SPEED the virtual copter cannot fly as asked (1-15 m/s). */
+    private static List<String> speedChanges(JsonFields u, Mission mission) {
+        List<String> notes = new ArrayList<>();
+        List<MissionItem> items = mission.items();
+        for (int i = 0; i < items.size(); i++) {
+            MissionItem item = items.get(i);
+            boolean horizontal = item.param1() == 0 || item.param1() == 1;
+            if (item.command() == MissionCommand.CHANGE_SPEED && horizontal
+                    && (item.param2() > MAX_SPEED || (item.param2() > 0 && item.param2() < 1))) {
+                double flown = Math.max(1, Math.min(MAX_SPEED, item.param2()));
+                notes.add(u.path() + ": mission item " + (i + 1) + " (DO_CHANGE_SPEED "
+                        + metres(item.param2()) + "/s) is flown at " + metres(flown)
+                        + "/s, the virtual copter's range being 1-" + metres(MAX_SPEED) + "/s");
+            }
+        }
+        return notes;
     }
 
     private static Mission inlineMission(JsonFields u, UtmProjection projection,
@@ -346,6 +483,12 @@ public final class ScenarioLoader {
         return new Mission(Optional.of(new GeoPoint(items.get(0).position().latitudeDeg(),
                 items.get(0).position().longitudeDeg(), origin.altitude())), items,
                 Optional.empty());
+    }
+
+    /** Formats metres without a needless ".0": "15 m", "8.9 m". */
+    private static String metres(double value) {
+        return (value == Math.rint(value) ? Long.toString((long) value)
+                : String.format(Locale.ROOT, "%.6g", value).replaceAll("\\.?0+$", "")) + " m";
     }
 
     private static Path resolve(Path scenario, String mission) {

@@ -677,8 +677,8 @@ public final class SitlCopter {
 
     /**
      * Builds the model's mission from the stored items from {@code fromSeq} on: take-offs,
-     * waypoints (lat/lon 0 or altitude 0 mean "where it is", as ArduCopter reads them), loiters
-     * as waypoints with their hold, LAND, RTL; other items do not move the copter.
+     * waypoints and loiters (lat/lon 0 or altitude 0 mean "where it is", as ArduCopter reads
+     * them), NAV_DELAY, DO_CHANGE_SPEED, LAND, RTL; other items do not move the copter.
      */
     private CopterMission buildMission(int fromSeq) {
         List<CopterMission.Item> items = new ArrayList<>();
@@ -695,18 +695,14 @@ public final class SitlCopter {
             double hold = m.param1();
             switch (command) {
                 case 22 -> pos = Optional.of(homePlane.withZ(altitudeOf(m)));
-                case 16, 82, 17, 19 -> {
+                case 16, 82, 17, 18, 19 -> {
                     UtmPoint xy = m.hasHorizontalPosition() ? planeOf(m) : last;
                     double z = m.z() == 0 ? last.z() : altitudeOf(m);
                     pos = Optional.of(new UtmPoint(xy.x(), xy.y(), z));
-                    if (command == 17) {
-                        hold = 1e9;
-                    }
-                    command = command == 82 ? 82 : 16;
                 }
                 case 21 -> pos = m.hasHorizontalPosition()
                         ? Optional.of(planeOf(m).withZ(homePlane.z())) : Optional.empty();
-                case 20 -> pos = Optional.empty();
+                case 20, 93, 178 -> pos = Optional.empty();
                 default -> {
                     continue;
                 }
@@ -714,8 +710,7 @@ public final class SitlCopter {
             if (pos.isPresent()) {
                 last = pos.get();
             }
-            items.add(new CopterMission.Item(seq, command, command == 16 || command == 82
-                    ? hold : 0, pos));
+            items.add(new CopterMission.Item(seq, command, hold, m.param2(), m.param3(), pos));
         }
         return CopterMission.fromItems(homePlane, items);
     }
