@@ -9,13 +9,18 @@ import java.net.SocketTimeoutException;
 import java.util.EnumMap;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.Callable;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.DecodeResult;
 import org.mbcap.beacon.PointEncoding;
 import org.mbcap.beacon.RejectReason;
+import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.net.UdpBroadcastRadio;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -38,6 +43,8 @@ import picocli.CommandLine.Spec;
             "5:no beacon heard"})
 final class BeaconsCommand implements Callable<Integer> {
 
+    private static final Pattern ZONE = Pattern.compile("(\\d{1,2})\\s*([NnSs])");
+
     @Spec
     private CommandSpec spec;
 
@@ -56,12 +63,25 @@ final class BeaconsCommand implements Callable<Integer> {
     @Option(names = "--json", description = "Print one JSON object a beacon.")
     private boolean json;
 
+    @Option(names = "--zone", paramLabel = "ZONE", description = "The fleet's UTM zone, as "
+            + "mbcap-sim and mbcap-uav print it (e.g. 30N, 55S): positions are then shown as "
+            + "latitude and longitude. Beacons carry UTM metres without their zone (paper "
+            + "Fig. 3).")
+    private String zone;
+
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         if (port < 1 || port > 65535 || (duration != null && !(duration > 0))) {
             err.println("mbcap-companion: --port must be 1-65535 and --for > 0");
+            return ExitCodes.USAGE;
+        }
+        Optional<UtmProjection> plane;
+        try {
+            plane = zone == null ? Optional.empty() : Optional.of(parseZone(zone));
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-companion: --zone " + e.getMessage());
             return ExitCodes.USAGE;
         }
         BeaconCodec wide = new BeaconCodec(PointEncoding.DOUBLE);
@@ -73,7 +93,8 @@ final class BeaconsCommand implements Callable<Integer> {
             socket.bind(new InetSocketAddress(port));
             if (!json) {
                 out.println("Listening for MBCAP beacons on UDP port " + port + " (Ctrl-C to "
-                        + "quit)");
+                        + "quit)" + (plane.isPresent() ? "" : "; positions are UTM metres, zone"
+                        + " unknown: --zone 30N shows latitude and longitude"));
                 out.flush();
             }
             byte[] buf = new byte[BeaconCodec.MAX_DATAGRAM_BYTES + 1];
@@ -110,7 +131,7 @@ final class BeaconsCommand implements Callable<Integer> {
                     continue;
                 }
                 heard++;
-                out.println(json ? json(b, preset, p) : line(b, preset));
+                out.println(json ? json(b, preset, p, plane) : line(b, preset, plane));
                 out.flush();
             }
         } catch (IOException e) {
@@ -129,17 +150,34 @@ final class BeaconsCommand implements Callable<Integer> {
         return heard > 0 ? ExitCodes.OK : ExitCodes.NO_ANSWER;
     }
 
-    private static String line(Beacon b, String preset) {
+    /** Reads a UTM zone as people write it: 1-60 and N or S ("30N", "55S"). */
+    static UtmProjection parseZone(String text) {
+        Matcher m = ZONE.matcher(text.trim());
+        int number = m.matches() ? Integer.parseInt(m.group(1)) : 0;
+        if (number < 1 || number > 60) {
+            throw new IllegalArgumentException("must be a UTM zone 1-60 and N or S, such as 30N,"
+                    + " was " + text);
+        }
+        return UtmProjection.of(number, m.group(2).equalsIgnoreCase("N"));
+    }
+
+    private static String line(Beacon b, String preset, Optional<UtmProjection> plane) {
         UtmPoint p = b.points().isEmpty() ? new UtmPoint(0, 0, 0) : b.position();
+        String at = plane.map(z -> {
+            GeoPoint g = z.toGeo(p);
+            return String.format(Locale.ROOT, "%.6f,%.6f %.1f m", g.latitudeDeg(),
+                    g.longitudeDeg(), p.z());
+        }).orElse(String.format(Locale.ROOT, "UTM %.1f E %.1f N %.1f m", p.x(), p.y(), p.z()));
         return String.format(Locale.ROOT, "%s UAV %d %-14s avoiding %-4s event %d%s  speed "
-                + "%.1f/%.1f m/s  at %.1f,%.1f,%.1f  %d points  age %.0f ms  (%s)",
+                + "%.1f/%.1f m/s  at %s  %d points  age %.0f ms  (%s)",
                 java.time.LocalTime.now().withNano(0), b.senderId(), b.state().label(),
                 b.idAvoiding() == Beacon.NO_UAV ? "-" : String.valueOf(b.idAvoiding()), b.event(),
-                b.landing() ? " LANDING" : "", b.speed(), b.plannedSpeed(), p.x(), p.y(), p.z(),
+                b.landing() ? " LANDING" : "", b.speed(), b.plannedSpeed(), at,
                 b.points().size(), b.ageNanos() / 1e6, preset);
     }
 
-    private static String json(Beacon b, String preset, DatagramPacket from) {
+    private static String json(Beacon b, String preset, DatagramPacket from,
+            Optional<UtmProjection> plane) {
         UtmPoint p = b.points().isEmpty() ? new UtmPoint(0, 0, 0) : b.position();
         var o = Json.object();
         o.put("time", System.currentTimeMillis());
@@ -152,7 +190,7 @@ final class BeaconsCommand implements Callable<Integer> {
         o.put("landing", b.landing());
         o.put("speed", b.speed());
         o.put("plannedSpeed", b.plannedSpeed());
-        o.putArray("position").add(p.x()).add(p.y()).add(p.z());
+        Json.position(o, Optional.of(p), plane);
         o.put("points", b.points().size());
         o.put("ageMillis", b.ageNanos() / 1e6);
         return o.toString();

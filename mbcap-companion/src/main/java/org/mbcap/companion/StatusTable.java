@@ -4,15 +4,23 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import org.mbcap.control.ProtocolView;
 import org.mbcap.control.StatusReport;
-import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.GeoPoint;
 import org.mbcap.protocol.ProtocolActivity;
 
-/** Prints the fleet's status as a table for the pilot, or as JSON for scripts. */
+/**
+ * Prints the fleet's status as a table for the pilot, or as JSON for scripts. The table fits an
+ * 80-column terminal: positions are latitude and longitude (degrees, 5 decimals, about 1 m),
+ * altitude in metres above the run's reference; a mode in lower case means disarmed; STALE
+ * replaces the state of a UAV silent for 3 s.
+ */
 final class StatusTable {
 
-    private static final String STATUS_FORMAT = "%-6s %-11s %-26s %-10s %-26s %6s %5s %5s %6s%n";
+    /** Widths: ID 3, STATE 8, PROTOCOL 16, MODE 9, LAT 9, LON 10, ALT 4, SPD 4, BATT 4, AGE. */
+    private static final String STATUS_FORMAT =
+            "%-3s %-8s %-16s %-9s %9s %10s %4s %4s %4s %4s%n";
     private static final String DISCOVER_FORMAT = "%-6s %-16s %-11s %-8s %-12s %6s %6s%n";
 
     private StatusTable() {
@@ -22,17 +30,34 @@ final class StatusTable {
     static String status(List<FleetView.Row> rows, long now) {
         StringBuilder b = new StringBuilder();
         b.append(String.format(Locale.ROOT, STATUS_FORMAT, "ID", "STATE", "PROTOCOL", "MODE",
-                "POSITION x,y,z [m]", "SPEED", "BATT", "PEERS", "AGE"));
+                "LAT", "LON", "ALT", "SPD", "BATT", "AGE"));
         for (FleetView.Row r : rows) {
             StatusReport s = r.status();
-            b.append(String.format(Locale.ROOT, STATUS_FORMAT, r.id(), s.state().label(),
-                    protocol(s), s.mode().name() + (s.armed() ? "" : " (dis)"), position(s),
+            String mode = s.mode().name();
+            Optional<GeoPoint> at = s.geoPosition();
+            b.append(String.format(Locale.ROOT, STATUS_FORMAT, r.id(),
+                    r.stale(now) ? "STALE" : state(s), protocol(s),
+                    s.armed() ? mode : mode.toLowerCase(Locale.ROOT),
+                    at.map(g -> String.format(Locale.ROOT, "%.5f", g.latitudeDeg()))
+                            .orElse(s.position().isPresent() ? "no zone" : "-"),
+                    at.map(g -> String.format(Locale.ROOT, "%.5f", g.longitudeDeg()))
+                            .orElse("-"),
+                    s.position().map(p -> String.format(Locale.ROOT, "%.0f", p.z())).orElse("-"),
                     String.format(Locale.ROOT, "%.1f", s.speed()),
                     s.battery().isPresent() ? String.format(Locale.ROOT, "%.0f%%",
                             100 * s.battery().getAsDouble()) : "-",
-                    s.peersHeard(), age(r, now)));
+                    age(r, now)));
         }
         return b.toString();
+    }
+
+    /** The node state, in at most 8 characters. */
+    private static String state(StatusReport s) {
+        return switch (s.state()) {
+            case CONFIGURING -> "setup";
+            case LINK_LOST -> "no link";
+            default -> s.state().label();
+        };
     }
 
     /** Returns the discover table. */
@@ -76,12 +101,7 @@ final class StatusTable {
         o.put("protocol", s.protocolName());
         o.put("mode", s.mode().name());
         o.put("armed", s.armed());
-        if (s.position().isPresent()) {
-            UtmPoint p = s.position().get();
-            o.putArray("position").add(p.x()).add(p.y()).add(p.z());
-        } else {
-            o.putNull("position");
-        }
+        Json.position(o, s.position(), s.plane());
         o.put("speed", s.speed());
         if (s.battery().isPresent()) {
             o.put("battery", s.battery().getAsDouble());
@@ -97,28 +117,26 @@ final class StatusTable {
         return o;
     }
 
+    /**
+     * The protocol state and the UAV it is avoiding ("Go on please>3"), "HOLD" first while
+     * paused, "STOPPED" once stopped; 16 characters at most for one- and two-digit ids.
+     */
     private static String protocol(StatusReport s) {
         if (s.protocol().isEmpty()) {
             return "none";
         }
         ProtocolView p = s.protocol().get();
-        String text = p.state().label() + (p.idAvoiding() >= 0 ? " <-> " + p.idAvoiding() : "");
-        if (p.activity() == ProtocolActivity.PAUSED) {
-            return text + " [HOLD]";
-        }
         if (p.activity() == ProtocolActivity.STOPPED) {
-            return "STOPPED (" + p.state().label() + ")";
+            return "STOPPED";
         }
-        return text;
+        String text = p.state().label().replace(",", "")
+                + (p.idAvoiding() >= 0 ? ">" + p.idAvoiding() : "");
+        return p.activity() == ProtocolActivity.PAUSED ? "HOLD " + text : text;
     }
 
-    private static String position(StatusReport s) {
-        return s.position().map(p -> String.format(Locale.ROOT, "%.1f,%.1f,%.1f", p.x(), p.y(),
-                p.z())).orElse("-");
-    }
-
+    /** Seconds since the status, "%.1f" below 10 s. */
     private static String age(FleetView.Row r, long now) {
-        String a = String.format(Locale.ROOT, "%.1fs", r.ageSeconds(now));
-        return r.stale(now) ? a + " STALE" : a;
+        double a = r.ageSeconds(now);
+        return String.format(Locale.ROOT, a < 9.95 ? "%.1f" : "%.0f", a);
     }
 }

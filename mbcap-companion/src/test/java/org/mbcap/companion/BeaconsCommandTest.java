@@ -17,7 +17,9 @@ import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.BeaconCodec;
 import org.mbcap.beacon.PointEncoding;
 import org.mbcap.beacon.ProtocolState;
+import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.net.UdpBroadcastRadio;
 
 /**
@@ -40,7 +42,8 @@ class BeaconsCommandTest {
         byte[] e = new BeaconCodec(PointEncoding.DOUBLE).encode(wide);
         byte[] i = new BeaconCodec(PointEncoding.FLOAT).encode(narrow);
         CompletableFuture<Cli.Result> listening = CompletableFuture.supplyAsync(() ->
-                Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--json"));
+                Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--json",
+                        "--zone", "30N"));
         CompletableFuture<Cli.Result> text = CompletableFuture.supplyAsync(() ->
                 Cli.run("beacons", "--port", String.valueOf(port), "--for", "2.5", "--id", "9"));
         awaitBound(port, 2);  // datagrams sent before a listener binds are lost to it
@@ -58,7 +61,16 @@ class BeaconsCommandTest {
         assertThat(lines.get(0).get("preset").asText()).isEqualTo("MBCAP-e");
         assertThat(lines.get(0).get("state").asText()).isEqualTo("STAND_STILL");
         assertThat(lines.get(0).get("idAvoiding").asLong()).isEqualTo(9);
-        assertThat(lines.get(0).get("position").get(0).asDouble()).isEqualTo(728200.5);
+        // UTM beside its zone, and the latitude and longitude a person reads (Valencia).
+        JsonNode utm = lines.get(0).get("utm");
+        assertThat(utm.get("zone").asText()).isEqualTo("30N");
+        assertThat(utm.get("easting").asDouble()).isEqualTo(728200.5);
+        GeoPoint at = UtmProjection.of(30, true).toGeo(new UtmPoint(728200.5, 4373694.25, 0));
+        assertThat(lines.get(0).get("position").get("lat").asDouble())
+                .isEqualTo(at.latitudeDeg());
+        assertThat(lines.get(0).get("position").get("lon").asDouble())
+                .isEqualTo(at.longitudeDeg()).isBetween(-0.35, -0.34);
+        assertThat(lines.get(0).get("position").get("alt").asDouble()).isEqualTo(10);
         assertThat(lines.get(0).get("points").asInt()).isEqualTo(2);
         assertThat(lines.get(1).get("id").asLong()).isEqualTo(9);
         assertThat(lines.get(1).get("preset").asText()).isEqualTo("MBCAP-i");
@@ -66,10 +78,15 @@ class BeaconsCommandTest {
 
         Cli.Result t = text.get(10, TimeUnit.SECONDS);
         assertThat(t.out()).contains("UAV 9 Overtaking").contains("avoiding 7")
-                .contains("(MBCAP-i)").doesNotContain("UAV 7 ").contains("1 beacon(s) heard.");
+                .contains("(MBCAP-i)").doesNotContain("UAV 7 ").contains("1 beacon(s) heard.")
+                .contains("zone unknown: --zone 30N shows latitude and longitude")
+                .contains("at UTM 728300.0 E 4373694.0 N 10.0 m");
 
         Cli.Result none = Cli.run("beacons", "--port", String.valueOf(port), "--for", "0.3");
         assertThat(none.code()).isEqualTo(ExitCodes.NO_ANSWER);
+        Cli.Result badZone = Cli.run("beacons", "--port", String.valueOf(port), "--zone", "61X");
+        assertThat(badZone.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(badZone.err()).contains("--zone must be a UTM zone 1-60 and N or S");
     }
 
     /**

@@ -172,8 +172,10 @@ class FleetFlowTest {
     }
 
     private static double moved(JsonNode a, JsonNode b) {
-        double dx = a.get("position").get(0).asDouble() - b.get("position").get(0).asDouble();
-        double dy = a.get("position").get(1).asDouble() - b.get("position").get(1).asDouble();
+        double dx = a.get("utm").get("easting").asDouble()
+                - b.get("utm").get("easting").asDouble();
+        double dy = a.get("utm").get("northing").asDouble()
+                - b.get("utm").get("northing").asDouble();
         return Math.hypot(dx, dy);
     }
 

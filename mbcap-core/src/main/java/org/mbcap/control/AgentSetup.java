@@ -2,6 +2,7 @@ package org.mbcap.control;
 
 import java.util.Optional;
 import org.mbcap.copter.Copter;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.runtime.UavNode;
 
@@ -15,19 +16,28 @@ import org.mbcap.runtime.UavNode;
  * @param experiment what setup and start do on it
  * @param started whether the experiment is already running (no setup or start expected)
  * @param software the software version its status reports
+ * @param plane the UTM plane its telemetry is in, which its status names so a person can read
+ *     the position; empty when not known
  */
 public record AgentSetup(long id, Copter copter, Optional<UavNode> node, FlightPlan plan,
-        Experiment experiment, boolean started, String software) {
+        Experiment experiment, boolean started, String software,
+        Optional<UtmProjection> plane) {
 
     /** Checks the parts are present. */
     public AgentSetup {
         if (copter == null || node == null || plan == null || experiment == null
-                || software == null) {
+                || software == null || plane == null) {
             throw new IllegalArgumentException("copter, node, plan, experiment and software "
                     + "are required");
         }
         if (node.isPresent() && node.get().id() != id) {
             throw new IllegalArgumentException("node " + node.get().id() + " is not UAV " + id);
         }
+    }
+
+    /** A setup whose UTM plane is not known. */
+    public AgentSetup(long id, Copter copter, Optional<UavNode> node, FlightPlan plan,
+            Experiment experiment, boolean started, String software) {
+        this(id, copter, node, plan, experiment, started, software, Optional.empty());
     }
 }

@@ -177,7 +177,7 @@ public final class ControlAgent {
         return new StatusReport(nodeState(), protocol,
                 t.map(Telemetry::mode).orElse(FlightMode.UNKNOWN),
                 t.map(Telemetry::armed).orElse(false),
-                t.map(Telemetry::position),
+                t.map(Telemetry::position), setup.plane(),
                 t.map(Telemetry::groundSpeed).orElse(0.0),
                 t.map(Telemetry::battery).orElse(OptionalDouble.empty()),
                 peers, Math.min(0xFFFF, t.map(Telemetry::lastReachedSeq).orElse(0)),

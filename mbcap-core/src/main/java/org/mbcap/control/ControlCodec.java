@@ -15,6 +15,7 @@ import java.util.OptionalDouble;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.protocol.ProtocolActivity;
 
 /**
@@ -24,7 +25,7 @@ import org.mbcap.protocol.ProtocolActivity;
  * <pre>
  * offset size type    field
  *  0     2    bytes   magic 'M' 'C'
- *  2     1    uint8   version (1)
+ *  2     1    uint8   version (2)
  *  3     1    uint8   type: 1 status, 2 command, 3 ack
  *  4     1    uint8   flags: bit 0 signed; the other bits 0
  *  5     4    uint32  key id of the fleet key (0 when unsigned)
@@ -55,7 +56,9 @@ public final class ControlCodec {
     private static final int OFF_KEY_ID = 5;
     private static final int OFF_BODY_LENGTH = 33;
 
-    private static final int STATUS_FIXED = 56;
+    private static final int STATUS_FIXED = 57;
+    /** Added to a southern-hemisphere UTM zone on the wire. */
+    private static final int SOUTH = 100;
     private static final int COMMAND_BYTES = 18;
     private static final int ACK_FIXED = 19;
     private static final int ARMED = 1;
@@ -155,6 +158,8 @@ public final class ControlCodec {
         buf.putShort((short) s.peersHeard());
         buf.putShort((short) s.missionSeq());
         buf.putInt((int) s.dropped());
+        buf.put((byte) s.plane().map(z -> z.zone() + (z.north() ? 0 : SOUTH)).orElse(0)
+                .intValue());
         putText(buf, s.software());
         putText(buf, s.protocolName());
     }
@@ -293,6 +298,7 @@ public final class ControlCodec {
         int peers = b.getShort() & 0xFFFF;
         int seq = b.getShort() & 0xFFFF;
         long dropped = b.getInt() & 0xFFFF_FFFFL;
+        int zone = b.get() & 0xFF;
         String software = text(b, "software");
         String protocolName = text(b, "protocol name");
         if ((flags & ~(ARMED | POSITION_KNOWN | BATTERY_KNOWN)) != 0) {
@@ -317,9 +323,17 @@ public final class ControlCodec {
         }
         OptionalDouble batteryLevel = (flags & BATTERY_KNOWN) != 0 ? OptionalDouble.of(battery)
                 : OptionalDouble.empty();
+        Optional<UtmProjection> plane = Optional.empty();
+        if (zone != 0) {
+            int number = zone > SOUTH ? zone - SOUTH : zone;
+            if (number < 1 || number > 60) {
+                throw new MalformedBody("UTM zone code " + zone + " is none of 1-60, 101-160");
+            }
+            plane = Optional.of(UtmProjection.of(number, zone < SOUTH));
+        }
         return new StatusReport(state, protocol, FlightMode.fromCustomMode(mode),
-                (flags & ARMED) != 0, position, speed, batteryLevel, peers, seq, dropped, software,
-                protocolName);
+                (flags & ARMED) != 0, position, plane, speed, batteryLevel, peers, seq, dropped,
+                software, protocolName);
     }
 
     private static Command command(ByteBuffer b) throws MalformedBody {

@@ -5,8 +5,11 @@ import java.time.Duration;
 /** The constants of the control protocol (docs/protocol.md). */
 public final class ControlProtocol {
 
-    /** The version this code speaks; a message of any other version is dropped. */
-    public static final int VERSION = 1;
+    /**
+     * The version this code speaks; a message of any other version is dropped. Version 2 added
+     * the UTM zone to the status, so a person can read its position.
+     */
+    public static final int VERSION = 2;
     /**
      * The default UDP port of the control protocol, for status, commands and acks alike; next
      * to the beacon port 14650 (reference §2.3) and distinct from it.

@@ -3,7 +3,9 @@ package org.mbcap.control;
 import java.util.Optional;
 import java.util.OptionalDouble;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 
 /**
  * What a UAV tells the companion every second; its sender id is the UAV id.
@@ -14,6 +16,8 @@ import org.mbcap.geo.UtmPoint;
  * @param armed whether the motors are armed
  * @param position where it is, in the run's UTM plane (z above the reference altitude), or
  *     empty before the first telemetry
+ * @param plane the UTM zone of that plane, which a person needs to read the position (as
+ *     latitude and longitude, {@link #geoPosition()}), or empty when unknown
  * @param speed ground speed [m/s]
  * @param battery remaining battery fraction 0..1, if the flight controller reports it
  * @param peersHeard how many other UAVs' beacons are fresh in its table
@@ -23,9 +27,9 @@ import org.mbcap.geo.UtmPoint;
  * @param protocolName the protocol preset it flies ("MBCAP-e", "MBCAP-i", "none")
  */
 public record StatusReport(NodeState state, Optional<ProtocolView> protocol, FlightMode mode,
-        boolean armed, Optional<UtmPoint> position, double speed, OptionalDouble battery,
-        int peersHeard, int missionSeq, long dropped, String software, String protocolName)
-        implements ControlMessage {
+        boolean armed, Optional<UtmPoint> position, Optional<UtmProjection> plane, double speed,
+        OptionalDouble battery, int peersHeard, int missionSeq, long dropped, String software,
+        String protocolName) implements ControlMessage {
 
     /** Longest software version or protocol name on the wire [bytes of UTF-8]. */
     public static final int MAX_TEXT_BYTES = 32;
@@ -33,7 +37,8 @@ public record StatusReport(NodeState state, Optional<ProtocolView> protocol, Fli
     /** Checks every field fits the wire format. */
     public StatusReport {
         if (state == null || protocol == null || mode == null || position == null
-                || battery == null || software == null || protocolName == null) {
+                || plane == null || battery == null || software == null
+                || protocolName == null) {
             throw new IllegalArgumentException("every field of a status is required");
         }
         if (!(speed >= 0) || Double.isInfinite(speed)) {
@@ -52,6 +57,28 @@ public record StatusReport(NodeState state, Optional<ProtocolView> protocol, Fli
         }
         WireText.check("software", software, MAX_TEXT_BYTES);
         WireText.check("protocolName", protocolName, MAX_TEXT_BYTES);
+    }
+
+    /** A status whose UTM zone is not known. */
+    public StatusReport(NodeState state, Optional<ProtocolView> protocol, FlightMode mode,
+            boolean armed, Optional<UtmPoint> position, double speed, OptionalDouble battery,
+            int peersHeard, int missionSeq, long dropped, String software,
+            String protocolName) {
+        this(state, protocol, mode, armed, position, Optional.empty(), speed, battery,
+                peersHeard, missionSeq, dropped, software, protocolName);
+    }
+
+    /**
+     * Returns the position as latitude and longitude, with z (metres above the run's reference
+     * altitude) as the altitude; empty unless both the position and its zone are known.
+     */
+    public Optional<GeoPoint> geoPosition() {
+        if (position.isEmpty() || plane.isEmpty()) {
+            return Optional.empty();
+        }
+        UtmPoint p = position.get();
+        GeoPoint g = plane.get().toGeo(p);
+        return Optional.of(new GeoPoint(g.latitudeDeg(), g.longitudeDeg(), p.z()));
     }
 
     @Override

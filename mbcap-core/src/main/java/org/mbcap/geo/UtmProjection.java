@@ -1,5 +1,6 @@
 package org.mbcap.geo;
 
+import java.util.concurrent.ConcurrentHashMap;
 import org.locationtech.proj4j.CRSFactory;
 import org.locationtech.proj4j.CoordinateReferenceSystem;
 import org.locationtech.proj4j.CoordinateTransform;
@@ -41,9 +42,19 @@ public final class UtmProjection {
         this.toGeo = TRANSFORMS.createTransform(utm, WGS84);
     }
 
+    /**
+     * The projections made so far, by zone and hemisphere: a status decoded every second names
+     * its zone, and building a transform parses a CRS definition.
+     */
+    private static final ConcurrentHashMap<Integer, UtmProjection> MADE =
+            new ConcurrentHashMap<>();
+
     /** Returns the projection for the given zone (1..60) and hemisphere. */
     public static UtmProjection of(int zone, boolean north) {
-        return new UtmProjection(zone, north);
+        if (zone < 1 || zone > 60) {
+            throw new IllegalArgumentException("UTM zone must be 1..60: " + zone);
+        }
+        return MADE.computeIfAbsent(north ? zone : -zone, k -> new UtmProjection(zone, north));
     }
 
     /**
@@ -52,7 +63,7 @@ public final class UtmProjection {
      */
     public static UtmProjection forHome(GeoPoint home) {
         int zone = (int) Math.floor((home.longitudeDeg() + 180.0) / 6.0) + 1;
-        return new UtmProjection(Math.min(zone, 60), home.latitudeDeg() >= 0);
+        return of(Math.min(zone, 60), home.latitudeDeg() >= 0);
     }
 
     /** Returns the UTM zone number, 1..60. */
@@ -81,6 +92,17 @@ public final class UtmProjection {
             toGeo.transform(new ProjCoordinate(p.x(), p.y()), out);
         }
         return new GeoPoint(out.y, out.x, p.z());
+    }
+
+    /** Two projections are equal when they are the same zone and hemisphere. */
+    @Override
+    public boolean equals(Object other) {
+        return other instanceof UtmProjection p && p.zone == zone && p.north == north;
+    }
+
+    @Override
+    public int hashCode() {
+        return north ? zone : -zone;
     }
 
     @Override

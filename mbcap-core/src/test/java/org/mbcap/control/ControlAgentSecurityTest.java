@@ -84,13 +84,13 @@ class ControlAgentSecurityTest {
                     new Command(1, Action.LAND, Target.uav(UAV))));
             byte[] forged = valid.clone();
             forged[43] = (byte) Action.RECOVER.code();
-            byte[] version2 = valid.clone();
-            version2[2] = 2;
+            byte[] version1 = valid.clone();
+            version1[2] = 1;  // before the status carried its UTM zone
             byte[] badLength = valid.clone();
             ByteBuffer.wrap(badLength).order(ByteOrder.LITTLE_ENDIAN).putShort(33, (short) 3);
             b.send(unsigned);
             b.send(forged);
-            b.send(version2);
+            b.send(version1);
             b.send(badLength);
             b.send("this is not a control message, just some text".getBytes(
                     java.nio.charset.StandardCharsets.US_ASCII));

@@ -17,6 +17,7 @@ import net.jqwik.api.constraints.Size;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.protocol.ProtocolActivity;
 
 /**
@@ -114,11 +115,14 @@ class ControlCodecProperties {
                         .orElse(OptionalDouble.empty()));
         Arbitrary<FlightMode> mode = Arbitraries.of(FlightMode.class);
         Arbitrary<Integer> u16 = Arbitraries.integers().between(0, 0xFFFF);
+        Arbitrary<Optional<UtmProjection>> plane = Combinators.combine(
+                Arbitraries.integers().between(1, 60), Arbitraries.of(true, false))
+                .as(UtmProjection::of).optional();
         return Combinators.combine(Arbitraries.of(NodeState.class), protocol, mode,
                 Arbitraries.of(true, false), position, speed, battery, u16)
                 .flatAs((state, p, m, armed, pos, v, bat, peers) -> Combinators.combine(u16,
-                        Arbitraries.longs().between(0, 0xFFFF_FFFFL), text(15), text(15))
-                        .as((seq, dropped, sw, name) -> new StatusReport(state, p, m, armed, pos,
-                                v, bat, peers, seq, dropped, sw, name)));
+                        Arbitraries.longs().between(0, 0xFFFF_FFFFL), text(15), text(15), plane)
+                        .as((seq, dropped, sw, name, zone) -> new StatusReport(state, p, m,
+                                armed, pos, zone, v, bat, peers, seq, dropped, sw, name)));
     }
 }

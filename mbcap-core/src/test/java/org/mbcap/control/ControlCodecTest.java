@@ -13,6 +13,8 @@ import java.util.Optional;
 import java.util.OptionalDouble;
 import org.junit.jupiter.api.Test;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.GeoPoint;
+import org.mbcap.geo.UtmProjection;
 
 /** The control wire format of docs/protocol.md: layout, round trips, and every drop reason. */
 class ControlCodecTest {
@@ -42,7 +44,7 @@ class ControlCodecTest {
         ByteBuffer buf = ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN);
         assertThat(new String(b, 0, 2, java.nio.charset.StandardCharsets.US_ASCII))
                 .isEqualTo("MC");
-        assertThat(b[2]).isEqualTo((byte) 1);           // version
+        assertThat(b[2]).isEqualTo((byte) 2);           // version
         assertThat(b[3]).isEqualTo((byte) 2);           // command
         assertThat(b[4]).isEqualTo((byte) 1);           // signed
         assertThat(buf.getInt(5)).isEqualTo(KEY.id());
@@ -102,7 +104,7 @@ class ControlCodecTest {
         checkRejected(SIGNED, new byte[ControlProtocol.MAX_DATAGRAM_BYTES + 1],
                 DropReason.OVERSIZED);
         checkRejected(SIGNED, with(good, 0, 'X'), DropReason.BAD_MAGIC);
-        checkRejected(SIGNED, with(good, 2, 2), DropReason.UNKNOWN_VERSION);
+        checkRejected(SIGNED, with(good, 2, 1), DropReason.UNKNOWN_VERSION);
         checkRejected(SIGNED, with(good, 3, 9), DropReason.UNKNOWN_TYPE);
         checkRejected(SIGNED, with(good, 4, 3), DropReason.BAD_HEADER);
         checkRejected(SIGNED, java.util.Arrays.copyOf(good, good.length - 1),
@@ -136,10 +138,16 @@ class ControlCodecTest {
         ByteBuffer.wrap(nanSpeed).order(ByteOrder.LITTLE_ENDIAN).putFloat(35 + 40, Float.NaN);
         checkRejected(INSECURE, nanSpeed, DropReason.MALFORMED);
         byte[] badUtf8 = s.clone();
-        badUtf8[35 + 57] = (byte) 0xFF;                                    // in "0.1.0"
+        badUtf8[35 + 58] = (byte) 0xFF;                                    // in "0.1.0"
         checkRejected(INSECURE, badUtf8, DropReason.MALFORMED);
         byte[] longText = s.clone();
-        longText[35 + 56] = (byte) 200;                                    // past the body
+        longText[35 + 57] = (byte) 200;                                    // past the body
+        checkRejected(INSECURE, longText, DropReason.MALFORMED);
+        byte[] badZone = s.clone();
+        badZone[35 + 56] = (byte) 61;                                      // zone 1-60 or 101-160
+        checkRejected(INSECURE, badZone, DropReason.MALFORMED);
+        longText = s.clone();
+        longText[35 + 57] = (byte) 200;
         checkRejected(INSECURE, longText, DropReason.MALFORMED);
 
         byte[] a = INSECURE.encode(Messages.ack());
@@ -147,9 +155,32 @@ class ControlCodecTest {
     }
 
     @Test
+    void aStatusNamesItsUtmZoneSoItsPositionReadsAsLatitudeAndLongitude() {
+        StatusReport sent = Messages.status();
+        byte[] b = INSECURE.encode(new Envelope(1, 1, NOW, sent));
+        assertThat(b[35 + 56]).isEqualTo((byte) 30);
+        StatusReport got = (StatusReport) ((ControlDecode.Decoded) INSECURE.decode(b))
+                .envelope().message();
+        assertThat(got.plane()).contains(UtmProjection.of(30, true));
+        GeoPoint at = got.geoPosition().orElseThrow();
+        GeoPoint expected = UtmProjection.of(30, true).toGeo(sent.position().orElseThrow());
+        assertThat(at.latitudeDeg()).isEqualTo(expected.latitudeDeg());
+        assertThat(at.longitudeDeg()).isEqualTo(expected.longitudeDeg());
+        assertThat(at.altitude()).isEqualTo(10);
+        StatusReport south = new StatusReport(sent.state(), sent.protocol(), sent.mode(),
+                sent.armed(), sent.position(), Optional.of(UtmProjection.of(55, false)),
+                sent.speed(), sent.battery(), sent.peersHeard(), sent.missionSeq(),
+                sent.dropped(), sent.software(), sent.protocolName());
+        byte[] s = INSECURE.encode(new Envelope(1, 1, NOW, south));
+        assertThat(s[35 + 56] & 0xFF).isEqualTo(155);
+        assertThat(((StatusReport) ((ControlDecode.Decoded) INSECURE.decode(s)).envelope()
+                .message()).plane()).contains(UtmProjection.of(55, false));
+    }
+
+    @Test
     void anEncodedStatusFitsWellWithinTheLimit() {
         int n = SIGNED.encode(Messages.statusFrom(1, 1)).length;
-        assertThat(n).isEqualTo(35 + 56 + 1 + 5 + 1 + 7 + 32);
+        assertThat(n).isEqualTo(35 + 57 + 1 + 5 + 1 + 7 + 32);
         assertThat(n).isLessThan(ControlProtocol.MAX_DATAGRAM_BYTES / 2);
     }
 

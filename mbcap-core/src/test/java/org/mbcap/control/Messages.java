@@ -5,6 +5,7 @@ import java.util.OptionalDouble;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.protocol.ProtocolActivity;
 
 /** Example messages and keys shared by the control tests. */
@@ -28,8 +29,9 @@ final class Messages {
     static StatusReport status() {
         return new StatusReport(NodeState.FLYING, Optional.of(new ProtocolView(
                 ProtocolActivity.ACTIVE, ProtocolState.STAND_STILL, 3, 2)), FlightMode.BRAKE,
-                true, Optional.of(new UtmPoint(725_012.5, 4_372_001.25, 10)), 0.5,
-                OptionalDouble.of(0.75), 2, 1, 0, "0.1.0", "MBCAP-e");
+                true, Optional.of(new UtmPoint(725_012.5, 4_372_001.25, 10)),
+                Optional.of(UtmProjection.of(30, true)), 0.5, OptionalDouble.of(0.75), 2, 1, 0,
+                "0.1.0", "MBCAP-e");
     }
 
     static Envelope statusFrom(long uav, long counter) {

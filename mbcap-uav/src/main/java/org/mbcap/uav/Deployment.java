@@ -200,7 +200,8 @@ public final class Deployment {
             }
         };
         ControlAgent agent = new ControlAgent(new AgentSetup(settings.uavId(), copter,
-                Optional.of(node), plan, experiment, settings.autostart(), UavMain.version()),
+                Optional.of(node), plan, experiment, settings.autostart(), UavMain.version(),
+                copter.projection()),
                 security, socket, clock, InstantSource.system());
         ControlEndpoint endpoint = ControlEndpoint.start(socket, List.of(agent), clock);
         String via = "control protocol on UDP " + settings.controlPort() + ", "
@@ -299,6 +300,10 @@ public final class Deployment {
             recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
                     "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
                     projection.toString());
+            status(String.format(Locale.ROOT, "home %.6f, %.6f, %.1f m; %s (the"
+                    + " companion's beacons --zone %d%s)", home.latitudeDeg(),
+                    home.longitudeDeg(), home.altitude(), projection, projection.zone(),
+                    projection.north() ? "N" : "S"));
             if (!upload(MissionItems.forUpload(mission, home))) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }

@@ -17,8 +17,10 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Consumer;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.control.FleetKeyException;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.export.StateSpan;
+import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.run.RealTimeSimulation;
 import org.mbcap.sim.run.RunMetrics;
@@ -210,9 +212,10 @@ public final class RunCommand implements Callable<Integer> {
         int beaconPort = 0;
         if (udp) {
             beaconPort = udpPort != null ? udpPort : RealTimeSimulation.freeUdpPort();
+            UtmProjection plane = FleetBuilder.projection(scenario);
             stdout.printf(Locale.ROOT, "  beacons: real UDP broadcast to 127.255.255.255:%d "
-                    + "(mbcap-companion beacons --port %d hears them)%n", beaconPort,
-                    beaconPort);
+                    + "(mbcap-companion beacons --port %d --zone %d%s hears them)%n",
+                    beaconPort, beaconPort, plane.zone(), plane.north() ? "N" : "S");
         }
         stdout.flush();
         RunOutputs.writeManifest(scenario, VersionProvider.version(), commandLine, dir);

@@ -155,10 +155,11 @@ public final class ReportWriter {
 
     private static void map(SvgMarkup html, RunReport report) {
         html.open("section", "class", "card", "id", "map").text("h2", "Map").newline();
-        html.text("p", "UTM metres, same scale on both axes. Missions dotted, flown paths solid;"
-                + " a dot marks where each UAV started and an arrowhead where it ended.",
-                "class", "note");
-        html.raw(RunMapSvg.render(report.uavs(), report.markers()));
+        html.text("p", report.geo().map(g -> "Latitude and longitude on the " + g.projection()
+                + " grid, the same scale on both axes.").orElse("Plane metres, the same scale"
+                + " on both axes.") + " Missions dotted, flown paths solid; a dot marks where"
+                + " each UAV started and an arrowhead where it ended.", "class", "note");
+        html.raw(RunMapSvg.render(report.uavs(), report.markers(), report.geo()));
         html.open("div", "class", "legend");
         html.open("div", "class", "uavs").text("h3", "UAVs").open("ul", "class", "uav-legend");
         int shown = Math.min(MAX_LEGEND_UAVS, report.uavs().size());

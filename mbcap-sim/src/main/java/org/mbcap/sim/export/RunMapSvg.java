@@ -3,12 +3,18 @@ package org.mbcap.sim.export;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
 
 /**
  * Draws the map of a run in UTM metres with equal scales on both axes: a light grid labelled in
- * easting and northing, the missions dotted and the flown paths solid in one colour per UAV,
- * start points, the markers, a scale bar and a grid-north arrow. Fits the data with a margin.
+ * longitude and latitude (where each grid line crosses the middle of the map; the grid is the
+ * UTM zone's, whose lines a degree bends from by well under a pixel over a run's few
+ * kilometres), or in plane metres for a run that is not on the globe, the missions dotted and
+ * the flown paths solid in one colour per UAV, start points, the markers (their tooltips say
+ * where), a scale bar and a grid-north arrow. Fits the data with a margin.
  *
  * <p>Made for 1 to 1000 UAVs: strokes and symbols get finer as the fleet grows, each path is
  * simplified to about half a pixel ({@link TrackSimplifier}) within a point budget shared by
@@ -35,8 +41,14 @@ final class RunMapSvg {
     private RunMapSvg() {
     }
 
-    /** Returns the map as one {@code <svg>} element. */
+    /** Returns the map, in plane metres, as one {@code <svg>} element. */
     static String render(List<UavTrack> tracks, List<Marker> markers) {
+        return render(tracks, markers, Optional.empty());
+    }
+
+    /** Returns the map as one {@code <svg>} element, in degrees when {@code geo} is given. */
+    static String render(List<UavTrack> tracks, List<Marker> markers,
+            Optional<GeoReference> geo) {
         Bounds bounds = Bounds.of(tracks, markers);
         double innerWidth = WIDTH - LEFT - RIGHT;
         double innerHeight = Math.max(MIN_HEIGHT, Math.min(MAX_HEIGHT,
@@ -46,11 +58,12 @@ final class RunMapSvg {
         Sizes sizes = Sizes.forFleet(tracks.size());
 
         SvgMarkup svg = new SvgMarkup(64 * 1024);
-        svg.openSvg(WIDTH, height, "map", "Map of the run in UTM metres").newline();
+        svg.openSvg(WIDTH, height, "map", geo.map(g -> "Map of the run on the " + g.projection()
+                + " grid").orElse("Map of the run in plane metres")).newline();
         svg.leaf("rect", "class", "frame", "x", SvgMarkup.num(LEFT), "y", SvgMarkup.num(TOP),
                 "width", SvgMarkup.num(innerWidth), "height", SvgMarkup.num(innerHeight),
                 "fill", "#F8FAFC", "stroke", "#CBD2D9").newline();
-        grid(svg, px, innerWidth, innerHeight);
+        grid(svg, px, innerWidth, innerHeight, geo);
         if (bounds.empty()) {
             svg.text("text", "No positions to draw", "x", SvgMarkup.num(LEFT + innerWidth / 2),
                     "y", SvgMarkup.num(TOP + innerHeight / 2), "text-anchor", "middle",
@@ -71,7 +84,7 @@ final class RunMapSvg {
             flown(svg, tracks.get(i), Palette.uav(i), px, sizes, tolerance, perPath);
         }
         svg.close("g").newline();
-        markers(svg, markers, px, sizes);
+        markers(svg, markers, px, sizes, geo);
         if (tracks.size() <= Sizes.LABELLED_FLEET) {
             labels(svg, tracks, px);
         }
@@ -152,7 +165,7 @@ final class RunMapSvg {
     }
 
     private static void markers(SvgMarkup svg, List<Marker> markers, Projection px,
-            Sizes sizes) {
+            Sizes sizes, Optional<GeoReference> geo) {
         List<Marker> drawn = new ArrayList<>(markers);
         drawn.sort(Comparator.comparing(Marker::kind).reversed());
         if (drawn.size() > MAX_MARKERS) {
@@ -162,7 +175,11 @@ final class RunMapSvg {
         svg.open("g", "class", "markers").newline();
         for (Marker m : drawn) {
             svg.open("g", "class", "marker " + cssName(m.kind()));
-            svg.title(m.describe());
+            svg.title(m.describe() + geo.map(g -> {
+                GeoPoint at = g.toGeo(m.position());
+                return String.format(Locale.ROOT, " at %.6f, %.6f", at.latitudeDeg(),
+                        at.longitudeDeg());
+            }).orElse(""));
             symbol(svg, m.kind(), px.xValue(m.position()), px.yValue(m.position()),
                     sizes.marker());
             svg.close("g").newline();
@@ -234,7 +251,7 @@ final class RunMapSvg {
     }
 
     private static void grid(SvgMarkup svg, Projection px, double innerWidth,
-            double innerHeight) {
+            double innerHeight, Optional<GeoReference> geo) {
         double step = NiceScale.niceStep(innerWidth / px.scale(), 9);
         NiceScale scale = new NiceScale(0, 0, step);
         double right = LEFT + innerWidth;
@@ -254,24 +271,45 @@ final class RunMapSvg {
                     "y1", y, "y2", y);
         }
         svg.close("g").newline();
+        double midE = px.x0() + innerWidth / px.scale() / 2;
+        double midN = px.y1() - innerHeight / px.scale() / 2;
         svg.open("g", "class", "grid-labels", "font-size", "10.5", "fill", MUTED);
         for (double e : eastings) {
-            svg.text("text", scale.label(e), "x", SvgMarkup.num(LEFT + (e - px.x0()) * px.scale()),
+            String label = geo.map(g -> degrees(g.toGeo(new UtmPoint(e, midN, 0)).longitudeDeg(),
+                    step / metresPerDegreeOfLongitude(g, midE, midN))).orElse(scale.label(e));
+            svg.text("text", label, "x", SvgMarkup.num(LEFT + (e - px.x0()) * px.scale()),
                     "y", SvgMarkup.num(bottom + 14), "text-anchor", "middle");
         }
         for (double n : northings) {
-            svg.text("text", scale.label(n), "x", SvgMarkup.num(LEFT - 5),
+            String label = geo.map(g -> degrees(g.toGeo(new UtmPoint(midE, n, 0)).latitudeDeg(),
+                    step / METRES_PER_DEGREE_OF_LATITUDE)).orElse(scale.label(n));
+            svg.text("text", label, "x", SvgMarkup.num(LEFT - 5),
                     "y", SvgMarkup.num(TOP + (px.y1() - n) * px.scale()), "dy", "0.35em",
                     "text-anchor", "end");
         }
         svg.close("g");
-        svg.text("text", "UTM easting (m)", "x", SvgMarkup.num(LEFT + innerWidth / 2),
+        svg.text("text", geo.map(g -> "Longitude (°), " + g.projection() + " grid")
+                .orElse("Easting (m)"), "x", SvgMarkup.num(LEFT + innerWidth / 2),
                 "y", SvgMarkup.num(bottom + 34), "text-anchor", "middle", "font-size", "12",
                 "fill", INK);
-        svg.text("text", "UTM northing (m)", "x", "0", "y", "0",
+        svg.text("text", geo.isPresent() ? "Latitude (°)" : "Northing (m)", "x", "0", "y", "0",
                 "transform", "translate(13 " + SvgMarkup.num(TOP + innerHeight / 2)
                         + ") rotate(-90)", "text-anchor", "middle", "font-size", "12",
                 "fill", INK).newline();
+    }
+
+    /** A degree of latitude on the ground, near enough for choosing label decimals [m]. */
+    private static final double METRES_PER_DEGREE_OF_LATITUDE = 111_320;
+
+    private static double metresPerDegreeOfLongitude(GeoReference g, double e, double n) {
+        double lat = g.toGeo(new UtmPoint(e, n, 0)).latitudeDeg();
+        return METRES_PER_DEGREE_OF_LATITUDE * Math.max(0.01, Math.cos(Math.toRadians(lat)));
+    }
+
+    /** Formats degrees with as many decimals as tell neighbouring lines {@code step}° apart. */
+    static String degrees(double value, double step) {
+        int decimals = (int) Math.max(0, Math.min(7, Math.ceil(-Math.log10(step))));
+        return String.format(Locale.ROOT, "%." + decimals + "f", value);
     }
 
     private static void scaleBar(SvgMarkup svg, Projection px, double innerHeight) {

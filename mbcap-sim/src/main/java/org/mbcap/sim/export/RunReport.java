@@ -5,6 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Optional;
 
 /**
  * What the HTML report shows about one run.
@@ -15,9 +16,12 @@ import java.util.Objects;
  * @param markers the point events
  * @param tables the metrics tables
  * @param figures extra charts, shown after the tables
+ * @param geo where the run's UTM plane lies on the globe, so the map reads in latitude and
+ *     longitude; empty for a plane of its own
  */
 public record RunReport(String title, Map<String, String> summary, List<UavTrack> uavs,
-        List<Marker> markers, List<Table> tables, List<SvgPlot> figures) {
+        List<Marker> markers, List<Table> tables, List<SvgPlot> figures,
+        Optional<GeoReference> geo) {
 
     /** Copies everything, keeping the summary's iteration order. */
     public RunReport {
@@ -30,5 +34,12 @@ public record RunReport(String title, Map<String, String> summary, List<UavTrack
         markers = List.copyOf(markers);
         tables = List.copyOf(tables);
         figures = List.copyOf(figures);
+        Objects.requireNonNull(geo, "geo");
+    }
+
+    /** A report whose map is in plane metres. */
+    public RunReport(String title, Map<String, String> summary, List<UavTrack> uavs,
+            List<Marker> markers, List<Table> tables, List<SvgPlot> figures) {
+        this(title, summary, uavs, markers, tables, figures, Optional.empty());
     }
 }

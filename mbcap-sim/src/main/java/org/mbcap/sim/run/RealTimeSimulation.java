@@ -179,7 +179,8 @@ public final class RealTimeSimulation {
             UavNode node, StartGate gate, int i) {
         control.ifPresent(c -> agents.add(new ControlAgent(new AgentSetup(s.id(), copter,
                 Optional.ofNullable(node), s.flightPlan(), gate.experiment(i, s.startDelay()),
-                !c.waitStart(), c.software()), c.security(), c.socket(), clock,
+                !c.waitStart(), c.software(), Optional.of(FleetBuilder.projection(scenario))),
+                c.security(), c.socket(), clock,
                 InstantSource.system())));
     }
 

@@ -14,6 +14,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
@@ -269,7 +270,8 @@ public final class RunOutputs {
                                 * ch.inRangeDeliveryRatio()), fmt("%.1f %%", 100
                                 * ch.airtimeUtilisation()))));
         return new RunReport("mbcap-sim: " + s.name(), summary, tracks, r.markers(),
-                List.of(perUav, channel), List.of());
+                List.of(perUav, channel), List.of(), Optional.of(new GeoReference(
+                        FleetBuilder.projection(s), s.origin().altitude())));
     }
 
     private static String fmt(String format, Object... args) {

@@ -50,6 +50,36 @@ class ReportWriterTest {
         assertThat(html).doesNotContain("<script", "src=", "href=", "url(", "@import");
     }
 
+    /** A person reads the map in latitude and longitude; UTM is named with its zone. */
+    @Test
+    void theMapOfARunOnTheGlobeReadsInLatitudeAndLongitude() throws IOException {
+        SyntheticRuns.Run run = SyntheticRuns.faceToFace();
+        RunReport report = new RunReport("Scenario 1: face to face", summary(2),
+                run.tracks(), run.markers(), List.of(metrics()), List.of(),
+                java.util.Optional.of(SyntheticRuns.GEO));
+        String html = Files.readString(writeSample(report, "two-uav-report-geo.html"),
+                StandardCharsets.UTF_8);
+        Element map = Dom.first(Dom.parse(html), Dom.SVG, "svg", "map");
+        String text = map.getTextContent();
+        assertThat(text).contains("Longitude (°), UTM zone 30N grid", "Latitude (°)")
+                .doesNotContain("easting", "northing");
+        org.mbcap.geo.GeoPoint origin = SyntheticRuns.GEO.toGeo(SyntheticRuns.ORIGIN);
+        // Tick labels are degrees near the run's origin (Valencia), not metres.
+        List<String> ticks = new java.util.ArrayList<>();
+        var labels = Dom.withClass(map, Dom.SVG, "g", "grid-labels").get(0)
+                .getElementsByTagNameNS(Dom.SVG, "text");
+        for (int i = 0; i < labels.getLength(); i++) {
+            ticks.add(labels.item(i).getTextContent());
+        }
+        assertThat(ticks).isNotEmpty().allSatisfy(t -> assertThat(Math.min(
+                Math.abs(Double.parseDouble(t) - origin.latitudeDeg()),
+                Math.abs(Double.parseDouble(t) - origin.longitudeDeg()))).isLessThan(0.05));
+        // A marker's tooltip says where it was.
+        Element risk = Dom.withClass(map, Dom.SVG, "g", "marker-risk").get(0);
+        assertThat(risk.getTextContent()).matches("(?s).* at 39\\.4\\d+, -0\\.3\\d+.*");
+        assertThat(html).contains("Latitude and longitude on the UTM zone 30N grid");
+    }
+
     @Test
     void fleetOfHundredCapsTheTimelineAtFiftyRowsThoseThatLeftNormalFirst()
             throws IOException {
