@@ -71,7 +71,15 @@ final class Autopilot {
     void setConfig(CopterConfig c) {
         this.config = c;
         this.leanAccel = c.leanAccel();
-        guidance.setConfig(c);
+        guidance.setConfig(guidanceConfig());
+    }
+
+    /**
+     * Returns the configuration the guidance flies with: the autopilot's, with the mission's
+     * DO_CHANGE_SPEED overrides in AUTO (ModeAuto's desired_speed_override).
+     */
+    private CopterConfig guidanceConfig() {
+        return mode == FlightMode.AUTO ? mission.withOverrides(config) : config;
     }
 
     void setWind(Wind wind) {
@@ -237,6 +245,7 @@ final class Autopilot {
         if (flying() && mode != FlightMode.BRAKE) {
             mode = FlightMode.BRAKE;
             spooling = false;
+            guidance.setConfig(config);
             guidance.brake();
         }
     }
@@ -245,6 +254,7 @@ final class Autopilot {
         if (flying() && mode != FlightMode.LOITER) {
             mode = FlightMode.LOITER;
             spooling = false;
+            guidance.setConfig(config);
             guidance.loiter();
         }
     }
@@ -255,6 +265,7 @@ final class Autopilot {
             return;
         }
         mode = FlightMode.GUIDED;
+        guidance.setConfig(config);
         guidance.goTo(x, y, z);
     }
 
@@ -267,12 +278,18 @@ final class Autopilot {
     void returnToLaunch() {
         if (flying() && mode != FlightMode.RTL) {
             mode = FlightMode.RTL;
+            guidance.setConfig(config);
             rtl.start(this);
         }
     }
 
-    /** Tells the guidance WPNAV_SPEED changed (DO_CHANGE_SPEED acts at once). */
+    /**
+     * Tells the guidance WPNAV_SPEED changed (DO_CHANGE_SPEED acts at once): the newest speed
+     * wins over a mission's DO_CHANGE_SPEED override until the next one.
+     */
     void speedChanged() {
+        mission.speedCommanded();
+        guidance.setConfig(guidanceConfig());
         if (flying()) {
             guidance.speedChanged();
         }
@@ -282,6 +299,7 @@ final class Autopilot {
 
     void switchToLand() {
         mode = FlightMode.LAND;
+        guidance.setConfig(config);
         landHere();
     }
 

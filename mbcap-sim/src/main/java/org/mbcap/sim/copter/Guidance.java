@@ -11,6 +11,8 @@ abstract class Guidance {
 
     final NavState state;
     CopterConfig config;
+    /** The reference a LOITER_TURNS follows. */
+    final CircleNavigator circle = new CircleNavigator();
 
     Guidance(NavState state, CopterConfig config) {
         this.state = state;
@@ -57,6 +59,30 @@ abstract class Guidance {
 
     /** Holds where the copter stops from its current motion (AUTO at the end of a mission). */
     abstract void hold();
+
+    /**
+     * Keeps flying to where the current leg ends and holds there, or holds where the copter
+     * stops when there is no leg (NAV_DELAY, which sets no navigation target).
+     */
+    abstract void keepTarget();
+
+    /**
+     * LOITER_TURNS: circles {@code (cx, cy)} at {@code radius}, counter-clockwise when {@code
+     * counterClockwise}, from the point of the circle nearest the copter, holding altitude {@code
+     * z} (ArduCopter's AC_Circle, as ModeAuto's circle_start sets it up).
+     */
+    void circle(double cx, double cy, double radius, boolean counterClockwise, double z) {
+        circle.start(cx, cy, radius, counterClockwise, state.x, state.y, config);
+        followCircle(z);
+    }
+
+    /** Returns the turns flown on the current circle ({@code AC_Circle::get_angle_total}). */
+    double circleTurns() {
+        return circle.turns();
+    }
+
+    /** Flies the {@link #circle} reference as this generation's AC_Circle does, at {@code z}. */
+    abstract void followCircle(double z);
 
     /** LAND: stops and holds horizontally where LOITER would, and descends. */
     abstract void land();

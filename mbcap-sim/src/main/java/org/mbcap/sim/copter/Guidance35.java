@@ -18,7 +18,7 @@ final class Guidance35 extends Guidance {
     /** The smallest LOITER speed limit (WPNAV_LOITER_SPEED_MIN) [m/s]. */
     private static final double MIN_LOITER_SPEED = 0.2;
 
-    private enum Mode { TRACK, BRAKE, LOITER, LAND }
+    private enum Mode { TRACK, BRAKE, LOITER, LAND, CIRCLE }
 
     private final PositionControl35 xy = new PositionControl35();
     private final VerticalControl z = new VerticalControl();
@@ -80,6 +80,29 @@ final class Guidance35 extends Guidance {
         }
         xy.stoppingPoint(state, point);
         startLeg(point[0], point[1], VerticalControl.stoppingAltitude(state, config), false);
+    }
+
+    @Override
+    void keepTarget() {
+        if (mode == Mode.TRACK && track.active()) {
+            return;
+        }
+        hold();
+    }
+
+    /**
+     * 3.5's AC_Circle moves the position target around the circle and flies it with the
+     * position-only controller at WPNAV_SPEED and WPNAV_ACCEL, as a waypoint's target.
+     */
+    @Override
+    void followCircle(double tz) {
+        mode = Mode.CIRCLE;
+        track.deactivate();
+        xy.init(state);
+        xy.setLimits(config.wpSpeed(), config.wpAccel(), config.jerkXY());
+        xy.targetX = circle.px;
+        xy.targetY = circle.py;
+        z.hold(tz);
     }
 
     private void startLeg(double x, double y, double tz, boolean fast) {
@@ -178,6 +201,12 @@ final class Guidance35 extends Guidance {
                 xy.updatePositionOnly(state, dt, lean, out);
             }
             case BRAKE -> xy.updateLimitedWithFeedForward(state, dt, lean, out);
+            case CIRCLE -> {
+                circle.advance(dt);
+                xy.targetX = circle.px;
+                xy.targetY = circle.py;
+                xy.updatePositionOnly(state, dt, lean, out);
+            }
             case LOITER -> {
                 releaseVelocity(dt);
                 xy.updateLimitedWithFeedForward(state, dt, lean, out);

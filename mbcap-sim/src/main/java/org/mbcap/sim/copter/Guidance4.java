@@ -23,7 +23,7 @@ final class Guidance4 extends Guidance {
     private static final double LOITER_CORRECTION = 2.0;
     private static final double MIN_LOITER_SPEED = 0.2;
 
-    private enum Mode { TRACK, GUIDED, BRAKE, LOITER, LAND }
+    private enum Mode { TRACK, GUIDED, BRAKE, LOITER, LAND, CIRCLE }
 
     private final PositionControl4 xy = new PositionControl4();
     private final VerticalControl z = new VerticalControl();
@@ -136,6 +136,31 @@ final class Guidance4 extends Guidance {
     }
 
     @Override
+    void keepTarget() {
+        hold();
+    }
+
+    /**
+     * 4.x's AC_Circle hands the position controller the circle's position, velocity and
+     * acceleration (input_pos_vel_accel_xy), with WPNAV_SPEED and WPNAV_ACCEL for the correction.
+     */
+    @Override
+    void followCircle(double tz) {
+        enter(Mode.CIRCLE);
+        setCircleTarget();
+        z.hold(tz);
+    }
+
+    private void setCircleTarget() {
+        xy.px = circle.px;
+        xy.py = circle.py;
+        xy.vx = circle.vx;
+        xy.vy = circle.vy;
+        xy.ax = circle.ax;
+        xy.ay = circle.ay;
+    }
+
+    @Override
     void land() {
         PositionControl4.stoppingPoint(state, config.loiterAccel(), point);
         enter(Mode.LAND);
@@ -156,7 +181,7 @@ final class Guidance4 extends Guidance {
             track.clear();
         }
         switch (m) {
-            case TRACK, GUIDED -> xy.setCorrection(config.wpSpeed(), config.wpAccel());
+            case TRACK, GUIDED, CIRCLE -> xy.setCorrection(config.wpSpeed(), config.wpAccel());
             case LOITER, LAND -> xy.setCorrection(LOITER_CORRECTION, config.loiterAccel());
             default -> {
                 // BRAKE sets its own.
@@ -205,6 +230,10 @@ final class Guidance4 extends Guidance {
                     xy.vy = 0;
                 }
                 Shaper4.velocity(xy, 0, 0, BRAKE_DECEL, config.jerkXY(), dt);
+            }
+            case CIRCLE -> {
+                circle.advance(dt);
+                setCircleTarget();
             }
             case LOITER -> releaseVelocity(dt);
             case LAND -> {

@@ -20,6 +20,7 @@ import org.mbcap.sim.fleet.RunRecorder;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.world.UavSetup;
+import org.mbcap.uav.FlightEnd;
 import org.mbcap.uav.FlightSteps;
 import org.mbcap.uav.mavlink.AutopilotClock;
 import org.mbcap.uav.mavlink.CopterEventRecord;
@@ -218,7 +219,8 @@ final class MavlinkFlight {
         uav.tookOff(recorder.seconds(now));
         recorder.record(now, setup.id(), "takeoff");
         double altitude = FlightSteps.takeoffAltitude(mission, setup.flightPlan(),
-                Optional.empty());
+                setup.guidedTakeoff().isPresent()
+                        ? Optional.of(setup.guidedTakeoff().getAsDouble()) : Optional.empty());
         Optional<String> failed = steps.takeOff(copter, altitude, setup.speed(),
                 startupTimeout);
         if (failed.isPresent()) {
@@ -228,7 +230,9 @@ final class MavlinkFlight {
             return;
         }
         flown = true;
-        FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, setup.flightPlan());
+        // The scenario's "end" is in the mission already: a mission that ends in the air holds.
+        FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, setup.flightPlan(),
+                FlightEnd.HOLD);
         if (end.end() == FlightSteps.End.LANDED) {
             landed = true;
             uav.finished(recorder.seconds(end.timeNanos()));

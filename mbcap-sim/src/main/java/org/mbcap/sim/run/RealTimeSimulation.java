@@ -181,7 +181,8 @@ public final class RealTimeSimulation {
             UavNode node, StartGate gate, int i) {
         control.ifPresent(c -> agents.add(new ControlAgent(new AgentSetup(s.id(), copter,
                 Optional.ofNullable(node), s.flightPlan(), gate.experiment(i, s.startDelay()),
-                !c.waitStart(), c.software()), c.security(), c.socket(), clock,
+                !c.waitStart(), c.software(), Optional.of(FleetBuilder.projection(scenario))),
+                c.security(), c.socket(), clock,
                 InstantSource.system())));
     }
 
@@ -234,7 +235,12 @@ public final class RealTimeSimulation {
                         started[i] = true;
                         c.setSpeed(u.setup().speed());
                         c.arm();
-                        c.startMission();
+                        if (u.setup().guidedTakeoff().isPresent()) {
+                            c.takeoffThenMission(u.setup().copterMission().home().z()
+                                    + u.setup().guidedTakeoff().getAsDouble());
+                        } else {
+                            c.startMission();
+                        }
                         u.tookOff(recorder.seconds(now));
                         recorder.record(now, u.id(), "takeoff");
                     }
