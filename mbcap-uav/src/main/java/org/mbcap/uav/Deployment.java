@@ -15,6 +15,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.OptionalDouble;
 import java.util.TreeMap;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Future;
@@ -214,7 +215,8 @@ public final class Deployment {
             }
         };
         ControlAgent agent = new ControlAgent(new AgentSetup(settings.uavId(), copter,
-                Optional.of(node), plan, experiment, settings.autostart(), UavMain.version()),
+                Optional.of(node), plan, experiment, settings.autostart(), UavMain.version(),
+                copter.projection()),
                 security, socket, clock, InstantSource.system());
         // What it obeyed before a restart is a replay now (issue 23, attack 6).
         keeper.keep(agent);
@@ -381,7 +383,8 @@ public final class Deployment {
             try {
                 plan = FlightPlans.from(new Mission(Optional.of(home), mission.items(),
                         mission.plannedSpeed()), projection, home.altitude(),
-                        settings.config().rtlAltitude());
+                        settings.config().rtlAltitude(), settings.config().takeoffAltitude()
+                                .map(OptionalDouble::of).orElse(OptionalDouble.empty()));
             } catch (IllegalArgumentException farOff) {
                 String why = "the mission cannot be flown from this home (" + projection
                         + "): " + farOff.getMessage();
@@ -392,7 +395,10 @@ public final class Deployment {
             recorder.record(clock.nanoTime(), "ready", "home_lat", home.latitudeDeg(),
                     "home_lon", home.longitudeDeg(), "home_alt", home.altitude(), "utm",
                     projection.toString());
-
+            status(String.format(Locale.ROOT, "home %.6f, %.6f, %.1f m; %s (the"
+                    + " companion's beacons --zone %d%s)", home.latitudeDeg(),
+                    home.longitudeDeg(), home.altitude(), projection, projection.zone(),
+                    projection.north() ? "N" : "S"));
             if (!upload(MissionItems.forUpload(mission, home))) {
                 return stoppedOr(ExitCodes.UNAVAILABLE, outcome);
             }
@@ -513,7 +519,8 @@ public final class Deployment {
         }
 
         private int flyUntilLanded(Mission mission, FlightPlan plan) {
-            FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, plan);
+            FlightSteps.Outcome end = steps.flyUntilLanded(copter, mission, plan,
+                    settings.config().end());
             if (end.end() == FlightSteps.End.STOPPED) {
                 status("stopped in flight: the flight controller goes on with its mission");
                 return stoppedOr(ExitCodes.OK, "stopped in flight");

@@ -1,6 +1,5 @@
 package org.mbcap.uav;
 
-import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.ExecutionException;
@@ -14,8 +13,6 @@ import org.mbcap.copter.FlightMode;
 import org.mbcap.copter.Telemetry;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.mission.Mission;
-import org.mbcap.mission.MissionCommand;
-import org.mbcap.mission.MissionItem;
 import org.mbcap.runtime.Clock;
 import org.mbcap.uav.mavlink.CommandResult;
 import org.mbcap.uav.mavlink.MavlinkCopter;
@@ -24,7 +21,8 @@ import org.mbcap.uav.mavlink.MavlinkCopter;
  * The flight steps a deployed UAV takes over MAVLink, shared by the deployment jar and by
  * {@code mbcap-sim run --via-mavlink} (docs/via-mavlink.md): wait for the flight controller,
  * then for it to say it can fly; take off (GUIDED, arm, take off, AUTO, planned speed); fly
- * until landed and disarmed, landing when a mission ends in the air.
+ * until landed and disarmed, landing or returning home when a mission ends in the air (its
+ * {@link FlightEnd}).
  *
  * <p>A real autopilot is not ready when it first answers: ArduCopter 3.5.7 refuses to arm for
  * about 41 s after it starts ("PreArm: Need 3D Fix", arducopter-measured.md §7). So arming, a
@@ -104,8 +102,7 @@ public final class FlightSteps {
     /** Returns the take-off altitude: the mission's own, else {@code configured}, else WP1's. */
     public static double takeoffAltitude(Mission mission, FlightPlan plan,
             Optional<Double> configured) {
-        MissionItem first = mission.items().get(0);
-        if (first.command() == MissionCommand.TAKEOFF) {
+        if (mission.startsWithTakeoff()) {
             return plan.point(0).z();
         }
         return configured.orElse(plan.point(0).z());
@@ -266,27 +263,28 @@ public final class FlightSteps {
     }
 
     /**
-     * Waits until the copter has landed and disarmed with its link up, commanding LAND once
-     * the plan is finished if the mission does not end on the ground itself. A flight
+     * Waits until the copter has landed and disarmed with its link up; once the plan is
+     * finished, a mission that does not end on the ground itself lands or returns home as
+     * {@code end} says, or holds there (HOLD: until the pilot takes over or a stop). A flight
      * controller that rebooted, disarmed in the air, or came back disarmed after losing its
      * link in flight has not landed: that ends as {@link End#FAILED}.
      */
-    public Outcome flyUntilLanded(MavlinkCopter copter, Mission mission, FlightPlan plan) {
-        List<MissionItem> items = mission.items();
-        MissionCommand last = items.get(items.size() - 1).command();
-        boolean endsOnGround = last == MissionCommand.LAND
-                || last == MissionCommand.RETURN_TO_LAUNCH;
-        boolean[] landCommanded = {false};
+    public Outcome flyUntilLanded(MavlinkCopter copter, Mission mission, FlightPlan plan,
+            FlightEnd end) {
+        boolean endsOnGround = mission.endsOnGround();
+        boolean act = !endsOnGround && end != FlightEnd.HOLD;
+        boolean[] commanded = {false};
         long reboots = copter.stats().reboots();
         long losses = copter.stats().linkLosses();
         String[] failure = {null};
         long[] landedSince = {Long.MIN_VALUE};
         boolean done = await(() -> {
-            if (!endsOnGround && !landCommanded[0]
-                    && plan.isFinished(copter.lastReachedSeq())) {
-                landCommanded[0] = copter.land();  // the mission ends in the air
-                if (landCommanded[0]) {
-                    status.accept("mission finished: landing");
+            if (act && !commanded[0] && plan.isFinished(copter.lastReachedSeq())) {
+                // the mission ends in the air
+                commanded[0] = end == FlightEnd.RTL ? copter.returnToLaunch() : copter.land();
+                if (commanded[0]) {
+                    status.accept("mission finished: " + (end == FlightEnd.RTL
+                            ? "returning home" : "landing"));
                 }
             }
             if (copter.stats().reboots() > reboots) {
@@ -317,7 +315,7 @@ public final class FlightSteps {
             return new Outcome(End.STOPPED, "stopped in flight", clock.nanoTime());
         }
         if (failure[0] == null && copter.stats().linkLosses() > losses
-                && !landCommanded[0] && !endsOnGround && !plan.isFinished(
+                && !commanded[0] && !endsOnGround && !plan.isFinished(
                         copter.lastReachedSeq())) {
             failure[0] = "the link to the flight controller was lost in flight and it came "
                     + "back disarmed before the mission's end (rebooted?)";

@@ -196,7 +196,8 @@ class AutopilotStartupTest {
                 copter.home().orElseThrow().altitude(), 15);
         Thread.sleep(2000);  // a few SYSTEM_TIMEs (1 Hz) before the reboot
         vehicle.send("reboot");
-        FlightSteps.Outcome end = steps().flyUntilLanded(copter, mission, plan);
+        FlightSteps.Outcome end = steps().flyUntilLanded(copter, mission, plan,
+                FlightEnd.LAND);
         assertThat(end.end()).isEqualTo(FlightSteps.End.FAILED);
         assertThat(end.reason()).isEqualTo("the flight controller rebooted in flight");
         // The event is told to listeners just after the count moves (outside the lock).

@@ -21,8 +21,10 @@ import java.util.function.Consumer;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.control.FleetKeyException;
 import org.mbcap.log.AtomicFiles;
+import org.mbcap.geo.UtmProjection;
 import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.export.StateSpan;
+import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.run.RealTimeSimulation;
 import org.mbcap.sim.run.RunMetrics;
@@ -228,6 +230,7 @@ public final class RunCommand implements Callable<Integer> {
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
                         .orElse(scenario.uavs().size() + " UAVs"));
         controlSettings.ifPresent(c -> stdout.println(control.describe(c)));
+        MissionNotes.print(scenario, stdout);
         CollectorTip.forRun(scenario.randomFleet().map(f -> f.uavs())
                 .orElse(scenario.uavs().size()), !realtime && via.isEmpty(),
                 BenchFork.collector(), BenchFork.hugePagesOffered()).ifPresent(err::println);
@@ -241,9 +244,10 @@ public final class RunCommand implements Callable<Integer> {
                         + "beacons and the control protocol need a port each");
                 return ExitCodes.USAGE;
             }
+            UtmProjection plane = FleetBuilder.projection(scenario);
             stdout.printf(Locale.ROOT, "  beacons: real UDP broadcast to 127.255.255.255:%d "
-                    + "(mbcap-companion beacons --port %d hears them)%n", beaconPort,
-                    beaconPort);
+                    + "(mbcap-companion beacons --port %d --zone %d%s hears them)%n",
+                    beaconPort, beaconPort, plane.zone(), plane.north() ? "N" : "S");
         }
         stdout.flush();
         RunOutputs.writeManifest(scenario, VersionProvider.version(), commandLine, dir);

@@ -14,6 +14,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
@@ -208,6 +209,11 @@ public final class RunOutputs {
             n.put("speed", u.speed());
             n.put("mission", u.missionSource());
             n.put("startDelay", u.startDelay());
+            u.guidedTakeoff().ifPresent(a -> n.put("guidedTakeoff", a));
+            if (!u.notes().isEmpty()) {
+                ArrayNode notes = n.putArray("notes");
+                u.notes().forEach(notes::add);
+            }
         }
         if (result != null) {
             ObjectNode run = m.putObject("run");
@@ -283,7 +289,8 @@ public final class RunOutputs {
                                 * ch.inRangeDeliveryRatio()), fmt("%.1f %%", 100
                                 * ch.airtimeUtilisation()))));
         return new RunReport("mbcap-sim: " + s.name(), summary, tracks, r.markers(),
-                List.of(perUav, channel), List.of());
+                List.of(perUav, channel), List.of(), Optional.of(new GeoReference(
+                        FleetBuilder.projection(s), s.origin().altitude())));
     }
 
     private static String fmt(String format, Object... args) {
