@@ -38,9 +38,10 @@ public final class PaperCommand implements Callable<Integer> {
             description = "Output folder (default: ${DEFAULT-VALUE}).")
     private Path out;
 
-    @Option(names = "--reps", paramLabel = "N", defaultValue = "3",
-            description = "Repetitions with different seeds (default: ${DEFAULT-VALUE}).")
-    private int reps;
+    @Option(names = "--reps", paramLabel = "N",
+            description = "Repetitions with different seeds, of every experiment (default: "
+                    + "3 of the two-UAV experiments, 12 random fleets per size, the paper's).")
+    private Integer reps;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = "1",
             description = "First seed; repetition r uses seed + r (default: ${DEFAULT-VALUE}).")
@@ -69,16 +70,19 @@ public final class PaperCommand implements Callable<Integer> {
             }
             k.stream().filter(x -> !keys.contains(x)).forEach(keys::add);
         }
-        if (reps < 1) {
+        if (reps != null && reps < 1) {
             err.println("mbcap-sim: paper: --reps must be >= 1");
             return ExitCodes.USAGE;
         }
+        int pairReps = reps != null ? reps : PaperRunner.DEFAULT_REPS;
+        int fleetReps = reps != null ? reps : PaperRunner.PAPER_FLEET_REPS;
         int n = threads != null ? threads : Runtime.getRuntime().availableProcessors();
-        stdout.printf(Locale.ROOT, "mbcap-sim paper %s: %d repetition(s) from seed %d, %d "
-                + "threads%s%n", String.join(" ", keys), reps, seed, n, quick ? ", quick" : "");
+        stdout.printf(Locale.ROOT, "mbcap-sim paper %s: %d repetition(s) of the two-UAV "
+                + "experiments and %d random fleet(s) per size from seed %d, %d threads%s%n",
+                String.join(" ", keys), pairReps, fleetReps, seed, n, quick ? ", quick" : "");
         stdout.flush();
-        PaperRunner.Outcome o = PaperRunner.run(keys, reps, seed, quick, Math.max(1, n), out,
-                err);
+        PaperRunner.Outcome o = PaperRunner.run(keys, pairReps, fleetReps, seed, quick,
+                Math.max(1, n), out, err);
         stdout.printf(Locale.ROOT, "%d runs, %.0f s of flight in %.1f s of wall time (%.0fx "
                 + "real time). Read %s%n", o.runs(), o.simulatedSeconds(), o.wallSeconds(),
                 o.realTimeFactor(), o.markdown().toAbsolutePath().normalize());

@@ -93,8 +93,8 @@ public final class BrakeFigure {
         BrakeModel own = BrakeTest.fit(results);
         double worst = worstError(results);
         double mean = meanError(results);
-        BrakeTest.Result at10 = results.stream().filter(r -> r.speed() == 10).findFirst()
-                .orElseThrow();
+        BrakeTest.Result at10 = results.stream().min(java.util.Comparator.comparingDouble(
+                r -> Math.abs(r.speed() - 10))).orElseThrow();
         Markdown md = new Markdown().figure("fig4.svg", "Fig. 4");
         md.bullets(List.of("The " + profile.name() + " copter's BRAKE stop, measured as the "
                 + "paper's Fig. 4 did, against MBCAP-e's brake fit: " + Markdown.num(100 * mean, 1)

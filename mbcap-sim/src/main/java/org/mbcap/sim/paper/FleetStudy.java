@@ -38,8 +38,12 @@ final class FleetStudy {
     /** Flies every fleet of the study. */
     static FleetStudy fly(PaperContext ctx) {
         List<Scenario> scenarios = new ArrayList<>();
-        for (int size : PaperContext.FLEET_SIZES) {
-            for (long seed : ctx.seeds()) {
+        // Largest fleets first: the longest runs start first, so the two cores finish together
+        // (results are kept per run, the order changes nothing in them).
+        List<Integer> sizes = new ArrayList<>(PaperContext.FLEET_SIZES);
+        java.util.Collections.reverse(sizes);
+        for (int size : sizes) {
+            for (long seed : ctx.fleetSeeds()) {
                 for (Protocol p : List.of(Protocol.NONE, Protocol.MBCAP_I, Protocol.MBCAP_E)) {
                     scenarios.add(ctx.fleet(size, p, seed));
                 }

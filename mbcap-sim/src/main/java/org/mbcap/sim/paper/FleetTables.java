@@ -71,7 +71,7 @@ final class FleetTables {
         checks.add("MBCAP-e deadlock failures over all fleets: " + (long) eFailures
                 + " (the paper: 0)");
         Markdown md = new Markdown();
-        md.paragraph("Means per experiment over " + ctx.reps() + " random fleet(s) per size "
+        md.paragraph("Means per experiment over " + ctx.fleetReps() + " random fleet(s) per size "
                 + "(Algorithms 1-2: 5 x 5 km, 100 m apart, Gauss-Markov missions"
                 + (ctx.quick() ? " cut to 12 waypoints for the quick variant" : " of 100 "
                         + "waypoints") + "). Collisions are events below 5 m (soft) and 4 m "

@@ -38,22 +38,52 @@ final class PaperContext {
     /** Fleet sizes of paper §5.4. */
     static final List<Integer> FLEET_SIZES = List.of(25, 50, 75, 100);
 
+    /**
+     * The random fleets per size the paper flew (§5.4: "each experiment was repeated 12
+     * times"), the fleet sections' default.
+     */
+    static final int PAPER_FLEET_REPS = 12;
+
+    /** The repetitions of the two-UAV experiments unless told, the worst kept. */
+    static final int DEFAULT_REPS = 3;
+
     private final int reps;
+    private final int fleetReps;
     private final long seed;
     private final boolean quick;
     private final Runs runs;
     private final PaperReference reference = PaperReference.load();
     private FleetStudy fleets;
 
-    PaperContext(int reps, long seed, boolean quick, Runs runs) {
+    PaperContext(int reps, int fleetReps, long seed, boolean quick, Runs runs) {
         this.reps = reps;
+        this.fleetReps = fleetReps;
         this.seed = seed;
         this.quick = quick;
         this.runs = runs;
     }
 
+    PaperContext(int reps, long seed, boolean quick, Runs runs) {
+        this(reps, reps, seed, quick, runs);
+    }
+
+    /** Returns the repetitions of the two-UAV experiments (Tables 1 and 2). */
     int reps() {
         return reps;
+    }
+
+    /** Returns the random fleets per size (Tables 4 and 5, Figs. 16-19). */
+    int fleetReps() {
+        return fleetReps;
+    }
+
+    /** Returns the seeds of the fleets: seed, seed + 1, ... */
+    List<Long> fleetSeeds() {
+        List<Long> s = new ArrayList<>();
+        for (int r = 0; r < fleetReps; r++) {
+            s.add(seed + r);
+        }
+        return s;
     }
 
     long seed() {

@@ -20,29 +20,38 @@ public final class PaperRunner {
         }
     }
 
+    /** The repetitions of the two-UAV experiments unless told. */
+    public static final int DEFAULT_REPS = PaperContext.DEFAULT_REPS;
+
+    /** The random fleets per size unless told: the paper's 12. */
+    public static final int PAPER_FLEET_REPS = PaperContext.PAPER_FLEET_REPS;
+
     private PaperRunner() {
     }
 
     /**
      * Reproduces the sections {@code keys} (see {@link PaperCatalogue}) with {@code reps}
-     * repetitions from {@code seed}, on {@code threads} threads, into {@code out}.
+     * repetitions of the two-UAV experiments and {@code fleetReps} random fleets per size from
+     * {@code seed}, on {@code threads} threads, into {@code out}.
      *
      * @param quick the reduced variant the test suite runs: short missions, coarse grids
      */
-    public static Outcome run(List<String> keys, int reps, long seed, boolean quick,
-            int threads, Path out, PrintWriter progress) throws IOException {
+    public static Outcome run(List<String> keys, int reps, int fleetReps, long seed,
+            boolean quick, int threads, Path out, PrintWriter progress) throws IOException {
         long start = System.nanoTime();
         List<Section> sections = new ArrayList<>();
         try (Runs runs = new Runs(threads, progress)) {
-            PaperContext ctx = new PaperContext(reps, seed, quick, runs);
+            PaperContext ctx = new PaperContext(reps, fleetReps, seed, quick, runs);
             for (String key : keys) {
                 sections.add(PaperCatalogue.produce(key, ctx));
             }
             double wall = (System.nanoTime() - start) / 1e9;
-            String summary = String.format(Locale.ROOT, "`paper %s --reps %d --seed %d%s`: %d "
-                    + "simulation runs, %.0f s of flight simulated in %.1f s of wall time on %d "
-                    + "threads (%.0fx real time overall).", String.join(" ", keys), reps, seed,
-                    quick ? " --quick" : "", runs.runs(), runs.simulatedSeconds(), wall,
+            String summary = String.format(Locale.ROOT, "`paper %s --seed %d%s`: %d "
+                    + "repetition(s) of the two-UAV experiments, %d random fleet(s) per size, "
+                    + "flown by %s; %d simulation runs, %.0f s of flight simulated in %.1f s of "
+                    + "wall time on %d threads (%.0fx real time overall).",
+                    String.join(" ", keys), seed, quick ? " --quick" : "", reps, fleetReps,
+                    PaperContext.PROFILE.name(), runs.runs(), runs.simulatedSeconds(), wall,
                     threads, runs.simulatedSeconds() / wall);
             if (quick) {
                 summary += " The quick variant flies short missions on coarse grids: its "
