@@ -86,6 +86,17 @@ public record VehicleProfile(String name, Generation generation, CopterConfig de
         return String.join(", ", ALL.stream().map(VehicleProfile::name).toList());
     }
 
+    /**
+     * Returns the highest air speed this profile's copter holds at lean limit
+     * {@code angleMaxDeg} (ANGLE_MAX) with its airframe's drag [m/s], as
+     * {@link VirtualCopter#maxAirSpeed()} does for one copter.
+     */
+    public double maxAirSpeed(double angleMaxDeg) {
+        double lean = CopterConfig.GRAVITY * Math.tan(Math.toRadians(angleMaxDeg));
+        return airframe.maxAirSpeed(generation == Generation.ARDUCOPTER_3_5
+                ? PositionControl35.maxAccel(lean) : lean);
+    }
+
     /** Tells whether this profile's autopilot has parameter {@code p}. */
     public boolean has(ArduParam p) {
         return p.inGeneration(generation);

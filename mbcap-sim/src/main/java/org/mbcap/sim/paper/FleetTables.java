@@ -81,7 +81,7 @@ final class FleetTables {
                 "soft collisions", "hard collisions", "deadlocks avoided", "deadlock failures",
                 "verdict"), rows);
         checks.add(Verdicts.RISKS_NOTE);
-        checks.add(Verdicts.SMALL_COUNTS_NOTE);
+        checks.add(Verdicts.smallCountsNote(ctx.fleetReps()));
         checks.add(Verdicts.MBCAP_I_NOTE);
         md.bullets(checks);
         return new Section("table4", "Table 4. Collision avoidance in random fleets",
@@ -95,6 +95,8 @@ final class FleetTables {
                 + "flight_time_max_overhead_s,flight_length_min_m,flight_length_mean_m,"
                 + "flight_length_max_m,flight_length_max_overhead_m,mean_speed_ms");
         JsonNode paper = ctx.reference().rows("table5_performance_means_per_experiment");
+        double eTimeRatio = Double.NaN;
+        double eLengthRatio = Double.NaN;
         List<List<String>> rows = new ArrayList<>();
         int row = 0;
         for (Protocol p : List.of(Protocol.NONE, Protocol.MBCAP_I, Protocol.MBCAP_E)) {
@@ -149,6 +151,10 @@ final class FleetTables {
                             0));
                 }
             }
+            if (p == Protocol.MBCAP_E) {
+                eTimeRatio = s[3] / pr.get(4).asDouble();
+                eLengthRatio = s[7] / pr.get(8).asDouble();
+            }
             rows.add(List.of(label, pair(s[0], pr.get(1)), pair(s[1], pr.get(2)),
                     pair(s[2], pr.get(3)), ref ? "-" : pair(s[3], pr.get(4)),
                     pair(s[4], pr.get(5)), pair(s[5], pr.get(6)), pair(s[6], pr.get(7)),
@@ -163,7 +169,7 @@ final class FleetTables {
         md.table(List.of("protocol", "time min", "time mean", "time max", "max time overhead",
                 "length min", "length mean", "length max", "max length overhead",
                 "mean speed (m/s)", "verdict"), rows);
-        md.bullets(List.of(Verdicts.MAX_OVERHEAD_NOTE));
+        md.bullets(List.of(Verdicts.maxOverheadNote(eTimeRatio, eLengthRatio)));
         return new Section("table5", "Table 5. Flight time and length in random fleets",
                 md.toString(), Section.files("table5.csv", csv.toString()));
     }

@@ -48,6 +48,7 @@ final class OverheadTables {
         Map<Case, Map<Protocol, Outcome>> results = fly(ctx, TABLE1);
         Csv csv = new Csv("scenario,uav,protocol,on_s,off_s,delta_s");
         List<List<String>> rows = new ArrayList<>();
+        List<Double> ratios = new ArrayList<>();
         int lowerUav1 = 0;
         int lowerUav2 = 0;
         long collisions = 0;
@@ -71,6 +72,9 @@ final class OverheadTables {
                                     + Markdown.minSec(paper[1]),
                             Markdown.num(delta, 0) + " / " + Markdown.num(paper[2], 0),
                             Verdicts.overhead(delta, paper[2], uav, on)));
+                    if (!failed(on) && paper[2] > 0 && !Double.isNaN(paper[2])) {
+                        ratios.add(delta / paper[2]);
+                    }
                 }
                 if (deltas[1] < deltas[0]) {
                     if (uav == 1) {
@@ -94,7 +98,8 @@ final class OverheadTables {
                 "MBCAP-e's overhead lower than MBCAP-i's: UAV 1 in " + lowerUav1 + " of "
                         + TABLE1.size() + " scenarios, UAV 2 in " + lowerUav2 + " of "
                         + TABLE1.size() + " (the paper: all)",
-                Verdicts.OVERHEAD_NOTE));
+                Verdicts.overheadNote(ratios, PaperContext.PROFILE.name(),
+                        PaperContext.PROFILE.defaults().wpAccel())));
         return new Section("table1", "Table 1. Flight time overhead", md.toString(),
                 Section.files("table1.csv", csv.toString()));
     }
@@ -138,9 +143,18 @@ final class OverheadTables {
         md.table(List.of("scenario", "wind", "UAV", "protocol", "on", "off", "Δ (s)",
                 "verdict"), rows);
         md.bullets(List.of("Collisions in all runs with a protocol: " + collisions
-                + " (the paper: none)", Verdicts.WIND_NOTE));
+                + " (the paper: none)", windNote(ctx)));
         return new Section("table2", "Table 2. Flight time overhead in wind", md.toString(),
                 Section.files("table2.csv", csv.toString()));
+    }
+
+    /** The wind note of Table 2, from the scenario it flew and the profile that flew it. */
+    private static String windNote(PaperContext ctx) {
+        Scenario s = ctx.scenario(TABLE2.get(0).file());
+        double angle = s.copterParams().getOrDefault("ANGLE_MAX",
+                100 * s.vehicle().defaults().angleMaxDeg()) / 100;
+        return Verdicts.windNote(s.vehicle().name(), s.vehicle().maxAirSpeed(angle), angle,
+                s.wind().speed());
     }
 
     /** Flies every case with each protocol and without, every repetition, keeping the worst. */

@@ -7,18 +7,43 @@ import java.util.Locale;
 /** One-line verdicts comparing a figure of ours with the paper's, and why they differ. */
 final class Verdicts {
 
-    /** Why our two-UAV overheads sit a little below the paper's, when they do. */
-    static final String OVERHEAD_NOTE = "Our overheads tend to sit 10-30 % below the paper's: "
-            + "the protocol's waits are the paper's (5 s stand still, 5 s passing, 1 s checks), "
-            + "but our copter reaches its planned speed at 2.5 m/s² (ArduCopter 4.x) where the "
-            + "paper's ArduCopter 3.5.7 SITL accelerated at 1 m/s², so each stop and resume "
-            + "costs less time here.";
+    /**
+     * What Table 1's overheads are against the paper's, with the figures of the run it describes:
+     * the median ratio of ours to the paper's over {@code ratios} (one per row with a paper
+     * figure) and the acceleration of the profile that flew them.
+     */
+    static String overheadNote(List<Double> ratios, String profile, double wpAccel) {
+        String median = ratios.isEmpty() ? "no row with a paper figure"
+                : String.format(Locale.ROOT, "a median %+.0f %% against the paper's over %d rows",
+                        100 * (median(ratios) - 1), ratios.size());
+        return "Our overheads are " + median + ". The protocol's waits are the paper's (5 s "
+                + "stand still, 5 s passing, 1 s checks); the copter is " + profile + ", which "
+                + "accelerates along a leg at WPNAV_ACCEL " + Markdown.num(wpAccel, 1)
+                + " m/s², the default of the paper's ArduCopter 3.5.7, so each stop and resume "
+                + "costs what it cost the paper's SITL.";
+    }
 
-    /** How Table 2's wind is modelled. */
-    static final String WIND_NOTE = "The virtual copter can hold 29 m/s of air speed at "
-            + "ANGLE_MAX 45 deg (ArduCopter 3.5.7's default, the paper's), so a 20 m/s "
-            + "headwind slows a 10 m/s mission a little, as in the paper; the overheads stay "
-            + "those of calm air, as the paper found.";
+    /**
+     * How Table 2's wind is modelled, with the figures of the profile that flew it: the most
+     * air speed its airframe holds at its ANGLE_MAX.
+     */
+    static String windNote(String profile, double maxAirSpeed, double angleMaxDeg,
+            double wind) {
+        return "The virtual copter (" + profile + ") holds at most " + Markdown.num(maxAirSpeed,
+                1) + " m/s of air speed at ANGLE_MAX " + Markdown.num(angleMaxDeg, 0) + " deg ("
+                + "its SITL airframe's drag), so a " + Markdown.num(wind, 0) + " m/s headwind "
+                + (maxAirSpeed > wind ? "leaves it " + Markdown.num(maxAirSpeed - wind, 1)
+                        + " m/s of ground speed at most"
+                        : "is more than it can fly against: it makes no headway into it")
+                + "; the table's Δ says what that does to the protocol's overheads.";
+    }
+
+    private static double median(List<Double> xs) {
+        List<Double> s = new ArrayList<>(xs);
+        s.sort(null);
+        int n = s.size();
+        return n % 2 == 1 ? s.get(n / 2) : (s.get(n / 2 - 1) + s.get(n / 2)) / 2;
+    }
 
     /** How our risks detected are counted, and why they are about twice the paper's. */
     static final String RISKS_NOTE = "Risks detected: we count every UAV that stops for a "
@@ -27,12 +52,13 @@ final class Verdicts {
             + "that as once per encounter, so the verdicts compare half our count with the "
             + "paper's.";
 
-    /** Why Table 4's small counts differ from the paper's by more than half. */
-    static final String SMALL_COUNTS_NOTE = "Collisions and deadlocks are rare events: with 3 "
-            + "fleets per size a mean of 0.33 is one event (the paper's 0.08 is one in 12 "
-            + "fleets), so differences below about one event per experiment are the noise of "
-            + "the repetitions, not of the model; run --reps 12 to compare at the paper's "
-            + "sample size.";
+    /** Why Table 4's small counts differ from the paper's, for {@code fleets} per size. */
+    static String smallCountsNote(int fleets) {
+        return "Collisions and deadlocks are rare events: with " + fleets + " fleet(s) per size "
+                + "a mean of " + Markdown.num(1.0 / fleets, 2) + " is one event (the paper's "
+                + "0.08 is one in its 12 fleets), so differences below about one event per "
+                + "experiment are the noise of the repetitions, not of the model.";
+    }
 
     /** Why our MBCAP-i detects more risks, and resolves more of its deadlocks. */
     static final String MBCAP_I_NOTE = "MBCAP-i detects more risks here than in the paper for "
@@ -43,15 +69,18 @@ final class Verdicts {
             + "UAVs, and we have not found in the paper or the reference what made the paper's "
             + "MBCAP-i fail more of them.";
 
-    /** Why Table 5's largest overheads are below the paper's. */
-    static final String MAX_OVERHEAD_NOTE = "The largest overhead is the worst single UAV of an "
-            + "experiment, so it follows that UAV's chain of encounters: ours are lower because "
-            + "each stop and resume costs less here (the acceleration noted under Table 1). "
-            + "Length overheads come "
-            + "only from moving aside (§4.5); ours are a fifth to a third of the paper's, and we "
-            + "have not found why (our copter flies straight to the safe spot and back; the "
-            + "paper does not describe its detours). The means and extremes of time and length, "
-            + "driven by the missions, agree.";
+    /**
+     * What Table 5's largest overheads are against the paper's: {@code timeRatio} and
+     * {@code lengthRatio} are MBCAP-e's largest time and length overheads over the paper's.
+     */
+    static String maxOverheadNote(double timeRatio, double lengthRatio) {
+        return "The largest overhead is the worst single UAV of an experiment, so it follows "
+                + "that UAV's chain of encounters. MBCAP-e's largest time overhead is "
+                + Markdown.num(100 * timeRatio, 0) + " % of the paper's and its largest length "
+                + "overhead " + Markdown.num(100 * lengthRatio, 0) + " % of the paper's. Length "
+                + "overheads come only from moving aside (§4.5); our copter flies straight to "
+                + "the safe spot and back, and the paper does not describe its detours.";
+    }
 
     /** One figure of a table row: ours against the paper's, with an absolute tolerance. */
     record Figure(String name, double ours, double paper, double absoluteTolerance) {
