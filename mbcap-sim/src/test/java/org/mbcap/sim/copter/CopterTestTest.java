@@ -35,6 +35,72 @@ class CopterTestTest {
         assertThat(byRange).as("rows that pass only by the runs' range").isLessThanOrEqualTo(2);
     }
 
+    /**
+     * The rows issue 18's table names, per data set: the BRAKE stops from 10 and 5 m/s, the
+     * LOITER stop from 10 m/s, the 90 deg corners at 10 and 5 m/s, hover to 90 % of 10 m/s and
+     * arm to 27 m. Each must be strictly within 15 % of the measured mean (not by the runs'
+     * range), and the measured figure must be the data file's, not missing.
+     */
+    @ParameterizedTest(name = "{0} {1} {2}")
+    @CsvSource({
+        "arducopter-3.5, BRAKE from 10 m/s, stop distance",
+        "arducopter-3.5, BRAKE from 10 m/s, stop time",
+        "arducopter-3.5, BRAKE from 5 m/s, stop distance",
+        "arducopter-3.5, BRAKE from 5 m/s, stop time",
+        "arducopter-3.5, LOITER from 10 m/s, stop distance",
+        "arducopter-3.5, LOITER from 10 m/s, stop time",
+        "arducopter-3.5, 90 deg corner at 10 m/s, closest approach",
+        "arducopter-3.5, 90 deg corner at 5 m/s, closest approach",
+        "arducopter-3.5, AUTO from hover at 10 m/s, time to 90 %",
+        "arducopter-3.5, AUTO from hover at 10 m/s, distance to 90 %",
+        "arducopter-3.5, GUIDED take-off to 30 m, arm to 27 m",
+        "arducopter-4, BRAKE from 10 m/s, stop distance",
+        "arducopter-4, BRAKE from 10 m/s, stop time",
+        "arducopter-4, BRAKE from 5 m/s, stop distance",
+        "arducopter-4, BRAKE from 5 m/s, stop time",
+        "arducopter-4, LOITER from 10 m/s, stop distance",
+        "arducopter-4, LOITER from 10 m/s, stop time",
+        "arducopter-4, 90 deg corner at 10 m/s, closest approach",
+        "arducopter-4, 90 deg corner at 5 m/s, closest approach",
+        "arducopter-4, AUTO from hover at 10 m/s, time to 90 %",
+        "arducopter-4, AUTO from hover at 10 m/s, distance to 90 %",
+        "arducopter-4, GUIDED take-off to 30 m, arm to 27 m"})
+    void theIssuesRowsAreStrictlyWithinFifteenPercent(String name, String manoeuvre,
+            String quantity) {
+        VehicleProfile p = VehicleProfile.byName(name).orElseThrow();
+        String set = p.generation() == VehicleProfile.Generation.ARDUCOPTER_3_5 ? "3.5.7"
+                : "4.7";
+        List<CopterTest.Row> rows = ROWS.computeIfAbsent(name, k -> CopterTest.run(p, 0.05));
+        CopterTest.Row r = rows.stream().filter(x -> x.dataSet().equals(set)
+                && x.manoeuvre().equals(manoeuvre) && x.quantity().equals(quantity))
+                .findFirst().orElseThrow(() -> new AssertionError("no row " + manoeuvre + " "
+                        + quantity));
+        assertThat(r.measured()).as("a measured figure").isPresent();
+        double m = r.measured().get().mean();
+        assertThat(r.ours()).as("%s %s %s: ours against measured %.2f", set, manoeuvre,
+                quantity, m).isBetween(0.85 * m, 1.15 * m);
+        assertThat(r.verdict()).isEqualTo(CopterTest.Verdict.WITHIN);
+    }
+
+    /**
+     * The issue's "fastest level flight": the air speed each profile's airframe holds at its
+     * default ANGLE_MAX against the speed the SITL reached when told 15 m/s (3.5.7 about 15,
+     * 4.7 about 10 at 30 deg).
+     */
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"arducopter-3.5, 3.5.7", "arducopter-4, 4.7"})
+    void theFastestLevelFlightIsTheMeasuredOne(String name, String set) {
+        VehicleProfile p = VehicleProfile.byName(name).orElseThrow();
+        double measured = MeasuredArduCopter.get().figure(set, "stop", "BRAKE", "15",
+                "v_at_cmd_mps").orElseThrow().mean();
+        double ours = Math.min(15, p.maxAirSpeed(p.defaults().angleMaxDeg()));
+        assertThat(ours).as("%s: top speed at WPNAV_SPEED 15 m/s, measured %.2f", name,
+                measured).isBetween(0.85 * measured, 1.15 * measured);
+    }
+
+    private static final java.util.Map<String, List<CopterTest.Row>> ROWS =
+            new java.util.concurrent.ConcurrentHashMap<>();
+
     @Test
     void theVerdictTakesTheMeanTheFloorAndTheRunsRangeIntoAccount() {
         MeasuredArduCopter.Figure tight = new MeasuredArduCopter.Figure(10, 0.1, 9.9, 10.1, 3,
