@@ -59,6 +59,9 @@ public final class PaperRunner {
                         + "verdicts are expected to differ.";
             }
             Path md = PaperReport.write(out, sections, summary);
+            if (!quick) {
+                ModelFingerprint.record(out);
+            }
             progress.print("\r");
             return new Outcome(md, keys, wall, runs.simulatedSeconds(), runs.runs());
         }
