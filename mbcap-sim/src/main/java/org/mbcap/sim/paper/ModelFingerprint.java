@@ -121,11 +121,11 @@ public final class ModelFingerprint {
      * sources at {@code root}.
      */
     public static void write(Path results, Path root, String commit) throws IOException {
-        String text = "# What these results were flown with (ModelFingerprint); a test fails "
-                + "when the model sources differ\n"
+        String text = "# What these results were flown with (ModelFingerprint);\n"
+                + "# a test fails when the model sources differ\n"
                 + "commit=" + commit + "\n"
                 + "fingerprint=" + of(root) + "\n"
-                + "sources=" + String.join(",", MODEL_SOURCES) + "\n";
+                + "sources=" + String.join(",\\\n    ", MODEL_SOURCES) + "\n";
         Files.createDirectories(results);
         Files.writeString(results.resolve(FILE), text);
     }

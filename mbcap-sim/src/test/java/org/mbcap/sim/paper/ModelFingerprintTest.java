@@ -12,12 +12,22 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * Paper results record what flew them (issue 18): the check fails when the protocol, copter
- * or channel sources changed since the results were generated, and not for other sources.
+ * or channel sources changed since the results were generated, and not for other sources; the
+ * committed docs/paper/results must pass it.
  */
 class ModelFingerprintTest {
 
     private static final Path ROOT = ModelFingerprint.findRoot(Path.of("")).orElseThrow();
     private static final String RESULTS = "docs/paper/results";
+
+    /**
+     * docs/paper/results was flown with the protocol, copter and channel sources of this
+     * checkout: fails once one of them changes until `paper all` regenerates the results.
+     */
+    @Test
+    void theCommittedResultsWereFlownWithTheseModelSources() throws IOException {
+        assertThat(ModelFingerprint.check(ROOT.resolve(RESULTS), ROOT)).isEmpty();
+    }
 
     @Test
     void aChangedProtocolCopterOrChannelSourceFailsTheCheck(@TempDir Path tmp)
