@@ -51,6 +51,26 @@ class ShardedStudyTest {
         checkShardsMergeToTheUnshardedBytes(dir, 3, "paper", "table1", "--reps", "1");
         assertThat(Files.readString(dir.resolve("shards/paper.md")))
                 .contains("## Table 1. Flight time overhead");
+        // The provenance (issue 18) is among the compared outputs: a merge in the checkout
+        // that flew the shards writes the unsharded run's commit and fingerprint.
+        assertThat(Files.readString(dir.resolve("shards/provenance.properties")))
+                .contains("commit=", "fingerprint=");
+    }
+
+    @Test
+    void paperListsTwelveRandomFleetsPerSizeAndThreeRepetitionsOfTheTwoUavExperiments() {
+        // Issue 18: the fleet sections default to the paper's 12 fleets per size, the two-UAV
+        // experiments keep 3 repetitions, and --reps sets both.
+        List<String> fleets = CliRun.run("paper", "table4", "--list").out().lines().toList();
+        assertThat(fleets).hasSize(4 * 12 * 3);
+        assertThat(fleets).anyMatch(l -> l.startsWith("fleet.100.none.seed12\t"))
+                .noneMatch(l -> l.contains(".seed13\t"));
+        List<String> pairs = CliRun.run("paper", "table1", "--list").out().lines().toList();
+        assertThat(pairs).hasSize(6 * 3 * 3);
+        assertThat(pairs).anyMatch(l -> l.contains(".seed3\t"))
+                .noneMatch(l -> l.contains(".seed4\t"));
+        assertThat(CliRun.run("paper", "table1", "table4", "--reps", "2", "--list").out()
+                .lines()).hasSize(6 * 3 * 2 + 4 * 2 * 3);
     }
 
     @Test
