@@ -41,9 +41,10 @@ public final class PaperCommand implements Callable<Integer> {
             description = "Output folder (default: ${DEFAULT-VALUE}).")
     private Path out;
 
-    @Option(names = "--reps", paramLabel = "N", defaultValue = "3",
-            description = "Repetitions with different seeds (default: ${DEFAULT-VALUE}).")
-    private int reps;
+    @Option(names = "--reps", paramLabel = "N",
+            description = "Repetitions with different seeds, of every experiment (default: "
+                    + "3 of the two-UAV experiments, 12 random fleets per size, the paper's).")
+    private Integer reps;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = "1",
             description = "First seed; repetition r uses seed + r (default: ${DEFAULT-VALUE}).")
@@ -80,16 +81,19 @@ public final class PaperCommand implements Callable<Integer> {
             }
             k.stream().filter(x -> !keys.contains(x)).forEach(keys::add);
         }
-        if (reps < 1) {
+        if (reps != null && reps < 1) {
             err.println("mbcap-sim: paper: --reps must be >= 1");
             return ExitCodes.USAGE;
         }
+        int pairReps = reps != null ? reps : PaperStudy.DEFAULT_REPS;
+        int fleetReps = reps != null ? reps : PaperStudy.PAPER_FLEET_REPS;
         int n = Math.max(1, threads != null ? threads : Runtime.getRuntime()
                 .availableProcessors());
-        String header = String.format(Locale.ROOT, "mbcap-sim paper %s: %d repetition(s) from "
-                + "seed %d, %d threads%s", String.join(" ", keys), reps, seed, n,
+        String header = String.format(Locale.ROOT, "mbcap-sim paper %s: %d repetition(s) of "
+                + "the two-UAV experiments and %d random fleet(s) per size from seed %d, %d "
+                + "threads%s", String.join(" ", keys), pairReps, fleetReps, seed, n,
                 quick ? ", quick" : "");
-        return StudyExecution.execute("paper", PaperStudy.of(keys, reps, seed, quick), study,
-                out, n, ExitCodes.CHECK_FAILED, header, stdout, err);
+        return StudyExecution.execute("paper", PaperStudy.of(keys, pairReps, fleetReps, seed,
+                quick), study, out, n, ExitCodes.CHECK_FAILED, header, stdout, err);
     }
 }

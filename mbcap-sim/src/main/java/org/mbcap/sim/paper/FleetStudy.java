@@ -44,7 +44,7 @@ final class FleetStudy {
                 () -> false);
         List<PaperRun<Run>> runs = new ArrayList<>();
         for (int size : PaperContext.FLEET_SIZES) {
-            for (long seed : ctx.seeds()) {
+            for (long seed : ctx.fleetSeeds()) {
                 for (Protocol p : List.of(Protocol.NONE, Protocol.MBCAP_I, Protocol.MBCAP_E)) {
                     runs.add(PaperRun.of((ctx.quick() ? "fleet-quick." : "fleet.") + size + "."
                             + p.label() + ".seed" + seed, ctx.fleet(size, p, seed), lean,

@@ -131,7 +131,7 @@ public final class RobustnessMatrix {
      */
     static List<PaperRun<Run>> runs(int reps, long seed, boolean quick) {
         List<Level> levels = levels(quick);
-        PaperContext ctx = new PaperContext(reps, seed, quick);
+        PaperContext ctx = new PaperContext(reps, reps, seed, quick);
         RunOptions lean = new RunOptions(0, false, Optional.empty(), Optional.empty(),
                 () -> false);
         List<PaperRun<Run>> runs = new ArrayList<>();
