@@ -151,11 +151,15 @@ class RunCommandTest {
     void brakeTestWritesFigure4(@TempDir Path dir) throws Exception {
         CliRun o = run("brake-test", "--out", dir.toString());
         assertThat(o.code()).isEqualTo(ExitCodes.OK);
-        assertThat(o.out()).contains("within 20 % of the fit");
+        // The copter stops like ArduCopter 3.5.7, not like the preset's fit (reference
+        // Decision 2 as revised): brake-test measures it against the fit and says how far off.
+        assertThat(o.out()).contains("arducopter-3.5 stops").contains("off MBCAP-e's fit on "
+                + "average");
         assertThat(Files.readAllLines(dir.resolve("brake-test.csv")).get(0))
                 .isEqualTo("speed_ms,measured_m,fit_m,error_pct");
         assertThat(Files.readString(dir.resolve("brake-test.svg"))).contains("<svg")
-                .contains("Fitted curve").contains("Measured distance");
+                .contains("MBCAP-e fit").contains("Measured distance")
+                .contains("Fit of the measurements");
     }
 
     @Test
