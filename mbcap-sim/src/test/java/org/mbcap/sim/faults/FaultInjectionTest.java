@@ -10,6 +10,7 @@ import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.sim.engine.RandomStreams;
+import org.mbcap.sim.export.StateSpan;
 import org.mbcap.sim.run.RunOptions;
 import org.mbcap.sim.run.Simulation;
 import org.mbcap.sim.run.SimulationResult;
@@ -119,9 +120,18 @@ class FaultInjectionTest {
         SimulationResult r = fly("{\"radioDeath\": {\"uav\": 2, \"afterFirstRisk\": 2}}");
         assertThat(r.collisions(CollisionMonitor.Severity.HARD)).isZero();
         assertThat(r.allFinished()).isTrue();
+        // Fig. 2's global timeout is 120 s: the survivor waits it out, then goes on. Measured
+        // on its own states: from leaving NORMAL to coming back to it (what the healthy
+        // encounter would have cost is inside that stretch, so the finish is later by less).
+        List<StateSpan> states = r.uavs().get(0).states();
+        StateSpan firstAway = states.stream().filter(x -> x.state() != ProtocolState.NORMAL)
+                .findFirst().orElseThrow();
+        double back = states.stream().filter(x -> x.state() == ProtocolState.NORMAL
+                && x.from() >= firstAway.from()).mapToDouble(StateSpan::from).min()
+                .orElseThrow();
+        assertThat(back - firstAway.from()).isBetween(115.0, 130.0);
         double healthy = fly("").uavs().get(0).finishedAt();
-        // Fig. 2's global timeout is 120 s: the survivor waits it out, then goes on.
-        assertThat(r.uavs().get(0).finishedAt() - healthy).isBetween(100.0, 140.0);
+        assertThat(r.uavs().get(0).finishedAt() - healthy).isBetween(60.0, 130.0);
     }
 
     @Test

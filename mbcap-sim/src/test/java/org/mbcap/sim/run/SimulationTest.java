@@ -11,6 +11,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.log.JsonlEventLog;
+import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.RandomFleetSpec;
 import org.mbcap.sim.scenario.Scenario;
@@ -55,9 +56,16 @@ class SimulationTest {
      */
     @Test
     void threeUavsMeetingAtOnceCollideButResolvePairByPairWhenStaggered() throws Exception {
-        SimulationResult atOnce = fly(example("three-at-once"));
+        Scenario threeAtOnce = example("three-at-once");
+        assertThat(threeAtOnce.vehicle()).isEqualTo(VehicleProfile.ARDUCOPTER_4);
+        SimulationResult atOnce = fly(threeAtOnce);
         assertThat(atOnce.collisions(CollisionMonitor.Severity.HARD)).isGreaterThanOrEqualTo(1);
         assertThat(atOnce.minSeparation()).isLessThan(4.0);
+        // 3.5's stop from 10 m/s is half as long (arducopter-measured.md): UAV 3 stops short
+        // of UAV 1, with less than the 10 m the protocol's own stops leave.
+        SimulationResult shortStop = fly(threeAtOnce.withVehicle(VehicleProfile.ARDUCOPTER_3_5));
+        assertThat(shortStop.collisions()).isEmpty();
+        assertThat(shortStop.minSeparation()).isBetween(4.0, 10.0);
         SimulationResult staggered = fly(ScenarioLoader.load(
                 Path.of("src/test/resources/e2e/face-to-face-and-crossing.json")));
         assertThat(staggered.collisions()).isEmpty();
