@@ -195,7 +195,8 @@ class UavJarIT {
         assertThat(radio.get("sent").asLong()).isPositive();
         assertThat(radio.get("own").asLong()).isPositive();
         assertThat(events).noneMatch(e -> e.get("event").asText().equals("beacons_from"));
-        assertThat(out(dir)).containsPattern("beacons: \\d+ sent; heard nobody");
+        assertThat(out(dir)).containsPattern("beacons: \\d+ sent \\(gaps p50 \\d+ ms, p99 \\d+ "
+                + "ms, max \\d+ ms\\); heard nobody");
 
         List<String> path = lines(logs.resolve("path.csv"));
         assertThat(path.get(0)).isEqualTo(FlightRecorder.PATH_HEADER);
