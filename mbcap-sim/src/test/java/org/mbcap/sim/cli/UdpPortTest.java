@@ -53,7 +53,7 @@ class UdpPortTest {
             CliRun o = flight.get();
             assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
             assertThat(o.out()).contains("beacons: real UDP broadcast to 127.255.255.255:" + port
-                    + " (mbcap-companion beacons --port " + port + " hears them)");
+                    + " (mbcap-companion beacons --port " + port + " --zone 30N hears them)");
         }
         assertThat(heard).containsExactly(1L, 2L);
     }

@@ -10,6 +10,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvFileSource;
 import org.mbcap.sim.radio.RangeModel;
+import org.mbcap.sim.sweep.Sweep;
+import org.mbcap.sim.sweep.SweepLoader;
 
 /** Bad scenarios are refused before the run, naming file, field and reason. */
 class ScenarioLoaderTest {
@@ -26,6 +28,13 @@ class ScenarioLoaderTest {
     void everyExampleScenarioLoads() throws Exception {
         try (var files = Files.list(Path.of("../scenarios/examples"))) {
             for (Path p : files.filter(f -> f.toString().endsWith(".json")).toList()) {
+                if (Files.readString(p).contains("\"grid\"")) {
+                    // A sweep (issue 21): a scenario plus overrides; its scenario must load.
+                    Sweep sweep = SweepLoader.load(p);
+                    assertThat(sweep.name()).isNotBlank();
+                    assertThat(ScenarioLoader.load(sweep.scenarioFile()).name()).isNotBlank();
+                    continue;
+                }
                 Scenario s = ScenarioLoader.load(p);
                 assertThat(s.name()).isNotBlank();
                 assertThat(s.uavs().isEmpty()).isEqualTo(s.randomFleet().isPresent());

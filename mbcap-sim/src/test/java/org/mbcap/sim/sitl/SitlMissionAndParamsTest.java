@@ -208,7 +208,10 @@ class SitlMissionAndParamsTest {
             while (System.nanoTime() < end) {
                 VehicleState s = c.state();
                 peak = Math.max(peak, s.groundSpeed());
-                if (s.local().north() > 43 && s.groundSpeed() < 0.1) {
+                // ArduCopter's position controller creeps the last decimetres at a few cm/s
+                // (arducopter-measured.md): wait for arrival, not for the first slow sample.
+                if (s.local().north() > 43 && s.groundSpeed() < 0.1 && Math.abs(
+                        s.position().latitudeDeg() - (LAT + 4000) * 1e-7) < 1.5e-6) {
                     break;
                 }
                 Thread.sleep(5);
