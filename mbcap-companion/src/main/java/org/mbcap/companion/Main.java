@@ -1,5 +1,6 @@
 package org.mbcap.companion;
 
+import org.mbcap.log.OneLineLogs;
 import picocli.CommandLine;
 
 /** Starts {@code java -jar mbcap-companion.jar}, the fleet controller CLI. */
@@ -10,6 +11,7 @@ public final class Main {
 
     /** Runs the command line and exits with its code. */
     public static void main(String[] args) {
+        OneLineLogs.install();
         System.exit(commandLine().execute(args));
     }
 

@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Optional;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.mbcap.log.OneLineLogs;
 import org.mbcap.mission.Mission;
 import org.mbcap.mission.MissionFiles;
 import org.mbcap.mission.MissionReadOptions;
@@ -138,6 +139,7 @@ public final class UavMain implements Callable<Integer> {
     /** Runs the command line and exits with its code; out of memory, it exits at once. */
     public static void main(String[] args) {
         HeapGuard.install(System.err);
+        OneLineLogs.install();
         System.exit(commandLine().execute(args));
     }
 
