@@ -37,10 +37,7 @@ import picocli.CommandLine.Spec;
         description = {"Listens on the beacon port and prints every MBCAP beacon heard: "
                 + "sender, protocol state, the UAV it avoids, event, speeds, position, "
                 + "predicted points.", "Runs until Ctrl-C or --for; undecodable datagrams are "
-                + "counted and summarised at the end."},
-        exitCodeListHeading = "%nExit codes:%n", exitCodeList = {"0:at least one beacon heard",
-            "1:internal error", "2:bad command line", "4:the beacon port cannot be opened",
-            "5:no beacon heard"})
+                + "counted and summarised at the end."})
 final class BeaconsCommand implements Callable<Integer> {
 
     private static final Pattern ZONE = Pattern.compile("(\\d{1,2})\\s*([NnSs])");

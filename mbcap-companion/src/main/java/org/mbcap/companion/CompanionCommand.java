@@ -17,9 +17,7 @@ import picocli.CommandLine.Spec;
                 + "signed with it (docs/protocol.md)."},
         subcommands = {KeygenCommand.class, DiscoverCommand.class, StatusCommand.class,
             SetupCommand.class, StartCommand.class, HoldCommand.class, ResumeCommand.class,
-            LandCommand.class, RtlCommand.class, RecoverCommand.class, BeaconsCommand.class},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "2:bad command line (or no subcommand)"})
+            LandCommand.class, RtlCommand.class, RecoverCommand.class, BeaconsCommand.class})
 public final class CompanionCommand implements Runnable {
 
     @Spec

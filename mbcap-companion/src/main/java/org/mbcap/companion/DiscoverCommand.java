@@ -10,10 +10,7 @@ import picocli.CommandLine.Option;
 @Command(name = "discover", mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
         description = "Listens for the UAVs' status (sent every second) and lists every UAV "
-                + "heard: id, address, state, protocol, software.",
-        exitCodeListHeading = "%nExit codes:%n", exitCodeList = {"0:at least one UAV heard",
-            "1:internal error", "2:bad command line", "3:bad fleet key file",
-            "4:the control port cannot be opened", "5:no UAV heard"})
+                + "heard: id, address, state, protocol, software.")
 final class DiscoverCommand extends LinkCommand {
 
     @Option(names = "--listen", paramLabel = "SECONDS", description = "How long to listen "

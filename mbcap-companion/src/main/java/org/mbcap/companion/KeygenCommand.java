@@ -16,10 +16,7 @@ import picocli.CommandLine.Spec;
         versionProvider = VersionProvider.class,
         description = {"Writes a new random fleet key, readable by its owner only.",
             "Copy the file to every UAV and keep it with the companion: only its holders can "
-                + "command the fleet."},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error", "2:bad command line",
-            "3:the file exists (without --force) or cannot be written"})
+                + "command the fleet."})
 final class KeygenCommand implements Callable<Integer> {
 
     @Spec

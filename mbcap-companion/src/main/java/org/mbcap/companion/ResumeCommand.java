@@ -10,11 +10,7 @@ import picocli.CommandLine.Command;
         versionProvider = VersionProvider.class,
         description = {"Ends a hold: the protocol and the mission go on where they were.",
             "Repeated until every UAV meant acknowledges or --timeout passes; prints who "
-                + "confirmed and who did not."},
-        exitCodeListHeading = "%nExit codes:%n", exitCodeList = {
-            "0:every UAV meant confirmed", "1:internal error", "2:bad command line",
-            "3:bad fleet key file", "4:the control port cannot be opened",
-            "5:some UAV did not answer, or none was heard", "6:some UAV refused"})
+                + "confirmed and who did not."})
 final class ResumeCommand extends ActionCommand {
 
     @Override

@@ -12,10 +12,7 @@ import picocli.CommandLine.Option;
         description = {"Shows every UAV's status: state, protocol state (paper Fig. 2) and the "
                 + "UAV it avoids, flight mode, position, speed, battery, peers, age.",
             "With --watch the table is redrawn in place every second until Ctrl-C; a UAV "
-                + "silent for 3 s is marked STALE."},
-        exitCodeListHeading = "%nExit codes:%n", exitCodeList = {"0:at least one UAV heard",
-            "1:internal error", "2:bad command line", "3:bad fleet key file",
-            "4:the control port cannot be opened", "5:no UAV heard"})
+                + "silent for 3 s is marked STALE."})
 final class StatusCommand extends LinkCommand {
 
     private static final String CLEAR = "\u001b[H\u001b[2J";

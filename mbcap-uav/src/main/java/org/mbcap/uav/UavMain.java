@@ -43,18 +43,7 @@ import picocli.CommandLine.Spec;
                 + "GUIDED, arms, takes off and flies the mission in AUTO at the planned speed "
                 + "until it has landed and disarmed. Logs (run.json, events.jsonl, path.csv) "
                 + "are synced every second. SIGINT/SIGTERM stop it cleanly; in the air the "
-                + "flight controller goes on with its mission.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:landed and disarmed (or stopped before take-off)",
-            "1:internal error", "2:bad command line", "3:bad mission or configuration file",
-            "4:flight controller or network unavailable, or set-up refused (not ready, or not "
-                + "armed and off the ground within --startup-timeout)",
-            "5:pre-flight check refused: the copter is armed or in the air, or the mission "
-                + "starts farther than maxHomeDistance from its home (--force)",
-            "6:the flight did not end as planned: the flight controller rebooted or disarmed "
-                + "in the air, or came back disarmed after a lost link",
-            "10:out of memory (exited at once, for systemd to restart it)",
-            "130/143:stopped by SIGINT/SIGTERM (logs flushed)"})
+                + "flight controller goes on with its mission.", ""})
 public final class UavMain implements Callable<Integer> {
 
     @Spec
@@ -146,6 +135,7 @@ public final class UavMain implements Callable<Integer> {
     /** Returns the command line, for in-process tests (picocli's setOut / execute). */
     public static CommandLine commandLine() {
         CommandLine cmd = new CommandLine(new UavMain());
+        ExitCodes.describe(cmd);
         cmd.setParameterExceptionHandler((e, args) -> {
             e.getCommandLine().getErr().println("mbcap-uav: " + e.getMessage()
                     + " (see --help)");

@@ -91,9 +91,14 @@ public final class BenchCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         Optional<Protocol> p = Protocol.parse(protocol);
-        if (p.isEmpty() || !(seconds > 0) || !(warmup >= 0)
-                || sizes.stream().anyMatch(n -> n < 1)) {
-            err.println("mbcap-sim: bad --protocol, --seconds, --warmup or --uavs");
+        Optional<String> bad = p.isEmpty() ? Optional.of("--protocol must be mbcap-e, mbcap-i"
+                + " or none, was " + protocol)
+                : !(seconds > 0) ? Optional.of("--seconds must be > 0, was " + seconds)
+                : !(warmup >= 0) ? Optional.of("--warmup must be >= 0, was " + warmup)
+                : sizes.stream().filter(n -> n < 1).findFirst().map(n -> "--uavs: each fleet"
+                        + " size must be >= 1, was " + n);
+        if (bad.isPresent()) {
+            err.println("mbcap-sim: " + bad.get());
             return ExitCodes.USAGE;
         }
         BenchFork children = fork ? BenchFork.ofThisJvm() : null;

@@ -34,9 +34,7 @@ import picocli.CommandLine.Spec;
                 + "fit of the measurements drawn over them; --write-fit FILE writes that fit as "
                 + "a scenario's params ({\"brakeModel\": ...}) so the protocol predicts with the "
                 + "copter's own stop. The copter is not calibrated to the preset's fit: the fit "
-                + "is the protocol's parameter, the copter stops like ArduCopter.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:measured", "2:bad command line"})
+                + "is the protocol's parameter, the copter stops like ArduCopter.", ""})
 public final class BrakeTestCommand implements Callable<Integer> {
 
     @Spec

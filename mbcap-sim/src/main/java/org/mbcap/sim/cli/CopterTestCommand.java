@@ -28,12 +28,9 @@ import picocli.CommandLine.Spec;
                 + "acceleration before them at 2-15 m/s, corners of 45, 90 and 135 deg at 5, 10 "
                 + "and 15 m/s, the take-off, LAND, a GUIDED 20 m move) on the virtual copter "
                 + "of each --profile and prints our figure beside the measured one, with a "
-                + "verdict per row: within 15 % of the measured mean, inside the measured runs' "
+                + "verdict per row: within 15 %% of the measured mean, inside the measured runs' "
                 + "own range, or off. Writes copter-test-PROFILE.csv, .md and two SVGs per "
-                + "profile.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:every row within 15 % or inside the measured runs' range",
-            "2:bad command line", "5:some row off"})
+                + "profile.", ""})
 public final class CopterTestCommand implements Callable<Integer> {
 
     @Spec

@@ -19,6 +19,7 @@ public final class Main {
     public static CommandLine commandLine() {
         CommandLine cmd = new CommandLine(new MbcapSimCommand());
         cmd.setCaseInsensitiveEnumValuesAllowed(true);
+        ExitCodes.describe(cmd);
         cmd.setExecutionExceptionHandler((e, c, parsed) -> {
             c.getErr().println("mbcap-sim: internal error: " + e);
             e.printStackTrace(c.getErr());

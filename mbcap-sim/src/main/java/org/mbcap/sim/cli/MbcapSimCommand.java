@@ -16,10 +16,7 @@ import picocli.CommandLine.Spec;
             CopterTestCommand.class,
             BenchCommand.class, RobustnessCommand.class, SweepCommand.class,
             MergeCommand.class, StatusCommand.class, SitlCommand.class,
-            CommandLine.HelpCommand.class},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error", "2:bad command line",
-            "3:bad input file", "5:a check failed", "130:interrupted (outputs written)"})
+            CommandLine.HelpCommand.class})
 public final class MbcapSimCommand implements Callable<Integer> {
 
     @Spec

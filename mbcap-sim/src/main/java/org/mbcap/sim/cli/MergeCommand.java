@@ -27,12 +27,7 @@ import picocli.CommandLine.Spec;
                 + "... --shard K/N): its study.json names the study, records/ holds a record "
                 + "a run. The outputs are the bytes the unsharded study writes. It refuses, "
                 + "writing nothing, while a run has no complete record, or when the records "
-                + "come from different builds or from another build than this one.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:merged; the study's checks hold", "1:internal error",
-            "2:bad command line", "3:a study file (a sweep) no longer reads",
-            "5:merged; a check of the study fails (robustness)",
-            "6:records missing, failed, of another build or of different studies"})
+                + "come from different builds or from another build than this one.", ""})
 public final class MergeCommand implements Callable<Integer> {
 
     @Spec

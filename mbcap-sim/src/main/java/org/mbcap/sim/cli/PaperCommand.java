@@ -25,10 +25,7 @@ import picocli.CommandLine.Spec;
                 + "and SVG files and its section of DIR/paper.md, where the paper's numbers "
                 + "stand beside ours with a verdict per row; DIR/index.html shows every section "
                 + "on one page. Independent runs fly in parallel on all cores; --shard and "
-                + "merge split them over a cluster (docs/cluster.md).", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error (a run failed)", "2:bad command line",
-            "6:--out holds another study's or another build's records (--shard)"})
+                + "merge split them over a cluster (docs/cluster.md).", ""})
 public final class PaperCommand implements Callable<Integer> {
 
     @Spec

@@ -20,15 +20,8 @@ import picocli.CommandLine.Spec;
                 + "mid-encounter, a flight-controller link down for 10 s, a clock jump, a UAV "
                 + "without the protocol. Writes DIR/robustness.csv, an SVG per fault and "
                 + "DIR/robustness.md with the checks. --shard and merge split the runs over a "
-                + "cluster (docs/cluster.md).", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:every check holds", "1:internal error", "2:bad command line",
-            "3:a check fails (see robustness.md)",
-            "6:--out holds another study's or another build's records (--shard)"})
+                + "cluster (docs/cluster.md).", ""})
 public final class RobustnessCommand implements Callable<Integer> {
-
-    /** Exit code when a check of the study fails. */
-    static final int CHECK_FAILED = 3;
 
     @Spec
     private CommandSpec spec;
@@ -73,7 +66,7 @@ public final class RobustnessCommand implements Callable<Integer> {
         String header = String.format(Locale.ROOT, "mbcap-sim robustness: %d repetition(s) "
                 + "from seed %d, %d threads%s", reps, seed, n, quick ? ", quick" : "");
         return StudyExecution.execute("robustness", RobustnessStudy.of(reps, seed, quick),
-                study, out, n, CHECK_FAILED, header, spec.commandLine().getOut(),
+                study, out, n, ExitCodes.CHECK_FAILED, header, spec.commandLine().getOut(),
                 spec.commandLine().getErr());
     }
 }

@@ -59,14 +59,7 @@ import picocli.CommandLine.Spec;
                 + "BonnMotion, GeoJSON, beacon and prediction-error CSVs and report.html to "
                 + "--out. The same scenario and seed give the same results to the bit. "
                 + "Ctrl-C stops the run and still writes every output. --realtime and "
-                + "--via-mavlink fly on the wall clock instead (docs/via-mavlink.md).", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error", "2:bad command line",
-            "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened, "
-                + "--via-mavlink cannot reach its copters, or an output cannot be written",
-            "6:over MAVLink, some UAV could not fly (its autopilot not ready or not armed "
-                + "within --startup-timeout, a failed upload, its autopilot lost or rebooted in "
-                + "flight); the summary names it", "130:interrupted (outputs written)"})
+                + "--via-mavlink fly on the wall clock instead (docs/via-mavlink.md).", ""})
 public final class RunCommand implements Callable<Integer> {
 
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";

@@ -37,10 +37,7 @@ import picocli.CommandLine.Spec;
                 + "SITL, a copter boots when its first client connects, and starts up as the "
                 + "real one does: armable after about 41 s, arming refused with PreArm texts "
                 + "until then (--boot-scale 0.1 is ten times quicker, 0 ready at once). Runs "
-                + "until Ctrl-C, or for --duration seconds. See docs/sitl.md.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:stopped after --duration", "1:internal error", "2:bad command line",
-            "4:a port cannot be opened", "130:stopped by Ctrl-C"})
+                + "until Ctrl-C, or for --duration seconds. See docs/sitl.md.", ""})
 public final class SitlCommand implements Callable<Integer> {
 
     @Spec

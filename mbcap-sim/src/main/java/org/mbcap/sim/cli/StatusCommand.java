@@ -24,11 +24,7 @@ import picocli.CommandLine.Spec;
         header = "Says how many runs of a sharded study are done, missing or failed, and which.",
         description = {"Each DIR is the --out of shards of one study. Prints a summary line, "
                 + "then a line for each run that failed (and why), that has only records of "
-                + "another build than the study's, or that has no record.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:every run done", "1:internal error", "2:bad command line",
-            "3:a study file (a sweep) no longer reads",
-            "6:runs missing, failed or of another build, or not a study's folder"})
+                + "another build than the study's, or that has no record.", ""})
 public final class StatusCommand implements Callable<Integer> {
 
     @Spec

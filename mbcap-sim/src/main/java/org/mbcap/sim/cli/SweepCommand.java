@@ -23,11 +23,7 @@ import picocli.CommandLine.Spec;
                 + "(scenarios/README.md, \"Sweeps\"). Every grid point flies with every seed "
                 + "in fast time; DIR/sweep.csv has a row a run, DIR/sweep.md a row a grid "
                 + "point, DIR/sweep.svg the smallest separation. --shard and merge split it "
-                + "over a cluster (docs/cluster.md).", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error (a run failed)", "2:bad command line",
-            "3:bad sweep or scenario file",
-            "6:--out holds another study's or another build's records"})
+                + "over a cluster (docs/cluster.md).", ""})
 public final class SweepCommand implements Callable<Integer> {
 
     @Spec

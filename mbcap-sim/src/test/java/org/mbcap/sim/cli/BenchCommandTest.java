@@ -91,6 +91,17 @@ class BenchCommandTest {
     void refusesANegativeWarmUp() {
         CliRun o = run("bench", "--uavs", "3", "--warmup", "-1");
         assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
-        assertThat(o.err()).contains("bad --protocol, --seconds, --warmup or --uavs");
+        assertThat(o.err()).contains("--warmup must be >= 0, was -1.0");
+    }
+
+    @Test
+    void aBadOptionIsNamedAlone() {
+        CliRun o = run("bench", "--uavs", "0");
+        assertThat(o.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(o.err().strip()).isEqualTo("mbcap-sim: --uavs: each fleet size must be >= 1,"
+                + " was 0");
+        assertThat(run("bench", "--seconds", "0").err()).contains("--seconds must be > 0")
+                .doesNotContain("--uavs");
+        assertThat(run("bench", "--protocol", "x").err()).contains("--protocol must be");
     }
 }

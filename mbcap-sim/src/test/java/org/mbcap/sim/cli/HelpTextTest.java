@@ -37,6 +37,40 @@ class HelpTextTest {
         assertThat(warnings.toString(StandardCharsets.UTF_8)).doesNotContain("picocli WARN");
     }
 
+    /** One table: every command's help lists its codes with the table's words. */
+    @Test
+    void everyCommandsExitCodesComeFromTheOneTable() {
+        CommandLine root = Main.commandLine();
+        ExitCodes.COMMANDS.forEach((name, codes) -> {
+            CommandLine c = name.isEmpty() ? root : root.getSubcommands().get(name);
+            assertThat(c).as(name).isNotNull();
+            String help = c.getUsageMessage(CommandLine.Help.Ansi.OFF);
+            assertThat(help).as(name).contains("Exit codes:");
+            for (int code : codes) {
+                String meaning = ExitCodes.TABLE.get(code);
+                assertThat(help.replaceAll("\\s+", " ")).as(name + " " + code)
+                        .contains(code + " " + meaning.substring(0, Math.min(30,
+                                meaning.length())));
+            }
+        });
+        // A failed robustness check is 5, as everywhere, not 3 (a bad input file).
+        assertThat(root.getSubcommands().get("robustness").getUsageMessage(
+                CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ")).contains("5 a check failed")
+                .doesNotContain("3 a check");
+        assertThat(root.getSubcommands().get("bench").getUsageMessage(
+                CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ")).contains("Exit codes:")
+                .contains("2 bad command line");
+        // The codes of issues 17 and 21 are in the one table, listed where they are returned.
+        assertThat(root.getSubcommands().get("run").getUsageMessage(
+                CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " "))
+                .contains("6 over MAVLink, some UAV could not fly");
+        for (String study : List.of("paper", "robustness", "sweep", "merge", "status")) {
+            assertThat(root.getSubcommands().get(study).getUsageMessage(
+                    CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ")).as(study)
+                    .contains("7 a study's records are incomplete");
+        }
+    }
+
     private static void collect(CommandLine c, List<CommandLine> into) {
         into.add(c);
         c.getSubcommands().values().stream().distinct().forEach(s -> collect(s, into));
