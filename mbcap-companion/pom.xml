@@ -76,6 +76,27 @@
           </execution>
         </executions>
       </plugin>
+      <plugin>
+        <!-- ReadmeWalkthroughIT runs the README's companion lines with both jars: after
+             `package`, when mbcap-sim has packaged its jar in the reactor too. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <version>${surefire-plugin.version}</version>
+        <configuration>
+          <includes>
+            <include>**/*IT.java</include>
+          </includes>
+          <trimStackTrace>false</trimStackTrace>
+        </configuration>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>

@@ -50,6 +50,11 @@ public final class ControlOptions {
             + "mbcap-companion sends setup and start; each takes off its start delay later.")
     private boolean waitStart;
 
+    /** Tells whether the UAVs wait on the ground for the companion's start. */
+    boolean waitsForStart() {
+        return waitStart;
+    }
+
     /** Tells whether any control option was given. */
     boolean requested() {
         return port != null || fleetKey != null || insecure || waitStart;

@@ -26,6 +26,7 @@ import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.export.StateSpan;
 import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.run.ProgressLine;
 import org.mbcap.sim.run.RealTimeSimulation;
 import org.mbcap.sim.run.RunMetrics;
 import org.mbcap.sim.run.RunOptions;
@@ -65,8 +66,8 @@ public final class RunCommand implements Callable<Integer> {
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
     /** From this fleet size writing the outputs takes long enough to say so. */
     static final int WRITING_NOTE_FROM = 200;
-    /** A progress line is on stderr, not yet ended (progress may come from a run's thread). */
-    private volatile boolean progressShown;
+    /** The progress on stderr: a live line on a terminal, a few lines a minute in a file. */
+    private ProgressLine progressLine;
 
     @Spec
     private CommandSpec spec;
@@ -433,23 +434,30 @@ public final class RunCommand implements Callable<Integer> {
      */
     private void endProgress(Path dir, boolean writingTakesAWhile) {
         PrintWriter err = spec.commandLine().getErr();
-        if (progressShown) {
-            err.println();
-            progressShown = false;
-        }
+        progressLine().end();
         if (writingTakesAWhile) {
             err.println("  writing paths, traces, KMZ, GeoJSON and the report to " + dir + " ...");
         }
         err.flush();
     }
 
+    private synchronized ProgressLine progressLine() {
+        if (progressLine == null) {
+            progressLine = ProgressLine.on(spec.commandLine().getErr());
+        }
+        return progressLine;
+    }
+
     private void progress(double sim, double limit, double factor, long soft, long hard,
             int flying) {
-        progressShown = true;
-        PrintWriter err = spec.commandLine().getErr();
-        err.printf(Locale.ROOT, "\r  t = %7.0f s of %.0f s  %6.0fx real time  %d UAVs flying  "
-                + "collisions %d soft / %d hard   ", sim, limit, factor, flying, soft, hard);
-        err.flush();
+        if (sim == 0 && flying == 0 && control.waitsForStart()) {
+            progressLine().show("  waiting for the companion's start (mbcap-companion start"
+                    + " --all); the time limit counts from it");
+            return;
+        }
+        progressLine().show(String.format(Locale.ROOT, "  t = %7.0f s of %.0f s  %6.0fx real "
+                + "time  %d UAV%s flying  collisions %d soft / %d hard", sim, limit, factor,
+                flying, flying == 1 ? "" : "s", soft, hard));
     }
 
     /** Describes a UAV's protocol states: the sequence if short, counts if long. */
@@ -499,7 +507,6 @@ public final class RunCommand implements Callable<Integer> {
     }
 
     private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out) {
-        spec.commandLine().getErr().print("\r");
         RunMetrics.Fleet f = m.fleet();
         Map<Long, String> failed = r.failures();
         out.printf(Locale.ROOT, "%s after %.1f s simulated in %.2f s wall time (%.0fx real "

@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
+import org.mbcap.sim.run.ProgressLine;
 import org.mbcap.sim.study.Manifest;
 import org.mbcap.sim.study.RecordFolder;
 import org.mbcap.sim.study.RecordMerge;
@@ -54,8 +55,7 @@ final class StudyExecution {
                         err);
             }
             folder.writeManifest(mine);
-            ShardRunner.Outcome o = ShardRunner.fly(study, runs, Shard.ALL, folder, threads,
-                    err);
+            ShardRunner.Outcome o = fly(study, runs, Shard.ALL, folder, threads, err);
             if (!o.failed().isEmpty()) {
                 return failed(name, o, out, err);
             }
@@ -76,6 +76,20 @@ final class StudyExecution {
         }
     }
 
+    /**
+     * Flies the runs with a {@link ProgressLine} on {@code err}: one live line on a terminal, a
+     * plain line every 15 s (and the last) in a file or a pipe.
+     */
+    private static ShardRunner.Outcome fly(Study study, List<StudyRun> runs, Shard shard,
+            RecordFolder folder, int threads, PrintWriter err) throws IOException {
+        ProgressLine line = ProgressLine.on(err);
+        try {
+            return ShardRunner.fly(study, runs, shard, folder, threads, line::show);
+        } finally {
+            line.end();
+        }
+    }
+
     private static int shard(String name, Study study, List<StudyRun> runs, Shard shard,
             RecordFolder folder, Manifest mine, int threads, PrintWriter stdout,
             PrintWriter err) throws StudyException, IOException {
@@ -90,7 +104,7 @@ final class StudyExecution {
             // Every shard writes the same manifest, so racing shards leave the same file.
             folder.writeManifest(mine);
         }
-        ShardRunner.Outcome o = ShardRunner.fly(study, runs, shard, folder, threads, err);
+        ShardRunner.Outcome o = fly(study, runs, shard, folder, threads, err);
         stdout.printf(Locale.ROOT, "shard %s of `%s`: %d of its %d runs; %d flown, %d recorded "
                 + "before, %d failed; %.0f s of flight in %.1f s of wall time. Records in %s; "
                 + "merge with `mbcap-sim merge %s` once every shard is done%n", shard,

@@ -285,12 +285,17 @@ public final class RealTimeSimulation {
                         done = true;
                         return true;
                     }
-                    double s = recorder.seconds(now);
+                    // Time and flying UAVs since the first start: nothing flies before it.
+                    double s = gate.firstStart().isPresent() ? (now - from) / 1e9 : 0;
+                    int airborne = 0;
+                    for (int i = 0; i < n; i++) {
+                        airborne += started[i] && Double.isNaN(uavs.get(i).finishedAt())
+                                && !grounded(i) ? 1 : 0;
+                    }
+                    int flying = airborne;
                     options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(), 1.0,
                             monitor.count(CollisionMonitor.Severity.SOFT, false),
-                            monitor.count(CollisionMonitor.Severity.HARD, false),
-                            (int) uavs.stream().filter(u -> Double.isNaN(u.finishedAt()))
-                                    .count()));
+                            monitor.count(CollisionMonitor.Severity.HARD, false), flying));
                 }
                 sleepUntil(now + PHYSICS_PERIOD);
             }

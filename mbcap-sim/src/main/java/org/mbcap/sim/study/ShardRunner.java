@@ -12,6 +12,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Consumer;
 
 /**
  * Flies the runs of one shard of a study side by side on a pool of threads and writes a record
@@ -50,6 +51,22 @@ public final class ShardRunner {
      */
     public static Outcome fly(Study study, List<StudyRun> runs, Shard shard, RecordFolder folder,
             int threads, PrintWriter progress) throws IOException {
+        return fly(study, runs, shard, folder, threads, line -> {
+            synchronized (progress) {
+                progress.println(line.strip());
+                progress.flush();
+            }
+        });
+    }
+
+    /**
+     * As {@link #fly(Study, List, Shard, RecordFolder, int, PrintWriter)}, {@code progress}
+     * hearing "run N of M" as each run ends (from the pool's threads, one at a time); the
+     * caller ends its progress line once this returns (a ProgressLine: live on a terminal,
+     * a plain line now and then in a file).
+     */
+    public static Outcome fly(Study study, List<StudyRun> runs, Shard shard, RecordFolder folder,
+            int threads, Consumer<String> progress) throws IOException {
         long start = System.nanoTime();
         String scope = study.recordScope();
         String build = BuildId.current();
@@ -82,10 +99,9 @@ public final class ShardRunner {
                 futures.add(pool.submit(() -> {
                     RunRecord rec = flyOne(run, scope, title, build);
                     folder.write(rec);
-                    int n = done.incrementAndGet();
                     synchronized (progress) {
-                        progress.printf(Locale.ROOT, "\r  run %d of %d   ", n, todo.size());
-                        progress.flush();
+                        progress.accept(String.format(Locale.ROOT, "  run %d of %d",
+                                done.incrementAndGet(), todo.size()));
                     }
                     return rec;
                 }));
@@ -100,10 +116,6 @@ public final class ShardRunner {
             }
         } finally {
             pool.shutdownNow();
-        }
-        if (!todo.isEmpty()) {
-            progress.print("\r");
-            progress.flush();
         }
         return new Outcome(owned, owned - todo.size(), todo.size(), failed,
                 simulatedNanos / 1e9, (System.nanoTime() - start) / 1e9);
