@@ -7,6 +7,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.EnumSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -26,6 +27,7 @@ import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.export.StateSpan;
 import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.run.Output;
 import org.mbcap.sim.run.ProgressLine;
 import org.mbcap.sim.run.RealTimeSimulation;
 import org.mbcap.sim.run.RunMetrics;
@@ -56,11 +58,13 @@ import picocli.CommandLine.Spec;
         header = "Flies a scenario (fast time, real time, or over MAVLink) and writes its "
                 + "outputs.",
         description = {"Loads SCENARIO.json (see scenarios/README.md), flies it on a virtual "
-                + "clock and writes run.json, metrics.json, events.jsonl, paths, KMZ, NS-2, "
-                + "BonnMotion, GeoJSON, beacon and prediction-error CSVs and report.html to "
-                + "--out. The same scenario and seed give the same results to the bit. "
-                + "Ctrl-C stops the run and still writes every output. --realtime and "
-                + "--via-mavlink fly on the wall clock instead (docs/via-mavlink.md).", ""})
+                + "clock and writes run.json, metrics.json, events.jsonl and the --outputs "
+                + "chosen (report.html, KMZ, GeoJSON, paths, NS-2 and BonnMotion traces, "
+                + "beacon and prediction-error CSVs) to --out. Without SCENARIO.json it flies "
+                + "the built-in demo and says so. The same scenario and seed give the same "
+                + "results to the bit. Ctrl-C stops the run and still writes every output. "
+                + "--realtime and --via-mavlink fly on the wall clock instead "
+                + "(docs/via-mavlink.md).", ""})
 public final class RunCommand implements Callable<Integer> {
 
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
@@ -158,9 +162,16 @@ public final class RunCommand implements Callable<Integer> {
             + "repeatable.")
     private List<Long> unarmable = new ArrayList<>();
 
-    @Option(names = "--no-report", description = "Skip the file outputs but run.json, "
-            + "metrics.json and events.jsonl.")
+    @Option(names = "--no-report", description = "Write only run.json, metrics.json and "
+            + "events.jsonl (--outputs none).")
     private boolean noReport;
+
+    @Option(names = "--outputs", paramLabel = "LIST", description = "What to write besides "
+            + "run.json, metrics.json and events.jsonl: a comma-separated list of report, kmz, "
+            + "geojson, paths, mobility (NS-2 and BonnMotion traces), beacons; or all, or "
+            + "none. Default: report,kmz,geojson,paths,beacons; report,kmz from "
+            + Output.LARGE_FLEET + " UAVs.")
+    private String outputs;
 
     @Mixin
     private ControlOptions control;
@@ -209,6 +220,19 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: " + e.getMessage());
             return ExitCodes.UNAVAILABLE;
         }
+        Set<Output> chosen;
+        try {
+            chosen = noReport ? EnumSet.noneOf(Output.class) : outputs != null
+                    ? Output.parse(outputs) : Output.defaults(scenario.randomFleet()
+                            .map(f -> f.uavs()).orElse(scenario.uavs().size()));
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.USAGE;
+        }
+        if (noReport && outputs != null) {
+            err.println("mbcap-sim: give --no-report or --outputs, not both");
+            return ExitCodes.USAGE;
+        }
         Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
         Optional<String> unwritable = OutputFolder.prepare(dir);
         if (unwritable.isPresent()) {
@@ -216,9 +240,12 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: " + unwritable.get());
             return ExitCodes.UNAVAILABLE;
         }
+        // As given, so that run.json's commandLine pastes back after "java -jar mbcap-sim.jar".
         List<String> commandLine = new ArrayList<>(spec.commandLine().getParseResult()
                 .originalArgs());
-        commandLine.add(0, "run");
+        if (commandLine.isEmpty() || !commandLine.get(0).equals("run")) {
+            commandLine.add(0, "run");
+        }
         stdout.printf(Locale.ROOT, "mbcap-sim %s: scenario %s, protocol %s, seed %d, %s%n",
                 VersionProvider.version(), scenario.name(), scenario.protocol().label(),
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
@@ -286,19 +313,21 @@ public final class RunCommand implements Callable<Integer> {
             }
             events.close();
             AtomicFiles.commit(eventsFile);
-            endProgress(dir, !noReport && result.uavs().size() >= WRITING_NOTE_FROM);
+            endProgress(dir, !chosen.isEmpty() && result.uavs().size() >= WRITING_NOTE_FROM,
+                    chosen);
             RunMetrics metrics;
             try {
-                metrics = noReport
+                metrics = chosen.isEmpty()
                         ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(),
                                 commandLine, dir)
-                        : RunOutputs.write(result, VersionProvider.version(), commandLine, dir);
+                        : RunOutputs.write(result, VersionProvider.version(), commandLine, dir,
+                                chosen);
             } catch (IOException e) {
                 err.println("mbcap-sim: cannot write the outputs: " + e.getMessage()
                         + "; the others are in " + dir + " (free the path, or give --out)");
                 return ExitCodes.UNAVAILABLE;
             }
-            summarise(result, metrics, dir, stdout);
+            summarise(result, metrics, dir, stdout, chosen.contains(Output.REPORT));
             if (result.interrupted()) {
                 return ExitCodes.INTERRUPTED;
             }
@@ -399,6 +428,11 @@ public final class RunCommand implements Callable<Integer> {
             if (scenarioFile != null) {
                 throw new IllegalArgumentException("give a SCENARIO.json or --demo, not both");
             }
+            if (!demo) {
+                spec.commandLine().getErr().println("mbcap-sim: no SCENARIO.json given: flying"
+                        + " the built-in demo (two UAVs face to face, --demo); give a scenario"
+                        + " file to fly your own (scenarios/README.md)");
+            }
             try (InputStream in = RunCommand.class.getResourceAsStream(DEMO)) {
                 if (in == null) {
                     throw new IllegalStateException("the demo scenario is missing from the jar");
@@ -432,11 +466,15 @@ public final class RunCommand implements Callable<Integer> {
      * says where the outputs go when writing them takes a while (a few seconds at 1000 UAVs),
      * rather than leaving the last progress line standing still.
      */
-    private void endProgress(Path dir, boolean writingTakesAWhile) {
+    private void endProgress(Path dir, boolean writingTakesAWhile, Set<Output> written) {
         PrintWriter err = spec.commandLine().getErr();
         progressLine().end();
         if (writingTakesAWhile) {
-            err.println("  writing paths, traces, KMZ, GeoJSON and the report to " + dir + " ...");
+            StringBuilder what = new StringBuilder();
+            for (Output o : written) {
+                what.append(what.length() == 0 ? "" : ", ").append(o.key());
+            }
+            err.println("  writing " + what + " to " + dir + " ...");
         }
         err.flush();
     }
@@ -506,7 +544,8 @@ public final class RunCommand implements Callable<Integer> {
         return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
     }
 
-    private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out) {
+    private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out,
+            boolean report) {
         RunMetrics.Fleet f = m.fleet();
         Map<Long, String> failed = r.failures();
         out.printf(Locale.ROOT, "%s after %.1f s simulated in %.2f s wall time (%.0fx real "
@@ -539,8 +578,8 @@ public final class RunCommand implements Callable<Integer> {
                 f.softCollisions(), f.hardCollisions(), f.minSeparation() == null ? "n/a"
                         : String.format(Locale.ROOT, "%.2f m", f.minSeparation()),
                 f.risksDetected(), f.deadlocksSolved(), f.deadlocksFailed());
-        out.println("Outputs in " + dir.toAbsolutePath().normalize() + (noReport ? ""
-                : " (open report.html)"));
+        out.println("Outputs in " + dir.toAbsolutePath().normalize() + (report
+                ? " (open report.html)" : ""));
         out.flush();
     }
 }

@@ -10,11 +10,13 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.EnumSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
@@ -73,6 +75,15 @@ public final class RunOutputs {
     /** Writes every output of {@code result} into {@code dir} and returns the metrics. */
     public static RunMetrics write(SimulationResult result, String version,
             List<String> commandLine, Path dir) throws IOException {
+        return write(result, version, commandLine, dir, EnumSet.allOf(Output.class));
+    }
+
+    /**
+     * Writes run.json, metrics.json and the chosen {@code outputs} of {@code result} into
+     * {@code dir}, and returns the metrics.
+     */
+    public static RunMetrics write(SimulationResult result, String version,
+            List<String> commandLine, Path dir, Set<Output> outputs) throws IOException {
         Files.createDirectories(dir);
         Scenario s = result.scenario();
         RunMetrics metrics = RunMetrics.of(result);
@@ -86,17 +97,18 @@ public final class RunOutputs {
         // The KMZ (its XML and deflate) takes as long as all the rest together, so it is
         // written on a second thread, with a projection of its own; the files do not depend
         // on each other, so their bytes do not depend on the order.
-        CompletableFuture<Void> kmz = CompletableFuture.runAsync(() -> {
-            try {
-                KmzWriter.write(s.name(), tracks, result.markers(), new GeoReference(
-                        FleetBuilder.projection(s), s.origin().altitude()), dir.resolve(
-                                s.name() + ".kmz"));
-            } catch (IOException e) {
-                throw new UncheckedIOException(e);
-            }
-        }, KMZ_WRITER);
+        CompletableFuture<Void> kmz = !outputs.contains(Output.KMZ)
+                ? CompletableFuture.completedFuture(null) : CompletableFuture.runAsync(() -> {
+                    try {
+                        KmzWriter.write(s.name(), tracks, result.markers(), new GeoReference(
+                                FleetBuilder.projection(s), s.origin().altitude()), dir.resolve(
+                                        s.name() + ".kmz"));
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    }
+                }, KMZ_WRITER);
         try {
-            writeTheRest(result, metrics, tracks, geo, dir);
+            writeTheRest(result, metrics, tracks, geo, dir, outputs);
         } catch (IOException | RuntimeException e) {
             try {
                 awaitKmz(kmz);  // the first failure is the one reported
@@ -122,23 +134,36 @@ public final class RunOutputs {
     }
 
     private static void writeTheRest(SimulationResult result, RunMetrics metrics,
-            List<UavTrack> tracks, GeoReference geo, Path dir) throws IOException {
+            List<UavTrack> tracks, GeoReference geo, Path dir, Set<Output> outputs)
+            throws IOException {
         Scenario s = result.scenario();
         double end = result.simulatedSeconds();
-        Path paths = Files.createDirectories(dir.resolve("paths"));
-        Path mobility = Files.createDirectories(dir.resolve("mobility"));
-        for (UavTrack t : tracks) {
-            PathCsvWriter.write(t, s.origin().altitude(), paths.resolve(t.id() + "_path.csv"));
-            Ns2MobilityWriter.write2d(t, end, mobility.resolve(t.id() + "_mobility_NS2.txt"));
-            Ns2MobilityWriter.write3d(t, end, s.origin().altitude(),
-                    mobility.resolve(t.id() + "_mobility_NS2_3D.txt"));
+        if (outputs.contains(Output.PATHS)) {
+            Path paths = Files.createDirectories(dir.resolve("paths"));
+            for (UavTrack t : tracks) {
+                PathCsvWriter.write(t, s.origin().altitude(), paths.resolve(t.id()
+                        + "_path.csv"));
+            }
         }
-        BonnMotionWriter.write2d(tracks, mobility.resolve("mobility_OMNeT-INET-BonnMotion.txt"));
-        BonnMotionWriter.write3d(tracks, s.origin().altitude(),
-                mobility.resolve("mobility_OMNeT-INET-BonnMotion_3D.txt"));
-        GeoJsonWriter.write(tracks, result.markers(), geo, dir.resolve(s.name() + ".geojson"));
-        if (s.params().isPresent() && result.uavs().stream().anyMatch(u -> !u.beacons()
-                .isEmpty())) {
+        if (outputs.contains(Output.MOBILITY)) {
+            Path mobility = Files.createDirectories(dir.resolve("mobility"));
+            for (UavTrack t : tracks) {
+                Ns2MobilityWriter.write2d(t, end, mobility.resolve(t.id()
+                        + "_mobility_NS2.txt"));
+                Ns2MobilityWriter.write3d(t, end, s.origin().altitude(),
+                        mobility.resolve(t.id() + "_mobility_NS2_3D.txt"));
+            }
+            BonnMotionWriter.write2d(tracks, mobility.resolve(
+                    "mobility_OMNeT-INET-BonnMotion.txt"));
+            BonnMotionWriter.write3d(tracks, s.origin().altitude(),
+                    mobility.resolve("mobility_OMNeT-INET-BonnMotion_3D.txt"));
+        }
+        if (outputs.contains(Output.GEOJSON)) {
+            GeoJsonWriter.write(tracks, result.markers(), geo, dir.resolve(s.name()
+                    + ".geojson"));
+        }
+        if (outputs.contains(Output.BEACONS) && s.params().isPresent()
+                && result.uavs().stream().anyMatch(u -> !u.beacons().isEmpty())) {
             double hop = s.params().get().hopTime();
             Path beacons = Files.createDirectories(dir.resolve("beacons"));
             for (int i = 0; i < tracks.size(); i++) {
@@ -151,7 +176,9 @@ public final class RunOutputs {
                         hop), beacons);
             }
         }
-        ReportWriter.write(report(result, metrics, tracks), dir.resolve("report.html"));
+        if (outputs.contains(Output.REPORT)) {
+            ReportWriter.write(report(result, metrics, tracks), dir.resolve("report.html"));
+        }
     }
 
     /** Writes only {@code run.json} and {@code metrics.json}, and returns the metrics. */

@@ -18,7 +18,7 @@ class RunCommandTest {
 
     @Test
     void theDemoFliesAndWritesEveryOutput(@TempDir Path dir) throws Exception {
-        CliRun o = run("run", "--demo", "--out", dir.toString());
+        CliRun o = run("run", "--demo", "--out", dir.toString(), "--outputs", "all");
         assertThat(o.code()).isEqualTo(ExitCodes.OK);
         assertThat(o.out()).contains("seed 1").contains("All UAVs finished")
                 .contains("0 soft (< 5 m), 0 hard (< 4 m)").contains("Moving aside");
@@ -30,6 +30,9 @@ class RunCommandTest {
             assertThat(dir.resolve(f)).as(f).isNotEmptyFile();
         }
         JsonNode manifest = JSON.readTree(dir.resolve("run.json").toFile());
+        // The command line as given, which pastes back after "java -jar mbcap-sim.jar".
+        assertThat(manifest.get("commandLine")).extracting(JsonNode::asText)
+                .containsExactly("run", "--demo", "--out", dir.toString(), "--outputs", "all");
         assertThat(manifest.get("seed").asLong()).isEqualTo(1);
         assertThat(manifest.get("params").get("name").asText()).isEqualTo("MBCAP-e");
         assertThat(manifest.get("run").get("wallSeconds").asDouble()).isPositive();
@@ -38,6 +41,39 @@ class RunCommandTest {
         for (String line : Files.readAllLines(dir.resolve("events.jsonl"))) {
             assertThat(JSON.readTree(line).has("event")).isTrue();
         }
+    }
+
+    /** By default a run writes no mobility traces, the largest files; --outputs chooses. */
+    @Test
+    void outputsChoosesWhatARunWritesAndTheDefaultLeavesOutTheTraces(@TempDir Path dir)
+            throws Exception {
+        Path byDefault = dir.resolve("default");
+        assertThat(run("run", "--demo", "--out", byDefault.toString()).code()).isZero();
+        assertThat(byDefault.resolve("report.html")).isNotEmptyFile();
+        assertThat(byDefault.resolve("paths/1_path.csv")).isNotEmptyFile();
+        assertThat(byDefault.resolve("mobility")).doesNotExist();
+        Path some = dir.resolve("some");
+        CliRun o = run("run", "--demo", "--out", some.toString(), "--outputs", "mobility,kmz");
+        assertThat(o.code()).isZero();
+        assertThat(some.resolve("mobility/1_mobility_NS2.txt")).isNotEmptyFile();
+        assertThat(some.resolve("demo-face-to-face.kmz")).isNotEmptyFile();
+        assertThat(some.resolve("report.html")).doesNotExist();
+        assertThat(some.resolve("paths")).doesNotExist();
+        assertThat(some.resolve("metrics.json")).isNotEmptyFile();
+        assertThat(o.out()).doesNotContain("open report.html");
+        CliRun bad = run("run", "--demo", "--out", some.toString(), "--outputs", "report,ns3");
+        assertThat(bad.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(bad.err()).contains("--outputs: unknown output 'ns3'; choose from report,"
+                + " kmz, geojson, paths, mobility, beacons, all, none");
+    }
+
+    /** Plain "run" flies the demo, and says so. */
+    @Test
+    void runWithoutAScenarioSaysItFliesTheDemo(@TempDir Path dir) throws Exception {
+        CliRun o = run("run", "--out", dir.toString(), "--outputs", "none");
+        assertThat(o.code()).isZero();
+        assertThat(o.err()).contains("no SCENARIO.json given: flying the built-in demo");
+        assertThat(run("--help").out()).doesNotContain("no SCENARIO.json given");
     }
 
     /** The KMZ is written on a thread of its own; its failure still fails the run, named. */
@@ -68,11 +104,12 @@ class RunCommandTest {
                 """.formatted(RunCommand.WRITING_NOTE_FROM));
         CliRun o = run("run", scenario.toString(), "--out", dir.resolve("out").toString());
         assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
-        assertThat(o.err()).contains("writing paths, traces, KMZ, GeoJSON and the report to "
-                + dir.resolve("out"));
+        // What is written is named: a fleet this large writes the report and the KMZ only.
+        assertThat(o.err()).contains("  writing report, kmz to " + dir.resolve("out") + " ...");
         assertThat(dir.resolve("out/big.kmz")).isNotEmptyFile();
+        assertThat(dir.resolve("out/paths")).doesNotExist();
         CliRun small = run("run", "--demo", "--out", dir.resolve("demo").toString());
-        assertThat(small.err()).doesNotContain("writing paths");
+        assertThat(small.err()).doesNotContain("  writing ");
     }
 
     @Test
