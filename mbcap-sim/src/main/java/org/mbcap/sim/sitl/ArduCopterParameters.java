@@ -1,8 +1,16 @@
 package org.mbcap.sim.sitl;
 
 import io.dronefleet.mavlink.common.MavParamType;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.Set;
 import org.mbcap.sim.copter.ArduParam;
 import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.VehicleProfile;
@@ -10,8 +18,10 @@ import org.mbcap.sim.copter.Wind;
 
 /**
  * The parameter set of a virtual copter: the navigation parameters the model flies by (with
- * ArduCopter 4.x defaults, mavlink-notes §2.7), SITL's wind, and the few others a ground station
- * or companion reads (sysids, frame, failsafe, AUTO_OPTIONS, the mission count).
+ * ArduCopter 4.x defaults, mavlink-notes §2.7), SITL's wind, the few others a ground station
+ * or companion reads (sysids, frame, failsafe, AUTO_OPTIONS, the mission count), and the rest
+ * of ArduCopter's common parameters, stored ({@code arducopter-stored.parm}), so that a ground
+ * station sees the list it expects and a normal parameter file loads.
  */
 final class ArduCopterParameters {
 
@@ -51,7 +61,40 @@ final class ArduCopterParameters {
         d.add(stored("WP_YAW_BEHAVIOR", 2, INT8));
         d.add(stored("SERIAL0_PROTOCOL", 2, INT8));
         d.add(new ParameterTable.Definition("MIS_TOTAL", 1, INT16, false, true));
+        // The stored list is ArduCopter's; the names the model flies by or reads are above.
+        Set<String> defined = new HashSet<>();
+        d.forEach(x -> defined.add(x.name()));
+        STORED.forEach((name, value) -> {
+            if (!defined.contains(name)) {
+                d.add(stored(name, value, REAL32));
+            }
+        });
         return d;
+    }
+
+    /** The stored parameters of {@code arducopter-stored.parm}, read once. */
+    private static final Map<String, Double> STORED = readStored();
+
+    private static Map<String, Double> readStored() {
+        Map<String, Double> m = new LinkedHashMap<>();
+        try (InputStream in = ArduCopterParameters.class.getResourceAsStream(
+                "arducopter-stored.parm")) {
+            if (in == null) {
+                throw new IllegalStateException("arducopter-stored.parm is missing");
+            }
+            String text = new String(in.readAllBytes(), StandardCharsets.US_ASCII);
+            for (String line : text.split("\\R")) {
+                String l = line.strip();
+                if (l.isEmpty() || l.startsWith("#")) {
+                    continue;
+                }
+                String[] f = l.split("[\\s,]+");
+                m.put(f[0], Double.parseDouble(f[1]));
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return m;
     }
 
     private static ParameterTable.Definition stored(String name, double value,

@@ -105,6 +105,19 @@ public enum FirmwareProfile {
         return mavlink1;
     }
 
+    /**
+     * Tells whether it answers MAVLink FTP (FILE_TRANSFER_PROTOCOL): ArduPilot's FTP server
+     * came with 4.0, so 3.5.7 stays silent and a ground station falls back on its timeout.
+     */
+    public boolean mavlinkFtp() {
+        return this != ARDUCOPTER_3_5;
+    }
+
+    /** Tells whether a long STATUSTEXT goes out in chunks (id, chunk_seq: MAVLink2 only). */
+    public boolean chunkedStatusText() {
+        return !mavlink1;
+    }
+
     /** Tells whether SET_MODE gets a COMMAND_ACK (command 11). */
     public boolean acksSetMode() {
         return acksSetMode;

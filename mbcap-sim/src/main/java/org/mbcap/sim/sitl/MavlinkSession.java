@@ -5,6 +5,7 @@ import io.dronefleet.mavlink.MavlinkMessage;
 import io.dronefleet.mavlink.ardupilotmega.ArdupilotmegaDialect;
 import io.dronefleet.mavlink.common.CommandInt;
 import io.dronefleet.mavlink.common.CommandLong;
+import io.dronefleet.mavlink.common.FileTransferProtocol;
 import io.dronefleet.mavlink.common.MavMissionResult;
 import io.dronefleet.mavlink.common.MavResult;
 import io.dronefleet.mavlink.common.MavSeverity;
@@ -296,6 +297,10 @@ public final class MavlinkSession implements Link, AutoCloseable {
         } else if (p instanceof SetPositionTargetLocalNed t) {
             if (forUs(t.targetSystem(), t.targetComponent())) {
                 guided(GuidedTarget.of(t, copter));
+            }
+        } else if (p instanceof FileTransferProtocol f) {
+            if (copter.firmware().mavlinkFtp() && forUs(f.targetSystem(), f.targetComponent())) {
+                send(FtpRefusal.answer(f, from));
             }
         } else if (p instanceof Timesync t) {
             if (t.tc1() == 0) {

@@ -14,7 +14,9 @@ import java.util.function.BiPredicate;
  * with, in ArduPilot's names and units (mavlink-notes §2.7). Navigation parameters are bound to
  * the model: setting one changes how the copter flies, and a value the model cannot fly is
  * refused (the PARAM_VALUE echo keeps the old value, ArduPilot's only confirmation, §2.4).
- * The others are stored and echoed, and a few (AUTO_OPTIONS) steer the mode rules.
+ * The others are stored and echoed, and a few (AUTO_OPTIONS) steer the mode rules. A PARAM_SET
+ * of a name the table does not know is taken too, as a stored REAL32 at the end of the list,
+ * so that a parameter file written for another vehicle or firmware loads whole.
  *
  * <p>Single-threaded: its owner ({@link SitlCopter}) serialises access.
  */
@@ -55,8 +57,7 @@ public final class ParameterTable {
     /**
      * What a PARAM_SET did.
      *
-     * @param entry the parameter after the set, to echo; empty for an unknown name (ArduPilot
-     *     then sends nothing)
+     * @param entry the parameter after the set, to echo
      * @param refusal why the value was not taken, for a STATUSTEXT; empty when it was
      */
     public record SetResult(Optional<Entry> entry, Optional<String> refusal) {
@@ -64,7 +65,8 @@ public final class ParameterTable {
 
     private final Map<String, Definition> definitions = new LinkedHashMap<>();
     private final Map<String, Float> values = new LinkedHashMap<>();
-    private final List<String> order;
+    private final List<String> order = new ArrayList<>();
+    private final Map<String, Integer> index = new LinkedHashMap<>();
     private final BiPredicate<String, Double> model;
 
     /**
@@ -77,15 +79,19 @@ public final class ParameterTable {
         this.model = model;
         List<Definition> sorted = new ArrayList<>(defs);
         sorted.sort(Comparator.comparing(Definition::name));
-        List<String> names = new ArrayList<>();
         for (Definition d : sorted) {
-            if (definitions.put(d.name(), d) != null) {
+            if (definitions.containsKey(d.name())) {
                 throw new IllegalArgumentException("parameter twice: " + d.name());
             }
-            values.put(d.name(), storable(d.type(), d.defaultValue()));
-            names.add(d.name());
+            add(d);
         }
-        this.order = List.copyOf(names);
+    }
+
+    private void add(Definition d) {
+        definitions.put(d.name(), d);
+        values.put(d.name(), storable(d.type(), d.defaultValue()));
+        index.put(d.name(), order.size());
+        order.add(d.name());
     }
 
     /** Returns how many parameters there are (PARAM_VALUE.param_count). */
@@ -107,7 +113,7 @@ public final class ParameterTable {
         if (d == null) {
             return Optional.empty();
         }
-        return Optional.of(new Entry(name, values.get(name), d.type(), order.indexOf(name)));
+        return Optional.of(new Entry(name, values.get(name), d.type(), index.get(name)));
     }
 
     /** Returns the value of {@code name}; throws for an unknown one (a programming error). */
@@ -132,7 +138,11 @@ public final class ParameterTable {
     public SetResult set(String name, float value) {
         Definition d = definitions.get(name);
         if (d == null) {
-            return new SetResult(Optional.empty(), Optional.empty());
+            if (name == null || name.isEmpty() || name.length() > 16 || !Float.isFinite(value)) {
+                return new SetResult(Optional.empty(), Optional.empty());
+            }
+            add(new Definition(name, value, MavParamType.MAV_PARAM_TYPE_REAL32, false, false));
+            return new SetResult(byName(name), Optional.empty());
         }
         if (d.readOnly()) {
             return new SetResult(byName(name), Optional.of(name + " is read-only"));

@@ -81,6 +81,9 @@ public final class SitlCopter {
     private UtmPoint guidedTarget;
     private boolean warnedTargets;
     private FlightMode announcedMode;
+    /** The id of the last chunked STATUSTEXT (1-65535, then round again). */
+    private int textId;
+    private final SitlBattery battery = new SitlBattery();
 
     /**
      * Boots a copter standing at {@code home}.
@@ -170,7 +173,18 @@ public final class SitlCopter {
     }
 
     private void broadcastText(MavSeverity severity, String text) {
-        broadcast(StatusText.of(severity, text));
+        if (!firmware.chunkedStatusText()) {
+            // MAVLink1's STATUSTEXT has no id or chunk_seq (MAVLink2 extensions): 3.5.7 cuts
+            // a long text to its 50 characters.
+            broadcast(StatusText.of(severity, text));
+            return;
+        }
+        if (text.length() > StatusText.MAX_LENGTH) {
+            textId = textId % 0xFFFF + 1;
+        }
+        for (Object chunk : StatusText.chunks(severity, text, Math.max(1, textId))) {
+            broadcast(chunk);
+        }
     }
 
     // ---- time -----------------------------------------------------------------------------
@@ -187,6 +201,8 @@ public final class SitlCopter {
             model.advance(now, PHYSICS_STEP);
             UtmPoint after = model.truePosition();
             track(before, after);
+            battery.advance(PHYSICS_STEP, model.armed(), !model.landed(), vz,
+                    params.value("BATT_CAPACITY"));
         }
         for (int seq : reachedNow) {
             broadcastText(MavSeverity.MAV_SEVERITY_INFO, "Reached command #" + seq);
@@ -262,7 +278,8 @@ public final class SitlCopter {
                 p.z() - homePlane.z(), ekf.toNed(p), ekf.vectorToNed(vx, vy, vz), heading, roll,
                 pitch, throttle, reportedMode(), model.armed(), landed, currentSeq(),
                 store.count() - 1, missionState(), home.point(), ekf.toNed(homePlane),
-                startup.fix(now), startup.home(now), startup.ekfFlags(now), startup.armable(now));
+                startup.fix(now), startup.home(now), startup.ekfFlags(now), startup.armable(now),
+                battery.reading(params.value("BATT_CAPACITY")));
     }
 
     /** Returns the flight mode the copter reports. */
@@ -686,7 +703,7 @@ public final class SitlCopter {
 
     /**
      * Handles PARAM_SET: the new (or, if refused, the old) value goes to every link as
-     * PARAM_VALUE, ArduPilot's only confirmation; an unknown name gets no answer.
+     * PARAM_VALUE, ArduPilot's only confirmation; an unknown name is stored (ParameterTable).
      */
     public synchronized void setParameter(String name, float value) {
         ParameterTable.SetResult r = params.set(name, value);

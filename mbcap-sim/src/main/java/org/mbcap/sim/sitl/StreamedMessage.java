@@ -26,6 +26,8 @@ public enum StreamedMessage {
     VFR_HUD(74, 11),
     /** EKF_STATUS_REPORT (ardupilotmega), in EXTRA3. */
     EKF_STATUS_REPORT(193, 12),
+    /** BATTERY_STATUS, in EXTRA3. */
+    BATTERY_STATUS(147, 12),
     /** HOME_POSITION, in no group: SET_MESSAGE_INTERVAL or REQUEST_MESSAGE only. */
     HOME_POSITION(242, -1),
     /** EXTENDED_SYS_STATE (landed state), in no group. */

@@ -3,12 +3,16 @@ package org.mbcap.sim.sitl;
 import io.dronefleet.mavlink.ardupilotmega.EkfStatusFlags;
 import io.dronefleet.mavlink.ardupilotmega.EkfStatusReport;
 import io.dronefleet.mavlink.common.Attitude;
+import io.dronefleet.mavlink.common.BatteryStatus;
 import io.dronefleet.mavlink.common.ExtendedSysState;
 import io.dronefleet.mavlink.common.GlobalPositionInt;
 import io.dronefleet.mavlink.common.GpsFixType;
 import io.dronefleet.mavlink.common.GpsRawInt;
 import io.dronefleet.mavlink.common.HomePosition;
 import io.dronefleet.mavlink.common.LocalPositionNed;
+import io.dronefleet.mavlink.common.MavBatteryChargeState;
+import io.dronefleet.mavlink.common.MavBatteryFunction;
+import io.dronefleet.mavlink.common.MavBatteryType;
 import io.dronefleet.mavlink.common.MavLandedState;
 import io.dronefleet.mavlink.common.MavSysStatusSensor;
 import io.dronefleet.mavlink.common.MissionCurrent;
@@ -22,13 +26,14 @@ import io.dronefleet.mavlink.minimal.MavState;
 import io.dronefleet.mavlink.minimal.MavType;
 import io.dronefleet.mavlink.util.EnumValue;
 import java.math.BigInteger;
+import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 
 /**
  * Encodes a {@link VehicleState} as the MAVLink messages ArduCopter sends, in their units
- * (degE7, mm, cm/s, centidegrees; mavlink-notes §1.3). Battery: the virtual copter has none
- * modelled, so SYS_STATUS says so as ArduPilot does without a battery monitor (voltage 0,
- * current and remaining -1).
+ * (degE7, mm, cm/s, centidegrees; mavlink-notes §1.3). The battery is {@link SitlBattery}'s,
+ * in SYS_STATUS and BATTERY_STATUS as ArduPilot fills them for a monitor without cells.
  */
 public final class TelemetryMessages {
 
@@ -60,6 +65,7 @@ public final class TelemetryMessages {
     public static Object encode(StreamedMessage m, VehicleState s, FirmwareProfile firmware) {
         return switch (m) {
             case SYS_STATUS -> sysStatus(s, firmware);
+            case BATTERY_STATUS -> batteryStatus(s.battery());
             case SYSTEM_TIME -> SystemTime.builder()
                     .timeUnixUsec(BigInteger.valueOf(s.unixMicros())).timeBootMs(s.timeBootMs())
                     .build();
@@ -108,12 +114,34 @@ public final class TelemetryMessages {
         // 3.5.7 has no pre-arm bit (MAV_SYS_STATUS_PREARM_CHECK came with 4.x).
         int present = firmware == FirmwareProfile.ARDUCOPTER_3_5 ? SENSORS & ~PREARM_CHECK
                 : SENSORS;
+        SitlBattery.Reading b = s.battery();
         int health = s.prearmOk() ? present : present & ~PREARM_CHECK;
         return SysStatus.builder().onboardControlSensorsPresent(EnumValue.create(present))
                 .onboardControlSensorsEnabled(EnumValue.<MavSysStatusSensor>create(
                         present & ~GEOFENCE))
                 .onboardControlSensorsHealth(EnumValue.create(health)).load(100)
-                .voltageBattery(0).currentBattery(-1).batteryRemaining(-1).build();
+                .voltageBattery((int) Math.round(b.voltage() * 1000))
+                .currentBattery((int) Math.round(b.current() * 100))
+                .batteryRemaining(b.remaining()).build();
+    }
+
+    /**
+     * Returns BATTERY_STATUS as ArduPilot sends it for a monitor without cell voltages: the
+     * total voltage in the first cell [mV], the others unknown (UINT16_MAX), the temperature
+     * unknown (INT16_MAX).
+     */
+    private static BatteryStatus batteryStatus(SitlBattery.Reading b) {
+        List<Integer> cells = new ArrayList<>(Collections.nCopies(10, 0xFFFF));
+        cells.set(0, (int) Math.round(b.voltage() * 1000));
+        return BatteryStatus.builder().id(0).batteryFunction(MavBatteryFunction
+                .MAV_BATTERY_FUNCTION_ALL).type(MavBatteryType.MAV_BATTERY_TYPE_LIPO)
+                .temperature(Short.MAX_VALUE).voltages(cells)
+                .currentBattery((int) Math.round(b.current() * 100))
+                .currentConsumed((int) Math.round(b.consumedMah()))
+                .energyConsumed((int) Math.round(b.consumedWh() * 36))
+                .batteryRemaining(b.remaining()).timeRemaining(0)
+                .chargeState(MavBatteryChargeState.MAV_BATTERY_CHARGE_STATE_OK)
+                .voltagesExt(List.of(0, 0, 0, 0)).build();
     }
 
     private static GpsRawInt gpsRaw(VehicleState s) {

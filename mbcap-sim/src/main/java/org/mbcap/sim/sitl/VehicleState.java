@@ -29,13 +29,14 @@ import org.mbcap.geo.GeoPoint;
  * @param homeSet whether home is known yet (before, no HOME_POSITION is sent)
  * @param ekfFlags the EKF_STATUS_REPORT flags
  * @param prearmOk whether an arm would be accepted (SYS_STATUS's pre-arm check bit, 4.x)
+ * @param battery the battery (SYS_STATUS, BATTERY_STATUS)
  */
 public record VehicleState(long timeBootMs, long unixMicros, GeoPoint position,
         double relativeAltitude, LocalFrame.Ned local, LocalFrame.Ned velocity, double heading,
         double roll, double pitch, int throttle, FlightMode mode, boolean armed, boolean landed,
         int missionSeq, int missionTotal, int missionState, GeoPoint home,
         LocalFrame.Ned homeLocal, boolean gpsFix, boolean homeSet, int ekfFlags,
-        boolean prearmOk) {
+        boolean prearmOk, SitlBattery.Reading battery) {
 
     /** Returns the horizontal speed [m/s]. */
     public double groundSpeed() {
