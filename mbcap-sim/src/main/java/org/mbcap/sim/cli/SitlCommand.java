@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.net.InetAddress;
 import java.net.UnknownHostException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -96,6 +97,11 @@ public final class SitlCommand implements Callable<Integer> {
                     + "Ctrl-C).")
     private Double duration;
 
+    @Option(names = "--tlog", paramLabel = "DIR", description = "Write each copter's MAVLink "
+            + "telemetry log, DIR/copter-SYSID.tlog: every frame sent and received, as "
+            + "MAVProxy writes them (MAVExplorer, UAV Log Viewer and pymavlink read them).")
+    private Path tlogDir;
+
     @Override
     public Integer call() throws InterruptedException {
         PrintWriter out = spec.commandLine().getOut();
@@ -183,7 +189,7 @@ public final class SitlCommand implements Callable<Integer> {
                 err.println(line);
                 err.flush();
             }
-        }, firmware, bootScale, refusing);
+        }, firmware, bootScale, refusing, tlogDir);
     }
 
     private static String trim(double v) {

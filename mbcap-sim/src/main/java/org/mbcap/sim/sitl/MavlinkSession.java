@@ -31,6 +31,7 @@ import io.dronefleet.mavlink.util.EnumValue;
 import java.io.BufferedInputStream;
 import java.io.EOFException;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.net.Socket;
 import java.net.SocketException;
 import java.util.List;
@@ -65,6 +66,7 @@ public final class MavlinkSession implements Link, AutoCloseable {
             + "MISSION_ITEM_INT";
 
     private final Socket socket;
+    private final Tlog tlog;
     private final SitlCopter copter;
     private final Clock clock;
     private final Consumer<String> log;
@@ -95,18 +97,31 @@ public final class MavlinkSession implements Link, AutoCloseable {
      */
     public MavlinkSession(Socket socket, SitlCopter copter, Clock clock, Consumer<String> log,
             Consumer<MavlinkSession> onClosed) throws IOException {
+        this(socket, copter, clock, log, onClosed, null);
+    }
+
+    /**
+     * Wraps a connected socket whose every frame, in and out, also goes to {@code tlog} (none
+     * if null); {@link #start} begins the exchange.
+     */
+    public MavlinkSession(Socket socket, SitlCopter copter, Clock clock, Consumer<String> log,
+            Consumer<MavlinkSession> onClosed, Tlog tlog) throws IOException {
         this.socket = socket;
+        this.tlog = tlog;
         this.copter = copter;
         this.clock = clock;
         this.log = log;
         this.onClosed = onClosed;
         this.name = "sysid " + copter.systemId() + " link " + socket.getRemoteSocketAddress();
         socket.setTcpNoDelay(true);
+        // Frames out, MAVLink2 through the connection or MAVLink1 through FrameWriter, are
+        // each written whole in one call: the tee logs every one.
+        OutputStream link = tlog == null ? socket.getOutputStream()
+                : tlog.tee(socket.getOutputStream());
         this.connection = MavlinkConnection.builder(new CountingInputStream(
                 new BufferedInputStream(socket.getInputStream()), stats),
-                socket.getOutputStream()).defaultDialect(new ArdupilotmegaDialect()).build();
-        this.frames = new FrameWriter(connection, socket.getOutputStream(),
-                copter.firmware().mavlink1());
+                link).defaultDialect(new ArdupilotmegaDialect()).build();
+        this.frames = new FrameWriter(connection, link, copter.firmware().mavlink1());
         this.commands = new CommandHandler(copter, streams, this);
         this.reader = new Thread(this::readLoop, "sitl-" + copter.systemId() + "-read-"
                 + socket.getPort());
@@ -228,6 +243,9 @@ public final class MavlinkSession implements Link, AutoCloseable {
                     continue;
                 }
                 stats.countFrame(m.getRawBytes().length);
+                if (tlog != null) {
+                    tlog.write(m.getRawBytes(), 0, m.getRawBytes().length);
+                }
                 try {
                     dispatch(m);
                 } catch (RuntimeException e) {

@@ -1,6 +1,7 @@
 package org.mbcap.sim.sitl;
 
 import java.net.InetAddress;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Set;
 import java.util.function.Consumer;
@@ -22,10 +23,20 @@ import java.util.function.Consumer;
  * @param bootScale every start-up time times this, in [0, 1] ({@code --boot-scale}): 1 as
  *     measured (armable after about 41 s), 0.1 ten times quicker, 0 ready at once
  * @param unarmable the copters (from 0) that refuse to arm for ever ({@code --unarmable})
+ * @param tlogDir where each copter writes its telemetry log, {@code copter-SYSID.tlog}; null
+ *     for none
  */
 public record SitlOptions(int count, List<HomeLocation> homes, double spacing, double speedup,
         InetAddress bind, int basePort, Consumer<String> log, FirmwareProfile firmware,
-        double bootScale, Set<Integer> unarmable) {
+        double bootScale, Set<Integer> unarmable, Path tlogDir) {
+
+    /** The options without telemetry logs. */
+    public SitlOptions(int count, List<HomeLocation> homes, double spacing, double speedup,
+            InetAddress bind, int basePort, Consumer<String> log, FirmwareProfile firmware,
+            double bootScale, Set<Integer> unarmable) {
+        this(count, homes, spacing, speedup, bind, basePort, log, firmware, bootScale,
+                unarmable, null);
+    }
 
     /** SITL's first MAVLink port (SERIAL0, {@code tcp:0}). */
     public static final int SITL_BASE_PORT = 5760;
@@ -77,13 +88,19 @@ public record SitlOptions(int count, List<HomeLocation> homes, double spacing, d
     /** Returns these options with {@code newFirmware}, its start-up times {@code scale}. */
     public SitlOptions withFirmware(FirmwareProfile newFirmware, double scale) {
         return new SitlOptions(count, homes, spacing, speedup, bind, basePort, log,
-                newFirmware, scale, unarmable);
+                newFirmware, scale, unarmable, tlogDir);
     }
 
     /** Returns these options with copters {@code indices} (from 0) unable to arm. */
     public SitlOptions withUnarmable(Set<Integer> indices) {
         return new SitlOptions(count, homes, spacing, speedup, bind, basePort, log, firmware,
-                bootScale, indices);
+                bootScale, indices, tlogDir);
+    }
+
+    /** Returns these options with each copter's telemetry log in {@code dir} (null: none). */
+    public SitlOptions withTlog(Path dir) {
+        return new SitlOptions(count, homes, spacing, speedup, bind, basePort, log, firmware,
+                bootScale, unarmable, dir);
     }
 
     /** Returns the start-up every copter goes through: the firmware's, scaled. */

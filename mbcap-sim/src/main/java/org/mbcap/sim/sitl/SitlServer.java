@@ -5,8 +5,10 @@ import java.net.InetSocketAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
 import java.net.SocketException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
@@ -32,6 +34,8 @@ public final class SitlServer implements AutoCloseable {
     private final List<ServerSocket> listeners = new ArrayList<>();
     private final List<List<MavlinkSession>> sessions = new ArrayList<>();
     private final List<Thread> acceptors = new ArrayList<>();
+    /** Each copter's telemetry log, or none. */
+    private final List<Tlog> tlogs = new ArrayList<>();
     private final ScheduledExecutorService scheduler;
     private volatile boolean closed;
 
@@ -56,12 +60,33 @@ public final class SitlServer implements AutoCloseable {
         SitlServer s = new SitlServer(options, wall);
         try {
             s.bind();
+            s.openTlogs();
         } catch (IOException e) {
             s.close();
             throw e;
         }
         s.boot(System.currentTimeMillis() * 1000);
         return s;
+    }
+
+    private void openTlogs() throws IOException {
+        if (options.tlogDir() == null) {
+            return;
+        }
+        for (int i = 0; i < options.count(); i++) {
+            Path file = options.tlogDir().resolve("copter-" + (i + 1) + ".tlog");
+            try {
+                tlogs.add(Tlog.open(file, options.log()));
+            } catch (IOException e) {
+                throw new IOException("cannot write the telemetry log " + file + ": "
+                        + e.getMessage(), e);
+            }
+        }
+    }
+
+    /** Returns copter {@code i}'s telemetry log file, if the options asked for one. */
+    public Optional<Path> tlog(int i) {
+        return i < tlogs.size() ? Optional.of(tlogs.get(i).file()) : Optional.empty();
     }
 
     private void bind() throws IOException {
@@ -128,7 +153,7 @@ public final class SitlServer implements AutoCloseable {
             try {
                 List<MavlinkSession> list = sessions.get(i);
                 MavlinkSession session = new MavlinkSession(s, copters.get(i), clock,
-                        options.log(), list::remove);
+                        options.log(), list::remove, tlogs.isEmpty() ? null : tlogs.get(i));
                 list.add(session);
                 if (closed) {
                     session.close();
@@ -201,6 +226,9 @@ public final class SitlServer implements AutoCloseable {
             for (MavlinkSession s : list) {
                 s.close();
             }
+        }
+        for (Tlog t : tlogs) {
+            t.close();
         }
         for (Thread t : acceptors) {
             try {

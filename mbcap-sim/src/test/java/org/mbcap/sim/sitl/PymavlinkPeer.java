@@ -64,6 +64,16 @@ final class PymavlinkPeer {
         return run(cmd, timeoutSeconds);
     }
 
+    /** Runs pymavlink's command-line tool {@code name} (e.g. mavlogdump.py) from the venv. */
+    static Outcome tool(String name, long timeoutSeconds, String... args)
+            throws IOException, InterruptedException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(python().toString());
+        cmd.add(python().getParent().resolve(name).toString());
+        cmd.addAll(List.of(args));
+        return run(cmd, timeoutSeconds);
+    }
+
     private static Outcome run(List<String> cmd, long timeoutSeconds)
             throws IOException, InterruptedException {
         Path log = Files.createTempFile("pymavlink-", ".log");
