@@ -74,7 +74,8 @@ public final class ExitCodes {
             Map.entry("merge", List.of(OK, INTERNAL, USAGE, BAD_INPUT, CHECK_FAILED,
                     INCOMPLETE)),
             Map.entry("status", List.of(OK, INTERNAL, USAGE, BAD_INPUT, INCOMPLETE)),
-            Map.entry("sitl", List.of(OK, INTERNAL, USAGE, UNAVAILABLE, INTERRUPTED)));
+            Map.entry("sitl", List.of(OK, INTERNAL, USAGE, BAD_INPUT, UNAVAILABLE,
+                    INTERRUPTED)));
 
     private ExitCodes() {
     }

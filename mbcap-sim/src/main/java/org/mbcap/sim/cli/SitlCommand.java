@@ -8,6 +8,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.Callable;
@@ -17,6 +19,7 @@ import org.mbcap.runtime.Clock;
 import org.mbcap.sim.sitl.BootTimeline;
 import org.mbcap.sim.sitl.FirmwareProfile;
 import org.mbcap.sim.sitl.HomeLocation;
+import org.mbcap.sim.sitl.ParameterFile;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlServer;
 import picocli.CommandLine.Command;
@@ -102,6 +105,12 @@ public final class SitlCommand implements Callable<Integer> {
             + "MAVProxy writes them (MAVExplorer, UAV Log Viewer and pymavlink read them).")
     private Path tlogDir;
 
+    @Option(names = "--defaults", paramLabel = "FILE", description = "Set the parameters of "
+            + "FILE on every copter at boot, as ArduPilot's SITL --defaults: NAME VALUE lines "
+            + "(ArduPilot, MAVProxy), NAME,VALUE (Mission Planner) or QGroundControl's format; "
+            + "names the copter does not know are stored.")
+    private Path defaultsFile;
+
     @Override
     public Integer call() throws InterruptedException {
         PrintWriter out = spec.commandLine().getOut();
@@ -113,6 +122,21 @@ public final class SitlCommand implements Callable<Integer> {
             err.println("mbcap-sim sitl: " + e.getMessage());
             err.flush();
             return ExitCodes.USAGE;
+        }
+        Map<String, Float> defaults = Map.of();
+        if (defaultsFile != null) {
+            try {
+                defaults = ParameterFile.read(defaultsFile);
+            } catch (IOException e) {
+                err.println("mbcap-sim sitl: cannot read --defaults " + defaultsFile + ": "
+                        + e.getMessage());
+                err.flush();
+                return ExitCodes.BAD_INPUT;
+            } catch (IllegalArgumentException e) {
+                err.println("mbcap-sim sitl: " + e.getMessage());
+                err.flush();
+                return ExitCodes.BAD_INPUT;
+            }
         }
         SitlServer server;
         try {
@@ -139,6 +163,21 @@ public final class SitlCommand implements Callable<Integer> {
             out.printf(Locale.ROOT, "copter %d: tcp:%s:%d sysid %d compid 1 home %s%n", i + 1,
                     options.bind().getHostAddress(), server.port(i), i + 1,
                     server.copter(i).home());
+        }
+        if (defaultsFile != null) {
+            List<String> refused = new ArrayList<>();
+            for (int i = 0; i < server.count(); i++) {
+                for (Map.Entry<String, Float> p : defaults.entrySet()) {
+                    Optional<String> why = server.copter(i).loadParameter(p.getKey(),
+                            p.getValue());
+                    if (i == 0) {
+                        why.ifPresent(refused::add);
+                    }
+                }
+            }
+            out.printf(Locale.ROOT, "defaults: %d parameters from %s%s%n", defaults.size(),
+                    defaultsFile, refused.isEmpty() ? "" : ", refused: " + String.join("; ",
+                            refused));
         }
         out.println(duration == null ? "Serving; Ctrl-C stops." : "Serving for "
                 + trim(duration) + " s.");

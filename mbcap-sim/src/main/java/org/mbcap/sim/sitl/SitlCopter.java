@@ -711,6 +711,16 @@ public final class SitlCopter {
         r.entry().ifPresent(e -> broadcast(paramValue(e)));
     }
 
+    /**
+     * Sets a parameter from a defaults file before any ground station connects, as SITL's
+     * {@code --defaults}; returns why the value was refused, if it was.
+     */
+    public synchronized Optional<String> loadParameter(String name, float value) {
+        ParameterTable.SetResult r = params.set(name, value);
+        r.entry().ifPresent(e -> broadcast(paramValue(e)));
+        return r.refusal();
+    }
+
     /** Returns the value of parameter {@code name} (for tests). */
     public synchronized double parameterValue(String name) {
         return params.value(name);

@@ -6,7 +6,10 @@ import static org.mbcap.sim.cli.CliRun.run;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.ServerSocket;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 /** {@code mbcap-sim sitl} in-process: it serves and stops, and bad input fails in one line. */
 class SitlCommandTest {
@@ -57,6 +60,31 @@ class SitlCommandTest {
         CliRun speed = run("sitl", "--speedup", "0");
         assertThat(speed.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(speed.err()).contains("--speedup");
+    }
+
+    /** SITL's --defaults: the three formats, a value the model refuses, a bad line. */
+    @Test
+    void defaultsSetsAParameterFileOnEveryCopter(@TempDir Path dir) throws Exception {
+        Path parm = dir.resolve("copter.parm");
+        Files.writeString(parm, """
+                # ArduPilot / MAVProxy
+                WPNAV_SPEED 500
+                ATC_RAT_PIT_P,0.2
+                1\t1\tBATT_CAPACITY\t5000\t9
+                MY_OWN_PARAM 3   # unknown: stored
+                ANGLE_MAX -5
+                """);
+        CliRun o = run("sitl", "--count", "2", "--base-port", "0", "--duration", "0.3",
+                "--defaults", parm.toString());
+        assertThat(o.code()).as(o.err()).isEqualTo(ExitCodes.OK);
+        assertThat(o.out()).contains("defaults: 5 parameters from " + parm
+                + ", refused: ANGLE_MAX -5.0 is outside what the virtual copter flies");
+        Path bad = dir.resolve("bad.parm");
+        Files.writeString(bad, "WPNAV_SPEED 500\nWPNAV_ACCEL fast\n");
+        CliRun b = run("sitl", "--base-port", "0", "--duration", "0.3", "--defaults",
+                bad.toString());
+        assertThat(b.code()).isEqualTo(ExitCodes.BAD_INPUT);
+        assertThat(b.err()).contains(bad + ":2: WPNAV_ACCEL: not a number: 'fast'");
     }
 
     @Test

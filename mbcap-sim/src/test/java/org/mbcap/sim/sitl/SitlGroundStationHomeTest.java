@@ -219,6 +219,25 @@ class SitlGroundStationHomeTest {
         assertThat(r.voltage()).isLessThan(12.6).isGreaterThan(12.0);
     }
 
+    /** What sitl --defaults does with each line of the file: the model flies the new value. */
+    @Test
+    void aDefaultsFileSetsTheModelsParametersAndStoresTheRest(
+            @org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+        java.nio.file.Path parm = dir.resolve("copter.parm");
+        java.nio.file.Files.writeString(parm, "WPNAV_SPEED 500\nATC_RAT_PIT_P,0.2\n"
+                + "1\t1\tMY_OWN_PARAM\t3\t9\n");
+        start();
+        SitlCopter c = server.copter(0);
+        for (Map.Entry<String, Float> e : ParameterFile.read(parm).entrySet()) {
+            assertThat(c.loadParameter(e.getKey(), e.getValue())).as(e.getKey()).isEmpty();
+        }
+        assertThat(c.parameterValue("WPNAV_SPEED")).isEqualTo(500.0);
+        assertThat(c.model().config().wpSpeed()).isEqualTo(5.0);
+        assertThat(c.parameterValue("ATC_RAT_PIT_P")).isCloseTo(0.2,
+                org.assertj.core.data.Offset.offset(1e-6));
+        assertThat(c.parameterValue("MY_OWN_PARAM")).isEqualTo(3.0);
+    }
+
     private static ParamSet set(String name, float value) {
         return ParamSet.builder().targetSystem(1).targetComponent(1).paramId(name)
                 .paramValue(value).build();
