@@ -26,8 +26,10 @@ class InterruptTest {
         Files.writeString(scenario, "{\"name\": \"long\", \"timeLimit\": 36000, "
                 + "\"randomFleet\": {\"uavs\": 200, \"waypoints\": 200}}");
         Path out = dir.resolve("out");
+        // --outputs all: from 50 UAVs a run writes report and KMZ only by default (issue 22,
+        // run --outputs); a signalled run must still write every output it was asked for.
         Process p = SignallableSim.start(dir.resolve("log.txt"), "run", scenario.toString(),
-                "--out", out.toString());
+                "--outputs", "all", "--out", out.toString());
         try {
             // Wait until the run is under way: the manifest exists and some time has flown.
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
