@@ -30,10 +30,7 @@ import picocli.CommandLine.Spec;
                 + "of each --profile and prints our figure beside the measured one, with a "
                 + "verdict per row: within 15 %% of the measured mean, inside the measured runs' "
                 + "own range, or off. Writes copter-test-PROFILE.csv, .md and two SVGs per "
-                + "profile.", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:every row within 15 %% or inside the measured runs' range",
-            "2:bad command line", "5:some row off"})
+                + "profile.", ""})
 public final class CopterTestCommand implements Callable<Integer> {
 
     @Spec

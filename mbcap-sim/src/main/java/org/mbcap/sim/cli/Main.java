@@ -1,5 +1,6 @@
 package org.mbcap.sim.cli;
 
+import org.mbcap.log.OneLineLogs;
 import picocli.CommandLine;
 
 /** Starts {@code java -jar mbcap-sim.jar}: without arguments it flies the built-in demo. */
@@ -10,6 +11,7 @@ public final class Main {
 
     /** Runs the command line and exits with its code. */
     public static void main(String[] args) {
+        OneLineLogs.install();
         System.exit(commandLine().execute(args));
     }
 
@@ -17,6 +19,7 @@ public final class Main {
     public static CommandLine commandLine() {
         CommandLine cmd = new CommandLine(new MbcapSimCommand());
         cmd.setCaseInsensitiveEnumValuesAllowed(true);
+        ExitCodes.describe(cmd);
         cmd.setExecutionExceptionHandler((e, c, parsed) -> {
             c.getErr().println("mbcap-sim: internal error: " + e);
             e.printStackTrace(c.getErr());

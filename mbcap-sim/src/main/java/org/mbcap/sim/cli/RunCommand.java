@@ -7,6 +7,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.EnumSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -26,6 +27,8 @@ import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.export.StateSpan;
 import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.fleet.SimUav;
+import org.mbcap.sim.run.Output;
+import org.mbcap.sim.run.ProgressLine;
 import org.mbcap.sim.run.RealTimeSimulation;
 import org.mbcap.sim.run.RunMetrics;
 import org.mbcap.sim.run.RunOptions;
@@ -55,25 +58,20 @@ import picocli.CommandLine.Spec;
         header = "Flies a scenario (fast time, real time, or over MAVLink) and writes its "
                 + "outputs.",
         description = {"Loads SCENARIO.json (see scenarios/README.md), flies it on a virtual "
-                + "clock and writes run.json, metrics.json, events.jsonl, paths, KMZ, NS-2, "
-                + "BonnMotion, GeoJSON, beacon and prediction-error CSVs and report.html to "
-                + "--out. The same scenario and seed give the same results to the bit. "
-                + "Ctrl-C stops the run and still writes every output. --realtime and "
-                + "--via-mavlink fly on the wall clock instead (docs/via-mavlink.md).", ""},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success", "1:internal error", "2:bad command line",
-            "3:bad scenario, mission or fleet key file", "4:the control port cannot be opened, "
-                + "--via-mavlink cannot reach its copters, or an output cannot be written",
-            "6:over MAVLink, some UAV could not fly (its autopilot not ready or not armed "
-                + "within --startup-timeout, a failed upload, its autopilot lost or rebooted in "
-                + "flight); the summary names it", "130:interrupted (outputs written)"})
+                + "clock and writes run.json, metrics.json, events.jsonl and the --outputs "
+                + "chosen (report.html, KMZ, GeoJSON, paths, NS-2 and BonnMotion traces, "
+                + "beacon and prediction-error CSVs) to --out. Without SCENARIO.json it flies "
+                + "the built-in demo and says so. The same scenario and seed give the same "
+                + "results to the bit. Ctrl-C stops the run and still writes every output. "
+                + "--realtime and --via-mavlink fly on the wall clock instead "
+                + "(docs/via-mavlink.md).", ""})
 public final class RunCommand implements Callable<Integer> {
 
     private static final String DEMO = "/org/mbcap/sim/scenarios/demo.json";
     /** From this fleet size writing the outputs takes long enough to say so. */
     static final int WRITING_NOTE_FROM = 200;
-    /** A progress line is on stderr, not yet ended (progress may come from a run's thread). */
-    private volatile boolean progressShown;
+    /** The progress on stderr: a live line on a terminal, a few lines a minute in a file. */
+    private ProgressLine progressLine;
 
     @Spec
     private CommandSpec spec;
@@ -164,9 +162,16 @@ public final class RunCommand implements Callable<Integer> {
             + "repeatable.")
     private List<Long> unarmable = new ArrayList<>();
 
-    @Option(names = "--no-report", description = "Skip the file outputs but run.json, "
-            + "metrics.json and events.jsonl.")
+    @Option(names = "--no-report", description = "Write only run.json, metrics.json and "
+            + "events.jsonl (--outputs none).")
     private boolean noReport;
+
+    @Option(names = "--outputs", paramLabel = "LIST", description = "What to write besides "
+            + "run.json, metrics.json and events.jsonl: a comma-separated list of report, kmz, "
+            + "geojson, paths, mobility (NS-2 and BonnMotion traces), beacons; or all, or "
+            + "none. Default: report,kmz,geojson,paths,beacons; report,kmz from "
+            + Output.LARGE_FLEET + " UAVs.")
+    private String outputs;
 
     @Mixin
     private ControlOptions control;
@@ -215,6 +220,19 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: " + e.getMessage());
             return ExitCodes.UNAVAILABLE;
         }
+        Set<Output> chosen;
+        try {
+            chosen = noReport ? EnumSet.noneOf(Output.class) : outputs != null
+                    ? Output.parse(outputs) : Output.defaults(scenario.randomFleet()
+                            .map(f -> f.uavs()).orElse(scenario.uavs().size()));
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-sim: " + e.getMessage());
+            return ExitCodes.USAGE;
+        }
+        if (noReport && outputs != null) {
+            err.println("mbcap-sim: give --no-report or --outputs, not both");
+            return ExitCodes.USAGE;
+        }
         Path dir = out != null ? out : Path.of("mbcap-out", demo ? "demo" : scenario.name());
         Optional<String> unwritable = OutputFolder.prepare(dir);
         if (unwritable.isPresent()) {
@@ -222,9 +240,12 @@ public final class RunCommand implements Callable<Integer> {
             err.println("mbcap-sim: " + unwritable.get());
             return ExitCodes.UNAVAILABLE;
         }
+        // As given, so that run.json's commandLine pastes back after "java -jar mbcap-sim.jar".
         List<String> commandLine = new ArrayList<>(spec.commandLine().getParseResult()
                 .originalArgs());
-        commandLine.add(0, "run");
+        if (commandLine.isEmpty() || !commandLine.get(0).equals("run")) {
+            commandLine.add(0, "run");
+        }
         stdout.printf(Locale.ROOT, "mbcap-sim %s: scenario %s, protocol %s, seed %d, %s%n",
                 VersionProvider.version(), scenario.name(), scenario.protocol().label(),
                 scenario.seed(), scenario.randomFleet().map(f -> f.uavs() + " random UAVs")
@@ -292,19 +313,21 @@ public final class RunCommand implements Callable<Integer> {
             }
             events.close();
             AtomicFiles.commit(eventsFile);
-            endProgress(dir, !noReport && result.uavs().size() >= WRITING_NOTE_FROM);
+            endProgress(dir, !chosen.isEmpty() && result.uavs().size() >= WRITING_NOTE_FROM,
+                    chosen);
             RunMetrics metrics;
             try {
-                metrics = noReport
+                metrics = chosen.isEmpty()
                         ? RunOutputs.writeMetricsOnly(result, VersionProvider.version(),
                                 commandLine, dir)
-                        : RunOutputs.write(result, VersionProvider.version(), commandLine, dir);
+                        : RunOutputs.write(result, VersionProvider.version(), commandLine, dir,
+                                chosen);
             } catch (IOException e) {
                 err.println("mbcap-sim: cannot write the outputs: " + e.getMessage()
                         + "; the others are in " + dir + " (free the path, or give --out)");
                 return ExitCodes.UNAVAILABLE;
             }
-            summarise(result, metrics, dir, stdout);
+            summarise(result, metrics, dir, stdout, chosen.contains(Output.REPORT));
             if (result.interrupted()) {
                 return ExitCodes.INTERRUPTED;
             }
@@ -405,6 +428,11 @@ public final class RunCommand implements Callable<Integer> {
             if (scenarioFile != null) {
                 throw new IllegalArgumentException("give a SCENARIO.json or --demo, not both");
             }
+            if (!demo) {
+                spec.commandLine().getErr().println("mbcap-sim: no SCENARIO.json given: flying"
+                        + " the built-in demo (two UAVs face to face, --demo); give a scenario"
+                        + " file to fly your own (scenarios/README.md)");
+            }
             try (InputStream in = RunCommand.class.getResourceAsStream(DEMO)) {
                 if (in == null) {
                     throw new IllegalStateException("the demo scenario is missing from the jar");
@@ -438,25 +466,36 @@ public final class RunCommand implements Callable<Integer> {
      * says where the outputs go when writing them takes a while (a few seconds at 1000 UAVs),
      * rather than leaving the last progress line standing still.
      */
-    private void endProgress(Path dir, boolean writingTakesAWhile) {
+    private void endProgress(Path dir, boolean writingTakesAWhile, Set<Output> written) {
         PrintWriter err = spec.commandLine().getErr();
-        if (progressShown) {
-            err.println();
-            progressShown = false;
-        }
+        progressLine().end();
         if (writingTakesAWhile) {
-            err.println("  writing paths, traces, KMZ, GeoJSON and the report to " + dir + " ...");
+            StringBuilder what = new StringBuilder();
+            for (Output o : written) {
+                what.append(what.length() == 0 ? "" : ", ").append(o.key());
+            }
+            err.println("  writing " + what + " to " + dir + " ...");
         }
         err.flush();
     }
 
+    private synchronized ProgressLine progressLine() {
+        if (progressLine == null) {
+            progressLine = ProgressLine.on(spec.commandLine().getErr());
+        }
+        return progressLine;
+    }
+
     private void progress(double sim, double limit, double factor, long soft, long hard,
             int flying) {
-        progressShown = true;
-        PrintWriter err = spec.commandLine().getErr();
-        err.printf(Locale.ROOT, "\r  t = %7.0f s of %.0f s  %6.0fx real time  %d UAVs flying  "
-                + "collisions %d soft / %d hard   ", sim, limit, factor, flying, soft, hard);
-        err.flush();
+        if (sim == 0 && flying == 0 && control.waitsForStart()) {
+            progressLine().show("  waiting for the companion's start (mbcap-companion start"
+                    + " --all); the time limit counts from it");
+            return;
+        }
+        progressLine().show(String.format(Locale.ROOT, "  t = %7.0f s of %.0f s  %6.0fx real "
+                + "time  %d UAV%s flying  collisions %d soft / %d hard", sim, limit, factor,
+                flying, flying == 1 ? "" : "s", soft, hard));
     }
 
     /** Describes a UAV's protocol states: the sequence if short, counts if long. */
@@ -505,8 +544,8 @@ public final class RunCommand implements Callable<Integer> {
         return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
     }
 
-    private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out) {
-        spec.commandLine().getErr().print("\r");
+    private void summarise(SimulationResult r, RunMetrics m, Path dir, PrintWriter out,
+            boolean report) {
         RunMetrics.Fleet f = m.fleet();
         Map<Long, String> failed = r.failures();
         out.printf(Locale.ROOT, "%s after %.1f s simulated in %.2f s wall time (%.0fx real "
@@ -539,8 +578,8 @@ public final class RunCommand implements Callable<Integer> {
                 f.softCollisions(), f.hardCollisions(), f.minSeparation() == null ? "n/a"
                         : String.format(Locale.ROOT, "%.2f m", f.minSeparation()),
                 f.risksDetected(), f.deadlocksSolved(), f.deadlocksFailed());
-        out.println("Outputs in " + dir.toAbsolutePath().normalize() + (noReport ? ""
-                : " (open report.html)"));
+        out.println("Outputs in " + dir.toAbsolutePath().normalize() + (report
+                ? " (open report.html)" : ""));
         out.flush();
     }
 }
