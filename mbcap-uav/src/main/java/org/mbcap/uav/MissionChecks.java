@@ -25,8 +25,6 @@ final class MissionChecks {
      */
     static final double MAX_DISTANCE_FROM_HOME = 20_000;
 
-    private static final double EARTH_RADIUS = 6_371_008.8;
-
     private MissionChecks() {
     }
 
@@ -66,7 +64,7 @@ final class MissionChecks {
             if (!item.hasCoordinates()) {
                 continue;
             }
-            double d = distance(home, item.position());
+            double d = PreflightCheck.distance(home, item.position());
             if (d > MAX_DISTANCE_FROM_HOME) {
                 return Optional.of(String.format(Locale.ROOT, "item %d lies %.1f km from the "
                         + "home %.6f,%.6f, more than %.0f km: is it this UAV's mission?", i + 1,
@@ -85,16 +83,5 @@ final class MissionChecks {
     private static boolean relative(MissionFrame frame) {
         return frame != MissionFrame.GLOBAL && frame != MissionFrame.GLOBAL_INT
                 && frame != MissionFrame.MISSION;
-    }
-
-    /** The great-circle distance on a sphere of the Earth's mean radius [m]. */
-    static double distance(GeoPoint a, GeoPoint b) {
-        double lat1 = Math.toRadians(a.latitudeDeg());
-        double lat2 = Math.toRadians(b.latitudeDeg());
-        double dLat = lat2 - lat1;
-        double dLon = Math.toRadians(b.longitudeDeg() - a.longitudeDeg());
-        double h = Math.sin(dLat / 2) * Math.sin(dLat / 2)
-                + Math.cos(lat1) * Math.cos(lat2) * Math.sin(dLon / 2) * Math.sin(dLon / 2);
-        return 2 * EARTH_RADIUS * Math.asin(Math.min(1, Math.sqrt(h)));
     }
 }
