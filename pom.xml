@@ -30,6 +30,9 @@
     <maven.compiler.release>17</maven.compiler.release>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <project.reporting.outputEncoding>UTF-8</project.reporting.outputEncoding>
+    <!-- Test JVMs per module at once; the modules whose tests mostly wait on real clocks
+         (MAVLink start-ups, real-time flights) set 2 (docs/performance.md, "The suite"). -->
+    <surefire.forkCount>1</surefire.forkCount>
 
     <!-- Libraries: each version is pinned here once. -->
     <junit.version>5.14.5</junit.version>
@@ -191,6 +194,7 @@
               <exclude>**/*FuzzTest.java</exclude>
             </excludes>
             <trimStackTrace>false</trimStackTrace>
+            <forkCount>${surefire.forkCount}</forkCount>
           </configuration>
           <executions>
             <execution>

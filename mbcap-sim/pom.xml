@@ -11,6 +11,10 @@
 
   <artifactId>mbcap-sim</artifactId>
   <name>mbcap-sim</name>
+  <properties>
+    <!-- Two test JVMs: most of these tests wait on real clocks, not on the CPU. -->
+    <surefire.forkCount>2</surefire.forkCount>
+  </properties>
   <description>Fast-time and real-time simulation of MBCAP fleets: virtual multicopters, channel, experiments.</description>
 
   <dependencies>

@@ -11,6 +11,10 @@
 
   <artifactId>mbcap-uav</artifactId>
   <name>mbcap-uav</name>
+  <properties>
+    <!-- Two test JVMs: most of these tests wait on real clocks, not on the CPU. -->
+    <surefire.forkCount>2</surefire.forkCount>
+  </properties>
   <description>The deployment jar for a Raspberry Pi wired to a flight controller over MAVLink.</description>
 
   <dependencies>

@@ -5,6 +5,10 @@
 # needs it fails instead of skipping.
 set -euo pipefail
 dir="${1:?usage: pymavlink-venv.sh DIR}"
+# Test JVMs may ask at once (surefire forks): one creates the venv, the others wait for it.
+mkdir -p "$(dirname "$dir")"
+exec 9>"$dir.lock"
+flock 9
 pin="pymavlink==2.4.50"
 serial_pin="pyserial==3.5"   # pymavlink opens serial devices (the socat pty tests) with it
 if [ -x "$dir/bin/python" ] && "$dir/bin/python" -c "import pymavlink, serial" 2>/dev/null; then
