@@ -152,6 +152,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
     private int guidedSends;
     private double heading;
     private long lastPosition = Long.MIN_VALUE / 2;
+    private long lastGpsRaw = Long.MIN_VALUE / 2;
     private long streamsRequestedAt = Long.MIN_VALUE / 2;
     private long homeRequestedAt = Long.MIN_VALUE / 2;
     private MissionTransfer transfer;
@@ -730,6 +731,7 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
             return onPosition(g, now);
         } else if (p instanceof GpsRawInt gps) {
             gpsFixType = Enums.value(gps.fixType());
+            lastGpsRaw = now;
         } else if (p instanceof SysStatus s) {
             battery = s.batteryRemaining() < 0 ? OptionalDouble.empty()
                     : OptionalDouble.of(Math.min(100, s.batteryRemaining()) / 100.0);
@@ -902,9 +904,13 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
                 if (transfer != null) {
                     transfer.tick(now, after);
                 }
-                if (now - lastPosition > 3 * positionPeriod + SECOND
+                // The flight controller may have rebooted, or ignored a request while it
+                // booted: positions or GPS status (1 Hz) that stop or never come are asked
+                // for again.
+                if ((now - lastPosition > 3 * positionPeriod + SECOND
+                        || now - lastGpsRaw > 3 * SECOND)
                         && now - streamsRequestedAt > 2 * SECOND) {
-                    requestStreams(now);  // the flight controller may have rebooted
+                    requestStreams(now);
                 }
                 if (home == null && now - homeRequestedAt > 2 * SECOND) {
                     requestHome(now);
