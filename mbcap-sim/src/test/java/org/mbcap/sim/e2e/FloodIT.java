@@ -19,7 +19,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.mbcap.control.ControlSocket;
 import org.mbcap.control.FleetKey;
 import org.mbcap.geo.UtmPoint;
-import org.mbcap.mission.QgcWplWriter;
 import org.mbcap.runtime.Clock;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioLoader;
@@ -48,7 +47,6 @@ class FloodIT {
     @Timeout(value = 4, unit = TimeUnit.MINUTES)
     void twoJarsOnTheGroundFloodedFromAThirdNamespaceStayUpAndHearOnlyEachOther(
             @TempDir Path dir) throws Exception {
-        Path jar = UavJars.jar();
         Scenario scenario = ScenarioLoader.load(SCENARIO);
         List<UavSpec> uavs = scenario.uavs();
         int n = uavs.size();
@@ -70,22 +68,10 @@ class FloodIT {
                         InetAddress.getByName(net.broadcastAddress()), controlPort)) {
             for (int i = 0; i < n; i++) {
                 Path uav = Files.createDirectories(dir.resolve("uav" + (i + 1)));
-                Path mission = uav.resolve("mission.waypoints");
-                QgcWplWriter.write(uavs.get(i).mission(), mission);
-                Path config = uav.resolve("uav.json");
-                Files.writeString(config, String.format(Locale.ROOT,
-                        "{\"plannedSpeed\": %.1f, \"startupTimeout\": 60}%n",
-                        uavs.get(i).speed()));
-                jars.add(net.start(i, List.of(UavJars.java(), "-Xmx64m",
-                        "-Xlog:gc:file=" + uav.resolve("gc.log"), "-jar", jar.toString(),
-                        "--fc", "tcp:" + net.bridgeAddress() + ":" + sitl.port(i),
-                        "--mission", mission.toString(),
-                        "--broadcast", net.broadcastAddress() + ":" + beaconPort,
-                        "--id", "auto", "--protocol", scenario.protocol().label(),
-                        "--log", uav.resolve("logs").toString(),
-                        "--fleet-key", keyFile.toString(),
-                        "--control-port", Integer.toString(controlPort),
-                        "--config", config.toString()), uav.resolve("jar.out")));
+                jars.add(net.start(i, UavJars.floodedJar(uav, uavs.get(i), "tcp:"
+                        + net.bridgeAddress() + ":" + sitl.port(i), net.broadcastAddress()
+                        + ":" + beaconPort, scenario.protocol().label(), uav.resolve("logs"),
+                        keyFile, controlPort), uav.resolve("jar.out")));
             }
             for (int i = 0; i < n; i++) {
                 UavJars.awaitOutput(jars.get(i), dir.resolve("uav" + (i + 1) + "/jar.out"),

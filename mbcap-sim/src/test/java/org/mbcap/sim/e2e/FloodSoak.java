@@ -37,7 +37,6 @@ import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.MissionItem;
-import org.mbcap.mission.QgcWplWriter;
 import org.mbcap.runtime.Clock;
 import org.mbcap.sim.run.RunOptions;
 import org.mbcap.sim.scenario.Scenario;
@@ -84,7 +83,6 @@ class FloodSoak {
         int rate = Integer.getInteger("mbcap.flood.rate", DEFAULT_RATE);
         int seconds = Integer.getInteger("mbcap.flood.seconds", DEFAULT_SECONDS);
         int ground = Math.max(GROUND_SECONDS, seconds - (DEFAULT_SECONDS - GROUND_SECONDS));
-        Path jar = UavJars.jar();
         Scenario scenario = ScenarioLoader.load(SCENARIO);
         List<UavSpec> uavs = scenario.uavs();
         int n = uavs.size();
@@ -116,22 +114,10 @@ class FloodSoak {
                 Path uav = Files.createDirectories(dir.resolve("uav" + (i + 1)));
                 Path logFolder = i == 1 ? disk.root().resolve("flight") : uav.resolve("logs");
                 logDirs.add(logFolder);
-                Path mission = uav.resolve("mission.waypoints");
-                QgcWplWriter.write(uavs.get(i).mission(), mission);
-                Path config = uav.resolve("uav.json");
-                Files.writeString(config, String.format(Locale.ROOT,
-                        "{\"plannedSpeed\": %.1f, \"startupTimeout\": 60}%n",
-                        uavs.get(i).speed()));
-                jars.add(net.start(i, List.of(UavJars.java(), "-Xmx64m",
-                        "-Xlog:gc:file=" + uav.resolve("gc.log"), "-jar", jar.toString(),
-                        "--fc", "tcp:" + net.bridgeAddress() + ":" + sitl.port(i),
-                        "--mission", mission.toString(),
-                        "--broadcast", net.broadcastAddress() + ":" + beaconPort,
-                        "--id", "auto", "--protocol", scenario.protocol().label(),
-                        "--log", logFolder.toString(),
-                        "--fleet-key", keyFile.toString(),
-                        "--control-port", Integer.toString(controlPort),
-                        "--config", config.toString()), uav.resolve("jar.out")));
+                jars.add(net.start(i, UavJars.floodedJar(uav, uavs.get(i), "tcp:"
+                        + net.bridgeAddress() + ":" + sitl.port(i), net.broadcastAddress()
+                        + ":" + beaconPort, scenario.protocol().label(), logFolder, keyFile,
+                        controlPort), uav.resolve("jar.out")));
             }
             for (int i = 0; i < n; i++) {
                 UavJars.awaitOutput(jars.get(i), dir.resolve("uav" + (i + 1) + "/jar.out"),

@@ -11,8 +11,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.geo.GeoPoint;
+import org.mbcap.mission.QgcWplWriter;
 import org.mbcap.sim.scenario.UavSpec;
 import org.mbcap.sim.sitl.HomeLocation;
 
@@ -56,6 +58,24 @@ final class UavJars {
     }
 
     /** Returns the homes of {@code uavs}, for a SitlServer. */
+    /**
+     * Writes {@code spec}'s mission and uav.json into {@code uav} and returns the command line
+     * of a jar flying them in a flood test: 64 MB of heap, a GC log, signed by {@code keyFile}.
+     */
+    static List<String> floodedJar(Path uav, UavSpec spec, String fc, String broadcast,
+            String protocol, Path logFolder, Path keyFile, int controlPort) throws IOException {
+        Path mission = uav.resolve("mission.waypoints");
+        QgcWplWriter.write(spec.mission(), mission);
+        Path config = uav.resolve("uav.json");
+        Files.writeString(config, String.format(Locale.ROOT,
+                "{\"plannedSpeed\": %.1f, \"startupTimeout\": 60}%n", spec.speed()));
+        return List.of(java(), "-Xmx64m", "-Xlog:gc:file=" + uav.resolve("gc.log"), "-jar",
+                jar().toString(), "--fc", fc, "--mission", mission.toString(),
+                "--broadcast", broadcast, "--id", "auto", "--protocol", protocol,
+                "--log", logFolder.toString(), "--fleet-key", keyFile.toString(),
+                "--control-port", Integer.toString(controlPort), "--config", config.toString());
+    }
+
     static List<HomeLocation> homes(List<UavSpec> uavs) {
         List<HomeLocation> homes = new ArrayList<>();
         for (UavSpec u : uavs) {
