@@ -103,6 +103,20 @@ public record MbcapParams(
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
             LookAhead.fixed(50, 90.0), BrakeModel.LOITER_FIT, PointEncoding.FLOAT);
 
+    /**
+     * MBCAP-e+ (issue 20, docs/mbcap-e-plus.md): MBCAP-e's beacon, prediction and priority
+     * rules, extended for conflicts among more than two UAVs. For now the same values as
+     * {@link #MBCAP_E} under its own name; its rules are added one by one, each switched on
+     * here.
+     */
+    public static final MbcapParams MBCAP_E_PLUS = new MbcapParams("MBCAP-e+",
+            0.2, 5, 0.5, 1.0, 10.0,
+            20.0, 50.0, 0.5, 1.0, 10,
+            2.5, 1.5, 1.0, 0.0, -0.6,
+            5.0, 5.0, 20.0, 4.0, 5.0, 120.0,
+            400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
+            LookAhead.EQUATION_2, BrakeModel.LOITER_FIT, PointEncoding.DOUBLE);
+
     /** Checks every value is in a range the protocol can work with. */
     public MbcapParams {
         require(name != null && !name.isBlank(), "name", "must not be blank");
@@ -139,16 +153,15 @@ public record MbcapParams(
         require(pointEncoding != null, "pointEncoding", "is required");
     }
 
-    /** Returns the preset called {@code name} ("MBCAP-e" or "MBCAP-i", any case). */
+    /** Returns the preset called {@code name} ("MBCAP-e", "MBCAP-i" or "MBCAP-e+", any case). */
     public static MbcapParams preset(String name) {
-        if (MBCAP_E.name.equalsIgnoreCase(name)) {
-            return MBCAP_E;
-        }
-        if (MBCAP_I.name.equalsIgnoreCase(name)) {
-            return MBCAP_I;
+        for (MbcapParams p : new MbcapParams[] {MBCAP_E, MBCAP_I, MBCAP_E_PLUS}) {
+            if (p.name.equalsIgnoreCase(name)) {
+                return p;
+            }
         }
         throw new IllegalArgumentException("unknown preset '" + name
-                + "': use MBCAP-e or MBCAP-i");
+                + "': use MBCAP-e, MBCAP-i or MBCAP-e+");
     }
 
     /**

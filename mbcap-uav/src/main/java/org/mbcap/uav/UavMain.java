@@ -76,7 +76,7 @@ public final class UavMain implements Callable<Integer> {
                     + "interfaces. Higher ids have priority.")
     private String id;
 
-    @Option(names = "--protocol", defaultValue = "mbcap-e", paramLabel = "mbcap-e|mbcap-i",
+    @Option(names = "--protocol", defaultValue = "mbcap-e", paramLabel = "mbcap-e|mbcap-i|mbcap-e+",
             description = "The protocol preset (default mbcap-e).")
     private String protocol;
 

@@ -68,7 +68,7 @@ public final class BenchCommand implements Callable<Integer> {
                     + "${DEFAULT-VALUE}; 0: none).")
     private double warmup;
 
-    @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|none",
+    @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|mbcap-e+|none",
             defaultValue = "mbcap-e", description = "Protocol (default: ${DEFAULT-VALUE}).")
     private String protocol;
 

@@ -83,7 +83,7 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--demo", description = "Fly the built-in demo scenario instead.")
     private boolean demo;
 
-    @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|none",
+    @Option(names = "--protocol", paramLabel = "mbcap-e|mbcap-i|mbcap-e+|none",
             description = "Override the scenario's protocol.")
     private String protocol;
 

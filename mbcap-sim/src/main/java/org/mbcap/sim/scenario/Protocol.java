@@ -10,6 +10,8 @@ public enum Protocol {
     MBCAP_E("mbcap-e"),
     /** The original protocol the paper compares against. */
     MBCAP_I("mbcap-i"),
+    /** MBCAP-e extended for conflicts among more than two UAVs (issue 20). */
+    MBCAP_E_PLUS("mbcap-e+"),
     /** No protocol: the missions flown blind, for the reference flight times and collisions. */
     NONE("none");
 
@@ -29,11 +31,12 @@ public enum Protocol {
         return switch (this) {
             case MBCAP_E -> Optional.of(MbcapParams.MBCAP_E);
             case MBCAP_I -> Optional.of(MbcapParams.MBCAP_I);
+            case MBCAP_E_PLUS -> Optional.of(MbcapParams.MBCAP_E_PLUS);
             case NONE -> Optional.empty();
         };
     }
 
-    /** Parses "mbcap-e", "mbcap-i" or "none", in any case. */
+    /** Parses "mbcap-e", "mbcap-i", "mbcap-e+" or "none", in any case. */
     public static Optional<Protocol> parse(String text) {
         String t = text.trim().toLowerCase(Locale.ROOT);
         for (Protocol p : values()) {
