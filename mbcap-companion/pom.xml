@@ -11,6 +11,11 @@
 
   <artifactId>mbcap-companion</artifactId>
   <name>mbcap-companion</name>
+  <properties>
+    <!-- Two test JVMs: ReplayAndQuitTest (75 s) and FleetFlowTest (37 s) fly real-time
+         fleets and wait on real clocks, not on the CPU; each picks its own UDP port. -->
+    <surefire.forkCount>2</surefire.forkCount>
+  </properties>
   <description>The fleet controller CLI: discover, watch and command MBCAP UAVs.</description>
 
   <dependencies>
