@@ -87,23 +87,24 @@ final class MavlinkFlight {
     private volatile boolean landed;
     private RunRecorder recorder;
 
-    MavlinkFlight(int index, UavSetup setup, Mission mission, ViaMavlinkSimulation.Fleet fleet,
-            Clock clock, UtmProjection projection, int trackEvery, RunStop stop,
+    MavlinkFlight(int index, UavSetup setup, Mission mission,
+            ViaMavlinkSimulation.Autopilots autopilots, Clock clock, UtmProjection projection,
+            int trackEvery, RunStop stop,
             Consumer<String> log, double startupTimeout) {
         this.trackEvery = trackEvery;
         this.stop = stop;
         this.log = log;
         this.startupTimeout = startupTimeout;
-        this.meter = fleet.meter();
+        this.meter = autopilots.meter();
         this.setup = setup;
         this.mission = mission;
         this.clock = clock;
-        this.sitl = fleet.copter(index);
+        this.sitl = autopilots.copter(index);
         MavlinkCopterConfig config = MavlinkCopterConfig.DEFAULTS.withProjection(
                 projection);
         this.copter = new MavlinkCopter(LinkSpecParser.parse("tcp:127.0.0.1:"
-                + fleet.port(index)), config, clock);
-        this.port = fleet.port(index);
+                + autopilots.port(index)), config, clock);
+        this.port = autopilots.port(index);
     }
 
     UavSetup setup() {

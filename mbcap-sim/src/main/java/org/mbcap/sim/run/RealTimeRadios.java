@@ -6,12 +6,18 @@ import java.net.DatagramSocket;
 import java.net.InetAddress;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.BooleanSupplier;
+import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.net.DatagramSource;
 import org.mbcap.net.Radio;
 import org.mbcap.net.UdpBroadcastRadio;
+import org.mbcap.runtime.Clock;
+import org.mbcap.sim.engine.EventScheduler;
+import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.radio.Channel;
+import org.mbcap.sim.radio.ChannelConfig;
 import org.mbcap.sim.radio.ChannelStats;
 import org.mbcap.sim.radio.ReceiveQueue;
 
@@ -19,7 +25,8 @@ import org.mbcap.sim.radio.ReceiveQueue;
  * The UAVs' radios of one real-time run ({@link RealTimeSimulation}, {@link
  * ViaMavlinkSimulation}): real UDP broadcast on loopback, one free port for the fleet, or the
  * simulated channel, which the UAVs' threads and the channel's own thread share under one
- * lock.
+ * lock. That thread ({@link #drive}) keeps the channel's virtual clock in step with the run's
+ * clock.
  */
 final class RealTimeRadios {
 
@@ -29,19 +36,21 @@ final class RealTimeRadios {
 
     private final boolean udp;
     private final Channel channel;
-    private final Object channelLock;
+    private final EventScheduler channelClock = new EventScheduler(0);
+    private final Object channelLock = new Object();
     private final InetAddress loopback;
     private final int port;
     private final List<AutoCloseable> opened = new ArrayList<>();
+    private Thread driver;
 
     /**
-     * Radios over UDP on {@code udpPort} (0: a free one) if {@code udp}, else over {@code
-     * channel}, guarded by {@code lock}.
+     * Radios over UDP on {@code udpPort} (0: a free one) if {@code udp}, else over a simulated
+     * channel as {@code spec} says, its randomness drawn from {@code streams}.
      */
-    RealTimeRadios(boolean udp, int udpPort, Channel channel, Object lock) throws IOException {
+    RealTimeRadios(boolean udp, int udpPort, ChannelConfig spec, RandomStreams streams)
+            throws IOException {
         this.udp = udp;
-        this.channel = channel;
-        this.channelLock = lock;
+        this.channel = new Channel(spec, channelClock, streams);
         this.loopback = InetAddress.getByName("127.255.255.255");
         this.port = udp ? (udpPort != 0 ? udpPort : freePort()) : 0;
     }
@@ -64,9 +73,50 @@ final class RealTimeRadios {
         return new Attached(radio, queue);
     }
 
-    /** Returns every radio opened, to close at the end of the run. */
-    List<AutoCloseable> opened() {
-        return opened;
+    /**
+     * Starts the channel's thread, if the radios are on the simulated channel and any was
+     * opened: until {@code stop} says so, it runs the channel up to the time of {@code clock}
+     * since {@code t0}, 1 ms of wall time at a time.
+     */
+    void drive(Clock clock, long t0, BooleanSupplier stop) {
+        if (udp || opened.isEmpty()) {
+            return;
+        }
+        driver = new Thread(() -> {
+            while (!stop.getAsBoolean()) {
+                synchronized (channelLock) {
+                    channelClock.runUntil(Math.max(channelClock.now(), clock.nanoTime() - t0));
+                }
+                try {
+                    Thread.sleep(1);
+                } catch (InterruptedException e) {
+                    return;
+                }
+            }
+        }, "sim-channel");
+        driver.setDaemon(true);
+        driver.start();
+    }
+
+    /**
+     * Closes every radio opened, telling {@code failure} of each that cannot be closed, and
+     * waits up to 1 s for the channel's thread, whose stop must have been asked for.
+     */
+    void close(Consumer<Exception> failure) {
+        for (AutoCloseable r : opened) {
+            try {
+                r.close();
+            } catch (Exception e) {
+                failure.accept(e);
+            }
+        }
+        if (driver != null) {
+            try {
+                driver.join(1000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
     }
 
     /** Returns the run's channel counters, {@code seconds} into it. */

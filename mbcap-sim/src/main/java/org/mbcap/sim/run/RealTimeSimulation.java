@@ -11,10 +11,6 @@ import java.util.concurrent.TimeUnit;
 import org.mbcap.control.AgentSetup;
 import org.mbcap.control.ControlAgent;
 import org.mbcap.control.ControlEndpoint;
-import org.mbcap.copter.FlightMode;
-import org.mbcap.net.DatagramSource;
-import org.mbcap.net.Radio;
-import org.mbcap.protocol.MbcapParams;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
@@ -22,17 +18,14 @@ import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.SynchronizedCopter;
 import org.mbcap.sim.copter.VehicleProfile;
 import org.mbcap.sim.copter.VirtualCopter;
-import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.fleet.BeaconKeys;
 import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.fleet.RunRecorder;
 import org.mbcap.sim.fleet.SimUav;
-import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.scenario.ControlSettings;
 import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.Scenario;
-import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 
 /**
@@ -48,7 +41,7 @@ import org.mbcap.sim.world.UavSetup;
 public final class RealTimeSimulation {
 
     private static final long PHYSICS_PERIOD = 20_000_000L;
-    private static final long MONITOR_PERIOD = 100_000_000L;
+    private static final long MONITOR_PERIOD = FleetWiring.MONITOR_PERIOD;
 
     private final Scenario scenario;
     private final RunOptions options;
@@ -94,28 +87,20 @@ public final class RealTimeSimulation {
 
     /** Flies the scenario in real time and returns the result. */
     public SimulationResult run() throws IOException {
-        MbcapParams params = scenario.params().orElse(null);
-        RandomStreams streams = new RandomStreams(scenario.seed());
         long t0 = clock.nanoTime();
-        options.eventLog().ifPresent(l -> l.rebase(t0));
         Map<Long, SynchronizedCopter> byId = new ConcurrentHashMap<>();
-        RunRecorder recorder = new RunRecorder(options.eventLog(), t0,
+        FleetWiring fleet = new FleetWiring(scenario, options, t0,
                 u -> byId.get(u.id()).truePosition());
-        List<UavSetup> setups = FleetBuilder.build(scenario);
-        List<SimUav> uavs = new ArrayList<>();
         List<SynchronizedCopter> copters = new ArrayList<>();
+        List<UavSetup> setups = fleet.setups();
+        RandomStreams streams = fleet.streams();
         List<ThreadedRunner> runners = new ArrayList<>();
-        Object channelLock = new Object();
-        EventScheduler channelClock = new EventScheduler(0);
-        Channel channel = new Channel(scenario.channel(), channelClock, streams);
-        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, channel, channelLock);
-        long[] ids = new long[setups.size()];
+        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, scenario.channel(), streams);
         StartGate gate = new StartGate(setups.size(), clock, t0,
                 control.map(ControlSettings::waitStart).orElse(false));
         List<ControlAgent> agents = new ArrayList<>();
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
-            ids[i] = s.id();
             VehicleProfile vehicle = scenario.vehicle();
             CopterConfig config = vehicle.defaults().withWpSpeed(s.speed());
             VirtualCopter vc = new VirtualCopter(s.id(), vehicle, config, s.copterMission(),
@@ -124,56 +109,32 @@ public final class RealTimeSimulation {
             SynchronizedCopter copter = new SynchronizedCopter(vc);
             copters.add(copter);
             byId.put(s.id(), copter);
-            if (params == null) {
-                uavs.add(new SimUav(s, vc, null));
-                addAgent(agents, s, copter, null, gate, i);
-                continue;
+            UavNode node = null;
+            if (fleet.params().isPresent()) {
+                RealTimeRadios.Attached attached = radios.attach(s.id(), copter::truePosition);
+                node = fleet.node(i, copter, attached.radio(), BeaconKeys.of(scenario, streams,
+                        s.id(), control));
+                runners.add(new ThreadedRunner(node, clock, attached.source()));
             }
-            SimUav[] self = new SimUav[1];
-            RealTimeRadios.Attached attached = radios.attach(s.id(), copter::truePosition);
-            Radio radio = attached.radio();
-            DatagramSource source = attached.source();
-            UavNode node = new UavNode(s.id(), params, copter, radio, s.flightPlan(), s.speed(),
-                    e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario, streams,
-                    s.id(), control));
-            self[0] = new SimUav(s, vc, node);
-            uavs.add(self[0]);
-            runners.add(new ThreadedRunner(node, clock, source));
+            fleet.add(i, vc, node);
             addAgent(agents, s, copter, node, gate, i);
         }
-        CollisionMonitor monitor = CollisionMonitor.paper(ids);
-        monitor.onClose(recorder::onCollision);
-        Physics physics = new Physics(uavs, copters, monitor, recorder, t0, gate);
-        Thread channelThread = new Thread(() -> driveChannel(channelClock, channelLock, t0,
-                physics), "sim-channel");
-        channelThread.setDaemon(true);
+        Physics physics = new Physics(fleet, copters, t0, gate);
         long wallStart = System.nanoTime();
         Optional<ControlEndpoint> endpoint = control.map(c -> ControlEndpoint.start(c.socket(),
                 agents, clock));
         runners.forEach(ThreadedRunner::start);
-        if (!udp && params != null) {
-            channelThread.start();
-        }
+        radios.drive(clock, t0, physics::done);
         boolean interrupted = physics.runUntilDone(Math.round(scenario.timeLimit() * 1e9));
         endpoint.ifPresent(ControlEndpoint::close);
         for (ThreadedRunner r : runners) {
             r.close();
         }
-        for (AutoCloseable r : radios.opened()) {
-            try {
-                r.close();
-            } catch (Exception e) {
-                throw new IllegalStateException("cannot close a radio", e);
-            }
-        }
-        try {
-            channelThread.join(1000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-        double t = recorder.seconds(clock.nanoTime());
-        return SimulationResult.close(scenario, uavs, monitor, radios.stats(t),
-                recorder.markers(), t, wallStart, interrupted, 0);
+        radios.close(e -> {
+            throw new IllegalStateException("cannot close a radio", e);
+        });
+        double t = fleet.recorder().seconds(clock.nanoTime());
+        return fleet.close(radios.stats(t), t, wallStart, interrupted, 0);
     }
 
     /** Adds the control agent of UAV {@code s} (index {@code i}) when the run has control. */
@@ -188,24 +149,21 @@ public final class RealTimeSimulation {
 
     /** The physics thread's work: motion, telemetry, take-offs, the collision monitor. */
     private final class Physics {
+        private final FleetWiring fleet;
         private final List<SimUav> uavs;
         private final List<SynchronizedCopter> copters;
-        private final CollisionMonitor monitor;
         private final RunRecorder recorder;
-        private final long t0;
         private final StartGate gate;
         private final long[] nextTelemetry;
         private final boolean[] started;
         private final boolean[] flown;
         private volatile boolean done;
 
-        Physics(List<SimUav> uavs, List<SynchronizedCopter> copters, CollisionMonitor monitor,
-                RunRecorder recorder, long t0, StartGate gate) {
-            this.uavs = uavs;
+        Physics(FleetWiring fleet, List<SynchronizedCopter> copters, long t0, StartGate gate) {
+            this.fleet = fleet;
+            this.uavs = fleet.uavs();
             this.copters = copters;
-            this.monitor = monitor;
-            this.recorder = recorder;
-            this.t0 = t0;
+            this.recorder = fleet.recorder();
             this.gate = gate;
             this.nextTelemetry = new long[uavs.size()];
             this.started = new boolean[uavs.size()];
@@ -215,6 +173,11 @@ public final class RealTimeSimulation {
                 // synchronised.
                 nextTelemetry[i] = t0 + (250_000_000L * i) / Math.max(1, uavs.size());
             }
+        }
+
+        /** Tells whether the run is over: the channel's thread stops then. */
+        boolean done() {
+            return done;
         }
 
         /** Runs until every UAV finished, the time limit, or an interruption (true). */
@@ -259,16 +222,14 @@ public final class RealTimeSimulation {
                         SynchronizedCopter c = copters.get(i);
                         boolean air = c.armed() && !c.landed();
                         flown[i] |= air;
-                        monitor.place(i, c.truePosition(), air, c.mode() == FlightMode.LAND
-                                || uavs.get(i).setup().flightPlan()
-                                        .isFinished(c.lastReachedSeq()));
+                        fleet.place(i, c.truePosition(), air, c.mode(), c.lastReachedSeq());
                         SimUav u = uavs.get(i);
                         if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
                             u.finished(recorder.seconds(now));
                             recorder.record(now, u.id(), "finished");
                         }
                     }
-                    monitor.check(recorder.seconds(now));
+                    fleet.check(now);
                 }
                 if (now >= nextPoll) {
                     nextPoll += 1_000_000_000L;
@@ -293,9 +254,7 @@ public final class RealTimeSimulation {
                                 && !grounded(i) ? 1 : 0;
                     }
                     int flying = airborne;
-                    options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(), 1.0,
-                            monitor.count(CollisionMonitor.Severity.SOFT, false),
-                            monitor.count(CollisionMonitor.Severity.HARD, false), flying));
+                    fleet.progress(s, 1.0, flying);
                 }
                 sleepUntil(now + PHYSICS_PERIOD);
             }
@@ -311,16 +270,6 @@ public final class RealTimeSimulation {
             }
             SynchronizedCopter c = copters.get(i);
             return c.landed() && !c.armed();
-        }
-    }
-
-    /** Keeps the channel's virtual clock in step with the wall clock, 1 ms at a time. */
-    private void driveChannel(EventScheduler scheduler, Object lock, long t0, Physics physics) {
-        while (!physics.done) {
-            synchronized (lock) {
-                scheduler.runUntil(Math.max(scheduler.now(), clock.nanoTime() - t0));
-            }
-            sleepUntil(clock.nanoTime() + 1_000_000L);
         }
     }
 

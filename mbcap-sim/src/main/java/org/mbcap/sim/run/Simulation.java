@@ -1,6 +1,5 @@
 package org.mbcap.sim.run;
 
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
@@ -13,10 +12,8 @@ import org.mbcap.beacon.DecodeResult;
 import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.Copter;
-import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.protocol.MbcapParams;
-import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.Listener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
@@ -28,15 +25,12 @@ import org.mbcap.sim.engine.Phase;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.faults.FaultInjector;
 import org.mbcap.sim.fleet.BeaconKeys;
-import org.mbcap.sim.fleet.FleetBuilder;
-import org.mbcap.sim.fleet.RunRecorder;
 import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.radio.Endpoint;
 import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.FaultSpec;
 import org.mbcap.sim.scenario.Scenario;
-import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 
 /**
@@ -50,18 +44,17 @@ import org.mbcap.sim.world.UavSetup;
 public final class Simulation {
 
     /** Ground truth is checked for collisions this often [ns]. */
-    public static final long MONITOR_PERIOD = 100_000_000L;
+    public static final long MONITOR_PERIOD = FleetWiring.MONITOR_PERIOD;
     private static final long SECOND = 1_000_000_000L;
 
     private final Scenario scenario;
     private final RunOptions options;
     private final EventScheduler scheduler = new EventScheduler(0);
+    private final FleetWiring fleet;
     private final RandomStreams streams;
-    private final List<SimUav> uavs = new ArrayList<>();
+    private final List<SimUav> uavs;
     private final Map<Long, SimUav> byId = new HashMap<>();
-    private final RunRecorder recorder;
     private final Channel channel;
-    private final CollisionMonitor monitor;
     private final BeaconCodec codec;
     private final RepeatFilter repeats;
     private final Inbox inbox;
@@ -83,19 +76,16 @@ public final class Simulation {
     public Simulation(Scenario scenario, RunOptions options) {
         this.scenario = scenario;
         this.options = options;
-        this.streams = new RandomStreams(scenario.seed());
-        this.recorder = new RunRecorder(options.eventLog(), 0, u -> u.copter().truePosition());
-        MbcapParams params = scenario.params().orElse(null);
+        this.fleet = new FleetWiring(scenario, options, 0, u -> u.copter().truePosition());
+        this.streams = fleet.streams();
+        this.uavs = fleet.uavs();
+        MbcapParams params = fleet.params().orElse(null);
         this.codec = params == null ? null : new BeaconCodec(params.pointEncoding());
         this.repeats = codec == null ? null : new RepeatFilter(codec);
         this.channel = new Channel(scenario.channel(), scheduler, streams);
-        List<UavSetup> setups = FleetBuilder.build(scenario);
+        List<UavSetup> setups = fleet.setups();
         this.inbox = new Inbox(setups.size());
-        long[] ids = new long[setups.size()];
-        for (int i = 0; i < setups.size(); i++) {
-            ids[i] = setups.get(i).id();
-        }
-        this.faults = new FaultInjector(scenario.faults(), ids, streams);
+        this.faults = new FaultInjector(scenario.faults(), fleet.ids(), streams);
         this.faulty = !scenario.faults().isNone();
         boolean anyVerifies = false;
         int attached = 0;
@@ -106,26 +96,19 @@ public final class Simulation {
             VirtualCopter copter = new VirtualCopter(s.id(), vehicle, config, s.copterMission(),
                     scenario.wind(), scenario.gpsError(), streams.stream("gps", s.id()), 0);
             CopterParams.apply(scenario.copterParams(), copter);
-            UavNode node = null;
             SimUav uav;
             if (params != null && !faults.nonCooperative(s.id())) {
-                SimUav[] self = new SimUav[1];
                 int index = i;
-                ProtocolListener events = e -> {
-                    recorder.onProtocolEvent(self[0], e);
-                    faults.onProtocolEvent(e);
-                };
                 long id = s.id();
                 Copter seen = scenario.faults().linkDrop().filter(o -> o.uav() == id).isPresent()
                         ? new LinkOutageCopter(copter, () -> faults.linkUp(id, scheduler.now()))
                         : copter;
-                node = new UavNode(s.id(), params, seen, (d, o, l) -> {
+                UavNode node = fleet.node(i, seen, (d, o, l) -> {
                     if (!faulty || faults.maySend(index, scheduler.now())) {
-                        self[0].radio().orElseThrow().broadcast(d, o, l);
+                        uavs.get(index).radio().orElseThrow().broadcast(d, o, l);
                     }
-                }, s.flightPlan(), s.speed(), events, BeaconKeys.of(scenario, streams, s.id()));
-                uav = new SimUav(s, copter, node);
-                self[0] = uav;
+                }, BeaconKeys.of(scenario, streams, s.id()), faults::onProtocolEvent);
+                uav = fleet.add(i, copter, node);
                 UavNode verifying = node.listener().verifies() ? node : null;
                 anyVerifies |= verifying != null;
                 attached++;
@@ -133,9 +116,8 @@ public final class Simulation {
                         (from, data, len, now) -> deliver(verifying, index, from, data, len,
                                 now)));
             } else {
-                uav = new SimUav(s, copter, null);
+                uav = fleet.add(i, copter, null);
             }
-            uavs.add(uav);
             byId.put(s.id(), uav);
         }
         scenario.faults().spoofer().ifPresent(this::attachSpoofer);
@@ -145,8 +127,6 @@ public final class Simulation {
         if (batched) {
             channel.deliverFramesTo(this::takeFrame);
         }
-        this.monitor = CollisionMonitor.paper(ids);
-        monitor.onClose(recorder::onCollision);
         schedule(params);
     }
 
@@ -211,7 +191,7 @@ public final class Simulation {
         }
         u.tookOff(seconds(now));
         flying++;
-        recorder.record(now, u.id(), "takeoff");
+        fleet.recorder().record(now, u.id(), "takeoff");
     }
 
     /**
@@ -333,18 +313,15 @@ public final class Simulation {
         for (int i = 0; i < uavs.size(); i++) {
             SimUav u = uavs.get(i);
             VirtualCopter c = u.copter();
-            // Landing as the reference's detector counts it (§7.5): in LAND, or past the last
-            // waypoint on the way down; the protocol is off then (paper §4.4).
-            monitor.place(i, c.truePosition(), c.armed() && !c.landed(),
-                    c.mode() == FlightMode.LAND
-                            || u.setup().flightPlan().isFinished(c.lastReachedSeq()));
+            fleet.place(i, c.truePosition(), c.armed() && !c.landed(), c.mode(),
+                    c.lastReachedSeq());
             if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
                 u.finished(t);
                 flying--;
-                recorder.record(now, u.id(), "finished");
+                fleet.recorder().record(now, u.id(), "finished");
             }
         }
-        monitor.check(t);
+        fleet.check(now);
         if (faulty) {
             faults.observe(now, uavs);
         }
@@ -362,10 +339,7 @@ public final class Simulation {
             if (wall - lastProgress > 2 * SECOND) {
                 lastProgress = wall;
                 double wallSeconds = (wall - wallStart) / 1e9;
-                options.progress().get().report(seconds(now), scenario.timeLimit(),
-                        seconds(now) / Math.max(wallSeconds, 1e-9),
-                        monitor.count(CollisionMonitor.Severity.SOFT, false),
-                        monitor.count(CollisionMonitor.Severity.HARD, false), flying);
+                fleet.progress(seconds(now), seconds(now) / Math.max(wallSeconds, 1e-9), flying);
             }
         }
     }
@@ -381,11 +355,10 @@ public final class Simulation {
             int index = i;
             uavs.get(i).node().ifPresent(n -> n.receive(l -> inbox.drainTo(index, l)));
         }
-        return SimulationResult.close(scenario, uavs, monitor, channel.stats(),
-                recorder.markers(), t, wallStart, interrupted, scheduler.executed());
+        return fleet.close(channel.stats(), t, wallStart, interrupted, scheduler.executed());
     }
 
     private double seconds(long nanos) {
-        return recorder.seconds(nanos);
+        return fleet.recorder().seconds(nanos);
     }
 }

@@ -15,23 +15,14 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.function.IntFunction;
 import java.util.function.IntUnaryOperator;
-import org.mbcap.copter.FlightMode;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.Mission;
-import org.mbcap.net.DatagramSource;
-import org.mbcap.net.Radio;
-import org.mbcap.protocol.MbcapParams;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
-import org.mbcap.sim.engine.EventScheduler;
-import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.fleet.BeaconKeys;
 import org.mbcap.sim.fleet.FleetBuilder;
-import org.mbcap.sim.fleet.RunRecorder;
-import org.mbcap.sim.fleet.SimUav;
-import org.mbcap.sim.radio.Channel;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.UavSpec;
 import org.mbcap.sim.sitl.GeoFrame;
@@ -40,7 +31,6 @@ import org.mbcap.sim.sitl.SitlCopter;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlProcesses;
 import org.mbcap.sim.sitl.SitlServer;
-import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
 import org.mbcap.uav.mavlink.AutopilotClock;
@@ -70,7 +60,7 @@ import org.mbcap.uav.mavlink.MavlinkCopter;
  */
 public final class ViaMavlinkSimulation {
 
-    private static final long MONITOR_PERIOD = 100_000_000L;
+    private static final long MONITOR_PERIOD = FleetWiring.MONITOR_PERIOD;
     private static final long SAMPLE_PERIOD = 250_000_000L;
     private static final long POLL_PERIOD = 1_000_000_000L;
 
@@ -146,16 +136,17 @@ public final class ViaMavlinkSimulation {
      */
     public SimulationResult run() throws IOException {
         List<HomeLocation> homes = homes(scenario);
-        Fleet fleet = via.sitlBinary().isPresent() ? processes(homes) : inProcess(homes);
+        Autopilots autopilots = via.sitlBinary().isPresent() ? processes(homes)
+                : inProcess(homes);
         try {
-            return fly(fleet);
+            return fly(autopilots);
         } finally {
             stop.request("the end of the run");
-            fleet.close();
+            autopilots.close();
         }
     }
 
-    private Fleet inProcess(List<HomeLocation> homes) throws IOException {
+    private Autopilots inProcess(List<HomeLocation> homes) throws IOException {
         List<Long> ids = scenario.uavs().stream().map(UavSpec::id).sorted().toList();
         Set<Integer> unarmable = new TreeSet<>();
         for (long id : via.unarmable()) {
@@ -169,12 +160,12 @@ public final class ViaMavlinkSimulation {
                 via.speedup(), InetAddress.getLoopbackAddress(), via.basePort(), via.log())
                 .withFirmware(via.firmware(), via.bootScale()).withUnarmable(unarmable),
                 Clock.system());
-        return new Fleet(server.clock(), new AutopilotClock(Clock.system(), via.speedup()),
+        return new Autopilots(server.clock(), new AutopilotClock(Clock.system(), via.speedup()),
                 i -> server.port(i), i -> Optional.of(server.copter(i)), server::close,
                 "in-process SITL copters (" + via.firmware().id() + ")");
     }
 
-    private Fleet processes(List<HomeLocation> homes) throws IOException {
+    private Autopilots processes(List<HomeLocation> homes) throws IOException {
         SitlProcesses p = SitlProcesses.start(via.sitlBinary().orElseThrow(), homes,
                 via.speedup(), via.sitlDefaults(), via.workDir(),
                 SitlProcesses.firstInstance(via.basePort()));
@@ -185,79 +176,59 @@ public final class ViaMavlinkSimulation {
         }
         // The processes keep what time they can: the run follows their clocks, not the asked.
         AutopilotClock clock = new AutopilotClock(Clock.system(), via.speedup());
-        return new Fleet(clock, clock, p::port, i -> Optional.empty(), p::close,
+        return new Autopilots(clock, clock, p::port, i -> Optional.empty(), p::close,
                 "arducopter SITL processes");
     }
 
-    private SimulationResult fly(Fleet fleet) throws IOException {
-        MbcapParams params = scenario.params().orElse(null);
-        Clock clock = fleet.clock;
-        RandomStreams streams = new RandomStreams(scenario.seed());
+    private SimulationResult fly(Autopilots autopilots) throws IOException {
+        Clock clock = autopilots.clock;
         long t0 = clock.nanoTime();
-        options.eventLog().ifPresent(l -> l.rebase(t0));
-        List<UavSetup> setups = FleetBuilder.build(scenario);
+        Map<Long, MavlinkFlight> byId = new HashMap<>();
+        FleetWiring fleet = new FleetWiring(scenario, options, t0,
+                u -> byId.get(u.id()).truth().position());
+        List<UavSetup> setups = fleet.setups();
         Map<Long, UavSpec> specs = new HashMap<>();
         scenario.uavs().forEach(u -> specs.put(u.id(), u));
         List<MavlinkFlight> flights = new ArrayList<>();
-        Map<Long, MavlinkFlight> byId = new HashMap<>();
-        RunRecorder recorder = new RunRecorder(options.eventLog(), t0,
-                u -> byId.get(u.id()).truth().position());
-        Object channelLock = new Object();
-        EventScheduler channelClock = new EventScheduler(0);
-        Channel channel = new Channel(scenario.channel(), channelClock, streams);
-        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, channel, channelLock);
+        RealTimeRadios radios = new RealTimeRadios(udp, udpPort, scenario.channel(),
+                fleet.streams());
         StringBuilder ports = new StringBuilder();
         for (int i = 0; i < setups.size(); i++) {
             UavSetup s = setups.get(i);
-            MavlinkFlight f = new MavlinkFlight(i, s, specs.get(s.id()).mission(), fleet, clock,
-                    FleetBuilder.projection(scenario), options.trackEvery(), stop, via.log(),
-                    via.startupTimeout());
+            MavlinkFlight f = new MavlinkFlight(i, s, specs.get(s.id()).mission(), autopilots,
+                    clock, FleetBuilder.projection(scenario), options.trackEvery(), stop,
+                    via.log(), via.startupTimeout());
             flights.add(f);
             byId.put(s.id(), f);
             ports.append(i == 0 ? "" : ", ").append("UAV ").append(s.id()).append(" on tcp:")
-                    .append("127.0.0.1:").append(fleet.port(i));
+                    .append("127.0.0.1:").append(autopilots.port(i));
         }
         via.log().accept(String.format(Locale.ROOT, "via MAVLink (real time%s): %s; %s",
-                via.speedup() == 1 ? "" : ", " + via.speedup() + "x", fleet.description,
+                via.speedup() == 1 ? "" : ", " + via.speedup() + "x", autopilots.description,
                 ports));
         List<ThreadedRunner> runners = new ArrayList<>();
-        Thread channelThread = null;
         long wallStart = System.nanoTime();
         boolean interrupted = false;
-        CollisionMonitor monitor;
         try {
-            for (MavlinkFlight f : flights) {
-                if (params == null) {
-                    f.attach(new SimUav(f.setup(), f.model(), null), null);
+            for (int i = 0; i < flights.size(); i++) {
+                MavlinkFlight f = flights.get(i);
+                if (fleet.params().isEmpty()) {
+                    f.attach(fleet.add(i, f.model(), null), null);
                     continue;
                 }
                 RealTimeRadios.Attached attached = radios.attach(f.setup().id(),
                         () -> f.truth().position());
-                Radio radio = attached.radio();
-                DatagramSource source = attached.source();
-                SimUav[] self = new SimUav[1];
-                UavNode node = new UavNode(f.setup().id(), params, f.copter(), radio,
-                        f.setup().flightPlan(), f.setup().speed(),
-                        e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario,
-                        streams, f.setup().id()));
-                self[0] = new SimUav(f.setup(), f.model(), node);
-                f.attach(self[0], new ThreadedRunner(node, clock, source));
+                UavNode node = fleet.node(i, f.copter(), attached.radio(),
+                        BeaconKeys.of(scenario, fleet.streams(), f.setup().id()));
+                f.attach(fleet.add(i, f.model(), node), new ThreadedRunner(node, clock,
+                        attached.source()));
             }
-            long[] ids = setups.stream().mapToLong(UavSetup::id).toArray();
-            monitor = CollisionMonitor.paper(ids);
-            monitor.onClose(recorder::onCollision);
             CountDownLatch ready = new CountDownLatch(flights.size());
             long[] release = {0};
             for (MavlinkFlight f : flights) {
-                f.start(ready, release, recorder);
+                f.start(ready, release, fleet.recorder());
             }
-            if (!udp && params != null) {
-                Thread t = new Thread(() -> driveChannel(clock, channelClock, channelLock, t0),
-                        "sim-channel");
-                t.setDaemon(true);
-                t.start();
-                channelThread = t;
-            }
+            radios.drive(clock, t0, stop::requested);
             interrupted = awaitReady(flights, ready);
             if (!interrupted) {
                 synchronized (release) {
@@ -271,7 +242,7 @@ public final class ViaMavlinkSimulation {
                         });
                     }
                 }
-                interrupted = watch(flights, monitor, recorder, clock, release[0]);
+                interrupted = watch(flights, fleet, clock, release[0]);
             }
         } finally {
             stop.request("the end of the run");
@@ -286,37 +257,23 @@ public final class ViaMavlinkSimulation {
                     f.checkLinkAtTheEnd();
                 }
             }
-            for (AutoCloseable r : radios.opened()) {
-                try {
-                    r.close();
-                } catch (Exception e) {
-                    via.log().accept("cannot close a radio: " + e.getMessage());
-                }
-            }
+            radios.close(e -> via.log().accept("cannot close a radio: " + e.getMessage()));
             for (MavlinkFlight f : flights) {
                 report(f.closeCopter());
             }
-            if (channelThread != null) {
-                try {
-                    channelThread.join(1000);
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            }
         }
-        double t = recorder.seconds(clock.nanoTime());
-        List<SimUav> uavs = flights.stream().map(MavlinkFlight::uav).toList();
-        return SimulationResult.close(scenario, uavs, monitor, radios.stats(t),
-                recorder.markers(), t, wallStart, interrupted, 0).withPace(pace(fleet));
+        double t = fleet.recorder().seconds(clock.nanoTime());
+        return fleet.close(radios.stats(t), t, wallStart, interrupted, 0)
+                .withPace(pace(autopilots));
     }
 
     /** What the autopilots' clocks really ran at, against the speed-up asked for. */
-    private SimulationResult.Pace pace(Fleet fleet) {
+    private SimulationResult.Pace pace(Autopilots autopilots) {
         Map<Long, Double> perUav = new TreeMap<>();
-        fleet.meter.measuredRates().forEach((id, rate) -> perUav.put((Long) id, rate));
-        double achieved = fleet.meter.measuredRate().orElse(Double.NaN);
+        autopilots.meter.measuredRates().forEach((id, rate) -> perUav.put((Long) id, rate));
+        double achieved = autopilots.meter.measuredRate().orElse(Double.NaN);
         return new SimulationResult.Pace(via.speedup(), achieved, perUav,
-                fleet.clock == fleet.meter);
+                autopilots.clock == autopilots.meter);
     }
 
     /**
@@ -346,8 +303,8 @@ public final class ViaMavlinkSimulation {
     }
 
     /** The monitor loop: tracks, collisions, the end of the run; true if interrupted. */
-    private boolean watch(List<MavlinkFlight> flights, CollisionMonitor monitor,
-            RunRecorder recorder, Clock clock, long release) {
+    private boolean watch(List<MavlinkFlight> flights, FleetWiring fleet, Clock clock,
+            long release) {
         int n = flights.size();
         long limit = Math.round(scenario.timeLimit() * 1e9);
         long nextMonitor = clock.nanoTime();
@@ -358,18 +315,16 @@ public final class ViaMavlinkSimulation {
             if (now >= nextSample) {
                 nextSample += SAMPLE_PERIOD;
                 for (MavlinkFlight f : flights) {
-                    f.sample(recorder.seconds(now));
+                    f.sample(fleet.recorder().seconds(now));
                 }
             }
             if (now >= nextMonitor) {
                 nextMonitor += MONITOR_PERIOD;
                 for (int i = 0; i < n; i++) {
                     MavlinkFlight.Truth s = flights.get(i).truth();
-                    monitor.place(i, s.position(), s.air(), s.mode() == FlightMode.LAND
-                            || flights.get(i).setup().flightPlan()
-                                    .isFinished(s.lastReachedSeq()));
+                    fleet.place(i, s.position(), s.air(), s.mode(), s.lastReachedSeq());
                 }
-                monitor.check(recorder.seconds(now));
+                fleet.check(now);
             }
             if (now >= nextPoll) {
                 nextPoll += POLL_PERIOD;
@@ -380,24 +335,11 @@ public final class ViaMavlinkSimulation {
                     stop.request("an interruption");
                     return true;
                 }
-                double s = recorder.seconds(now);
-                options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(),
-                        via.speedup(), monitor.count(CollisionMonitor.Severity.SOFT, false),
-                        monitor.count(CollisionMonitor.Severity.HARD, false),
-                        (int) flights.stream().filter(f -> !f.ended()).count()));
+                fleet.progress(fleet.recorder().seconds(now), via.speedup(),
+                        (int) flights.stream().filter(f -> !f.ended()).count());
             }
             long next = Math.min(nextSample, Math.min(nextMonitor, nextPoll));
             sleepWall(Math.max(1, clock.wallNanos(next - clock.nanoTime()) / 1_000_000));
-        }
-    }
-
-    /** Keeps the channel's virtual clock in step with the vehicles' clock. */
-    private void driveChannel(Clock clock, EventScheduler scheduler, Object lock, long t0) {
-        while (!stop.requested()) {
-            synchronized (lock) {
-                scheduler.runUntil(Math.max(scheduler.now(), clock.nanoTime() - t0));
-            }
-            sleepWall(1);
         }
     }
 
@@ -405,8 +347,8 @@ public final class ViaMavlinkSimulation {
         linkReports.add(line);
     }
 
-    /** Where the copters are and how to reach them. */
-    static final class Fleet implements AutoCloseable {
+    /** Where the copters' autopilots are and how to reach them. */
+    static final class Autopilots implements AutoCloseable {
         private final Clock clock;
         private final AutopilotClock meter;
         private final IntUnaryOperator ports;
@@ -418,7 +360,7 @@ public final class ViaMavlinkSimulation {
          * The copters: their run clock, the measure of their autopilots' clocks (the run
          * clock itself when the run follows them), ports, in-process copters, a closer.
          */
-        Fleet(Clock clock, AutopilotClock meter, IntUnaryOperator ports,
+        Autopilots(Clock clock, AutopilotClock meter, IntUnaryOperator ports,
                 IntFunction<Optional<SitlCopter>> copters, Runnable closer,
                 String description) {
             this.clock = clock;
