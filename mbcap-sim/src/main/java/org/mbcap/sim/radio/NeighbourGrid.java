@@ -10,11 +10,14 @@ import java.util.Arrays;
  * query reads three contiguous runs of memory (a row of three cells each); nothing is
  * allocated per query.
  *
+ * <p>The simulator's one spatial index: the channel finds a sender's receivers with it
+ * ({@link NeighbourLists}) and the collision monitor a large fleet's close pairs.
+ *
  * <p>The grid holds at most {@code max(4096, 4n)} cells: for a fleet spread far wider than the
  * range, cells grow (by doubling) instead of memory. An infinite range needs no grid: every
  * other UAV is a neighbour.
  */
-final class NeighbourGrid {
+public final class NeighbourGrid {
 
     private static final int MIN_CELL_LIMIT = 4096;
 
@@ -37,7 +40,7 @@ final class NeighbourGrid {
     private double[] sortedY = new double[0];
 
     /** Creates an empty grid for neighbours within {@code range} metres (may be infinite). */
-    NeighbourGrid(double range) {
+    public NeighbourGrid(double range) {
         if (!(range > 0)) {
             throw new IllegalArgumentException("range must be > 0 m: " + range);
         }
@@ -62,7 +65,7 @@ final class NeighbourGrid {
     }
 
     /** Indexes the first {@code count} positions; the arrays are read, not kept beyond use. */
-    void rebuild(double[] x, double[] y, int count) {
+    public void rebuild(double[] x, double[] y, int count) {
         this.xs = x;
         this.ys = y;
         this.n = count;
@@ -128,7 +131,7 @@ final class NeighbourGrid {
      * deterministic. Distances are horizontal; with an infinite range they are not computed
      * and read 0. Without them the same UAVs are found, only no square root is taken.
      */
-    int query(int i, int[] out, double[] dist, boolean withDistances) {
+    public int query(int i, int[] out, double[] dist, boolean withDistances) {
         int found = 0;
         if (Double.isInfinite(range)) {
             for (int j = 0; j < n; j++) {

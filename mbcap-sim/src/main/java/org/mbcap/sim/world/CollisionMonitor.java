@@ -10,6 +10,7 @@ import java.util.Map;
 import java.util.function.Consumer;
 import org.mbcap.geo.PlanarGeometry;
 import org.mbcap.geo.UtmPoint;
+import org.mbcap.sim.radio.NeighbourGrid;
 
 /**
  * Watches ground truth for collisions between UAVs (reference Decision 7): a collision is an
@@ -20,9 +21,9 @@ import org.mbcap.geo.UtmPoint;
  * <p>Events with a UAV that is landing are counted apart: the protocol is off while a UAV lands
  * (paper §4.4), as the reference's detector skips them (reference §7.5).
  *
- * <p>Cost: pairs are found through a uniform grid, so a check costs about the UAVs that are
- * close, not the fleet squared. The minimum separation is exact for small fleets and, for
- * large ones, exact among pairs closer than {@link #NEAR}.
+ * <p>Cost: in a large fleet, pairs are found through the channel's {@link NeighbourGrid}, so
+ * a check costs about the UAVs that are close, not the fleet squared. The minimum separation
+ * is exact for small fleets and, for large ones, exact among pairs within {@link #NEAR}.
  */
 public final class CollisionMonitor {
 
@@ -39,15 +40,9 @@ public final class CollisionMonitor {
             double minDistance, double x, double y, boolean involvesLanding) {
     }
 
-    /** Pair distances below this are tracked for the minimum separation in large fleets [m]. */
+    /** Pair distances up to this are tracked for the minimum separation in large fleets [m]. */
     public static final double NEAR = 100.0;
     private static final int EXACT_UP_TO = 64;
-    private static final int INDEX_BITS = 20;
-    private static final long INDEX_MASK = (1L << INDEX_BITS) - 1;
-    private static final int CELL_BITS = 22;
-    private static final long CELL_MASK = (1L << CELL_BITS) - 1;
-    /** Cells of 100 m numbered from -2^21: covers every UTM coordinate. */
-    private static final int CELL_OFFSET = 1 << 21;
 
     private final long[] ids;
     private final int exactUpTo;
@@ -58,10 +53,13 @@ public final class CollisionMonitor {
     private final List<Event> closed = new ArrayList<>();
     private final double[] uavMinSeparation;
     private double minSeparation = Double.POSITIVE_INFINITY;
-    private long[] sorted = new long[0];
-    /** The UAVs in the order of the last sort, airborne ones first. */
-    private int[] order = new int[0];
-    private int[] nextOrder = new int[0];
+    private final NeighbourGrid grid = new NeighbourGrid(NEAR);
+    // The airborne UAVs of a large fleet's check, as the grid indexes them, and scratch.
+    private final int[] airborneIndex;
+    private final double[] airborneX;
+    private final double[] airborneY;
+    private final int[] near;
+    private final double[] nearDistance;
     // The fleet as place() last put it, for check(t).
     private final double[] placedX;
     private final double[] placedY;
@@ -109,6 +107,12 @@ public final class CollisionMonitor {
         this.placedZ = new double[ids.length];
         this.placedAirborne = new boolean[ids.length];
         this.placedLanding = new boolean[ids.length];
+        boolean gridded = ids.length > exactUpTo;
+        this.airborneIndex = new int[gridded ? ids.length : 0];
+        this.airborneX = new double[airborneIndex.length];
+        this.airborneY = new double[airborneIndex.length];
+        this.near = new int[airborneIndex.length];
+        this.nearDistance = new double[airborneIndex.length];
         this.exactUpTo = exactUpTo;
         this.soft = soft;
         this.hard = hard;
@@ -158,57 +162,28 @@ public final class CollisionMonitor {
                 }
             }
         } else {
-            int m = sortByCell(x, y, airborne);
-            // Where the cells of the column to the right begin, from the one below: these
-            // keys only grow from cell to cell in sort order, so one pointer walks forward
-            // where a binary search per neighbour cell was 2 % of a 1000-UAV run.
-            int right = 0;
-            for (int a = 0; a < m; ) {
-                long cell = sorted[a] >>> INDEX_BITS;
-                int aEnd = runEnd(a, m);
-                int cx = (int) (cell >>> CELL_BITS) - CELL_OFFSET;
-                int cy = (int) (cell & CELL_MASK) - CELL_OFFSET;
-                cellPairs(t, a, aEnd, a, aEnd, true, x, y, z, airborne, landing);
-                // The neighbours after this cell in sort order: up (the next key, so the next
-                // run if anywhere), and the three to the right.
-                if (aEnd < m && (sorted[aEnd] >>> INDEX_BITS) == cellKey(cx, cy + 1)) {
-                    cellPairs(t, a, aEnd, aEnd, runEnd(aEnd, m), false, x, y, z, airborne,
-                            landing);
+            int m = 0;
+            for (int i = 0; i < n; i++) {
+                if (airborne[i]) {
+                    airborneIndex[m] = i;
+                    airborneX[m] = x[i];
+                    airborneY[m] = y[i];
+                    m++;
                 }
-                right = from(right, cellKey(cx + 1, cy - 1), m);
-                int b = right;
-                for (int dy = -1; dy <= 1; dy++) {
-                    long key = cellKey(cx + 1, cy + dy);
-                    b = from(b, key, m);
-                    if (b < m && (sorted[b] >>> INDEX_BITS) == key) {
-                        int bEnd = runEnd(b, m);
-                        cellPairs(t, a, aEnd, b, bEnd, false, x, y, z, airborne, landing);
-                        b = bEnd;
+            }
+            grid.rebuild(airborneX, airborneY, m);
+            for (int a = 0; a < m; a++) {
+                int found = grid.query(a, near, nearDistance, false);
+                for (int k = 0; k < found; k++) {
+                    // Each pair once, from the UAV of the lower index.
+                    if (near[k] > a) {
+                        pair(t, airborneIndex[a], airborneIndex[near[k]], x, y, z, airborne,
+                                landing);
                     }
                 }
-                a = aEnd;
             }
         }
         closeSeparated(t, x, y, z, airborne);
-    }
-
-    /** Returns the first position from {@code i} whose cell key is at least {@code cell}. */
-    private int from(int i, long cell, int m) {
-        while (i < m && (sorted[i] >>> INDEX_BITS) < cell) {
-            i++;
-        }
-        return i;
-    }
-
-    private void cellPairs(double t, int a, int aEnd, int b, int bEnd, boolean same,
-            double[] x, double[] y, double[] z, boolean[] airborne, boolean[] landing) {
-        for (int p = a; p < aEnd; p++) {
-            int i0 = (int) (sorted[p] & INDEX_MASK);
-            for (int q = same ? p + 1 : b; q < bEnd; q++) {
-                int j0 = (int) (sorted[q] & INDEX_MASK);
-                pair(t, Math.min(i0, j0), Math.max(i0, j0), x, y, z, airborne, landing);
-            }
-        }
     }
 
     private void pair(double t, int i, int j, double[] x, double[] y, double[] z,
@@ -319,86 +294,5 @@ public final class CollisionMonitor {
     /** Returns the smallest distance UAV {@code index} (in the ids array) came to another. */
     public double minSeparationOf(int index) {
         return uavMinSeparation[index];
-    }
-
-    /**
-     * Sorts the airborne UAVs by grid cell into {@code sorted}, each entry the cell key above
-     * the UAV's index; returns how many there are. Sorting primitives costs less than hashing
-     * cells. The keys are laid out in the previous check's order, in which a UAV leaves its
-     * cell only now and then, and an insertion sort puts the few out of place back (a full
-     * sort was 1.5 % of a 1000-UAV run); the order is the unique one of the keys either way.
-     */
-    private int sortByCell(double[] x, double[] y, boolean[] airborne) {
-        int n = ids.length;
-        if (sorted.length < n) {
-            sorted = new long[n];
-            order = new int[n];
-            nextOrder = new int[n];
-            for (int i = 0; i < n; i++) {
-                order[i] = i;
-            }
-        }
-        int m = 0;
-        for (int k = 0; k < n; k++) {
-            int i = order[k];
-            if (airborne[i]) {
-                long cell = cellKey((int) Math.floor(x[i] / NEAR), (int) Math.floor(y[i] / NEAR));
-                sorted[m++] = (cell << INDEX_BITS) | i;
-            }
-        }
-        if (!insertionSort(sorted, m, 8L * m + 64)) {
-            Arrays.sort(sorted, 0, m);
-        }
-        // The next order: this one's airborne UAVs, then the others as they were.
-        int k = m;
-        for (int j = 0; j < n; j++) {
-            int i = order[j];
-            if (!airborne[i]) {
-                nextOrder[k++] = i;
-            }
-        }
-        for (int j = 0; j < m; j++) {
-            nextOrder[j] = (int) (sorted[j] & INDEX_MASK);
-        }
-        int[] swap = order;
-        order = nextOrder;
-        nextOrder = swap;
-        return m;
-    }
-
-    /**
-     * Sorts the first {@code m} keys by insertion, giving up (false, keys partly sorted) once
-     * it has moved more than {@code budget}: a shuffled array is left to a real sort.
-     */
-    static boolean insertionSort(long[] a, int m, long budget) {
-        long moved = 0;
-        for (int i = 1; i < m; i++) {
-            long key = a[i];
-            int j = i - 1;
-            while (j >= 0 && a[j] > key) {
-                a[j + 1] = a[j];
-                j--;
-            }
-            a[j + 1] = key;
-            moved += i - 1 - j;
-            if (moved > budget) {
-                return false;
-            }
-        }
-        return true;
-    }
-
-    private int runEnd(int from, int m) {
-        long cell = sorted[from] >>> INDEX_BITS;
-        int i = from + 1;
-        while (i < m && (sorted[i] >>> INDEX_BITS) == cell) {
-            i++;
-        }
-        return i;
-    }
-
-    /** Packs cell (cx, cy) into 44 bits, ordered by cx then cy. */
-    private static long cellKey(int cx, int cy) {
-        return ((long) (cx + CELL_OFFSET) << CELL_BITS) | ((cy + CELL_OFFSET) & CELL_MASK);
     }
 }

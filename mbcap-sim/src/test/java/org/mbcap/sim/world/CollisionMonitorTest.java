@@ -4,7 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
 import java.util.Arrays;
-import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 
 /** Reference Decision 7: collisions as events per pair, soft below 5 m, hard below 4 m. */
@@ -117,26 +116,5 @@ class CollisionMonitorTest {
         assertThat(m.minSeparationOf(3)).isInfinite();
         assertThat(m.minSeparationOf(2)).isEqualTo(100);  // UAV 1 moved to 100 m from it
         assertThat(Arrays.stream(ids).count()).isEqualTo(n);
-    }
-
-    @Test
-    void theInsertionSortSortsANearlySortedArrayAndGivesUpOnAShuffledOne() {
-        SplittableRandom random = new SplittableRandom(3);
-        long[] nearly = new long[1000];
-        for (int i = 0; i < nearly.length; i++) {
-            nearly[i] = 10L * i;
-        }
-        for (int k = 0; k < 20; k++) {
-            // A few UAVs changed cells: their keys moved a few places.
-            int i = random.nextInt(nearly.length);
-            nearly[i] += random.nextLong(-40, 40);
-        }
-        long[] expected = nearly.clone();
-        Arrays.sort(expected);
-        assertThat(CollisionMonitor.insertionSort(nearly, nearly.length, 8_064)).isTrue();
-        assertThat(nearly).isEqualTo(expected);
-
-        long[] shuffled = random.longs(1000).toArray();
-        assertThat(CollisionMonitor.insertionSort(shuffled, shuffled.length, 8_064)).isFalse();
     }
 }
