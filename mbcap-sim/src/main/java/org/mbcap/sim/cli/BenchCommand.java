@@ -183,13 +183,12 @@ public final class BenchCommand implements Callable<Integer> {
     /**
      * Flies fleets of size {@code n} untimed, each for the measured run's whole length, until
      * {@link #warmup} wall seconds passed (a run under way is finished): a 300 s run of 100
-     * UAVs lasts a second or two, most of it before C2 has compiled the paths that fleet takes
-     * (four runs in a row measured 51x, 88x, 230x and 252x). Whole runs, because a fleet meets
-     * more and longer conflicts as its minutes go by: warmed on its first minute only, the
-     * 1000-UAV run still deoptimised and recompiled the detector's step while measured, and
-     * measured 14.0x and 16.4x where the same run flown again gave 18.9x and 20.2x. Each run
-     * is another seed's fleet of the same size, so what is measured is a fleet the JIT has not
-     * seen, only its kind.
+     * UAVs lasts a second or two, most of it before C2 has compiled the paths that fleet takes.
+     * Whole runs, because a fleet meets more and longer conflicts as its minutes go by: warmed
+     * on its first minute only, the 1000-UAV run still deoptimised and recompiled the
+     * detector's step while measured. Each run is another seed's fleet of the same size, so
+     * what is measured is a fleet the JIT has not seen, only its kind. docs/performance.md
+     * (the bench's warm-up) has the figures.
      */
     private void warmUp(int n, Protocol p) {
         long until = System.nanoTime() + Math.round(warmup * 1e9);

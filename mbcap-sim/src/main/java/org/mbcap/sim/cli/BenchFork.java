@@ -18,11 +18,10 @@ import java.util.regex.Pattern;
  * size's JIT profile and heap figures are its own, not left over from the sizes before it, and
  * the child runs on the throughput collector (Parallel GC) unless this JVM was told which
  * collector to use. A fast-time run is a batch job on one thread: G1's write barriers and its
- * concurrent refinement threads, which on two cores compete with that thread, cost it a fifth
- * to a third of its speed here (docs/performance.md, "One fresh JVM per size"). Where the
- * kernel offers transparent huge pages the child's heap uses them: a run walks a thousand
- * UAVs' objects spread over hundreds of megabytes, and 2 MB pages spare it most TLB misses (a
- * tenth of its speed in alternated runs here).
+ * concurrent refinement threads, which on two cores compete with that thread, slow it down.
+ * Where the kernel offers transparent huge pages the child's heap uses them: a run walks a
+ * thousand UAVs' objects spread over hundreds of megabytes, and 2 MB pages spare it most TLB
+ * misses. docs/performance.md ("One fresh JVM per size") has the measured figures.
  */
 final class BenchFork {
 
