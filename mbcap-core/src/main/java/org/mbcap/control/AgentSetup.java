@@ -13,21 +13,21 @@ import org.mbcap.runtime.UavNode;
  * @param copter its copter
  * @param node its MBCAP node, or empty when it flies without the protocol
  * @param plan its mission (to tell a finished mission from a landing)
- * @param experiment what setup and start do on it
+ * @param hooks what setup and start do on it
  * @param started whether the experiment is already running (no setup or start expected)
  * @param software the software version its status reports
  * @param plane the UTM plane its telemetry is in, which its status names so a person can read
  *     the position; empty when not known
  */
 public record AgentSetup(long id, Copter copter, Optional<UavNode> node, FlightPlan plan,
-        Experiment experiment, boolean started, String software,
+        ExperimentHooks hooks, boolean started, String software,
         Optional<UtmProjection> plane) {
 
     /** Checks the parts are present. */
     public AgentSetup {
-        if (copter == null || node == null || plan == null || experiment == null
+        if (copter == null || node == null || plan == null || hooks == null
                 || software == null || plane == null) {
-            throw new IllegalArgumentException("copter, node, plan, experiment and software "
+            throw new IllegalArgumentException("copter, node, plan, hooks and software "
                     + "are required");
         }
         if (node.isPresent() && node.get().id() != id) {
@@ -37,7 +37,7 @@ public record AgentSetup(long id, Copter copter, Optional<UavNode> node, FlightP
 
     /** A setup whose UTM plane is not known. */
     public AgentSetup(long id, Copter copter, Optional<UavNode> node, FlightPlan plan,
-            Experiment experiment, boolean started, String software) {
-        this(id, copter, node, plan, experiment, started, software, Optional.empty());
+            ExperimentHooks hooks, boolean started, String software) {
+        this(id, copter, node, plan, hooks, started, software, Optional.empty());
     }
 }

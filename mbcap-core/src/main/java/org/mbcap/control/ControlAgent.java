@@ -34,7 +34,7 @@ import org.mbcap.runtime.UavNode;
  * <pre>{@code
  * ControlSocket socket = ControlSocket.open(broadcast, ControlProtocol.DEFAULT_PORT);
  * ControlAgent agent = new ControlAgent(new AgentSetup(id, copter, Optional.of(node), plan,
- *         experiment, false, version),
+ *         hooks, false, version),
  *         ControlSecurity.signed(FleetKey.read(keyFile)), socket, clock, InstantSource.system());
  * ControlEndpoint endpoint = ControlEndpoint.start(socket, List.of(agent), clock);
  * // ... fly; endpoint.close() on shutdown
@@ -268,7 +268,7 @@ public final class ControlAgent {
         }
         return switch (phase) {
             case CONFIGURING -> {
-                ActionResult r = setup.experiment().setup();
+                ActionResult r = setup.hooks().setup();
                 if (r.done()) {
                     phase = Phase.READY;
                 }
@@ -287,7 +287,7 @@ public final class ControlAgent {
                 if (stopped.isPresent()) {
                     yield ActionResult.refused(stopped.get());
                 }
-                ActionResult r = setup.experiment().start();
+                ActionResult r = setup.hooks().start();
                 if (r.done()) {
                     phase = Phase.STARTED;
                 }

@@ -47,7 +47,7 @@ final class AgentBench implements AutoCloseable {
     final ControlInbox companionInbox;
     private final Thread reader;
 
-    AgentBench(ControlSecurity uav, ControlSecurity companionSecurity, Experiment experiment,
+    AgentBench(ControlSecurity uav, ControlSecurity companionSecurity, ExperimentHooks hooks,
             boolean started) throws IOException {
         FlightPlan plan = new FlightPlan(List.of(new PlanWaypoint(1, new UtmPoint(725_000,
                 4_372_000, 30)), new PlanWaypoint(2, new UtmPoint(726_000, 4_372_000, 30))), 2);
@@ -58,7 +58,7 @@ final class AgentBench implements AutoCloseable {
         int port = freePort();
         ControlSocket uavSocket = ControlSocket.open(broadcast, port);
         this.agent = new ControlAgent(new AgentSetup(UAV, copter, Optional.of(node), plan,
-                experiment, started, "test-1"), uav, uavSocket, clock, InstantSource.system());
+                hooks, started, "test-1"), uav, uavSocket, clock, InstantSource.system());
         this.companion = ControlSocket.open(broadcast, port);
         this.codec = new ControlCodec(companionSecurity);
         ControlInbox inbox = new ControlInbox("test companion", codec, Set.of(
@@ -82,7 +82,7 @@ final class AgentBench implements AutoCloseable {
     }
 
     AgentBench(ControlSecurity both) throws IOException {
-        this(both, both, Experiments.always(), true);
+        this(both, both, CountingHooks.always(), true);
     }
 
     /** Encodes a fresh command (new counter, sent now) with the companion's codec. */

@@ -33,7 +33,7 @@ class ControlAgentSecurityTest {
     @Test
     void aCommandSignedWithTheWrongKeyIsDroppedAndChangesNothing() throws Exception {
         try (AgentBench b = new AgentBench(KEYED, ControlSecurity.signed(Messages.OTHER_KEY),
-                Experiments.always(), true)) {
+                CountingHooks.always(), true)) {
             b.send(b.command(1, Action.LAND, Target.everyUav()));
             awaitTrue(() -> b.agent.inboxStats().dropped(DropReason.WRONG_KEY) == 1,
                     "the wrong key is counted");
@@ -153,7 +153,7 @@ class ControlAgentSecurityTest {
      */
     @Test
     void afterALandStoppedTheProtocolSetupAndStartAreRefused() throws Exception {
-        Experiments x = Experiments.always();
+        CountingHooks x = CountingHooks.always();
         try (AgentBench b = new AgentBench(KEYED, KEYED, x, false)) {
             assertThat(b.order(1, Action.SETUP).outcome()).isEqualTo(Outcome.DONE);
             assertThat(b.order(2, Action.LAND).outcome()).isEqualTo(Outcome.DONE);

@@ -136,7 +136,7 @@ class ControlAgentTest {
 
     @Test
     void setupThenStartFollowTheExperimentAndRefuseOutOfOrder() throws Exception {
-        Experiments x = Experiments.always();
+        CountingHooks x = CountingHooks.always();
         try (AgentBench b = new AgentBench(KEYED, KEYED, x, false)) {
             b.awaitStatus(s -> s.state() == NodeState.CONFIGURING);
             Ack early = b.order(1, Action.START);
@@ -159,7 +159,7 @@ class ControlAgentTest {
 
     @Test
     void aFailedSetupLeavesTheUavConfiguring() throws Exception {
-        try (AgentBench b = new AgentBench(KEYED, KEYED, Experiments.failingSetup(), false)) {
+        try (AgentBench b = new AgentBench(KEYED, KEYED, CountingHooks.failingSetup(), false)) {
             Ack a = b.order(1, Action.SETUP);
             assertThat(a.outcome()).isEqualTo(Outcome.REFUSED);
             assertThat(a.detail()).isEqualTo("no mission");

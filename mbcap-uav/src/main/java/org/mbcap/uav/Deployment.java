@@ -29,7 +29,7 @@ import org.mbcap.control.ControlAgent;
 import org.mbcap.control.ControlEndpoint;
 import org.mbcap.control.ControlSecurity;
 import org.mbcap.control.ControlSocket;
-import org.mbcap.control.Experiment;
+import org.mbcap.control.ExperimentHooks;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmProjection;
 import org.mbcap.log.AtomicFiles;
@@ -201,7 +201,7 @@ public final class Deployment {
                 .orElseGet(ControlSecurity::insecure);
         ControlSocket socket = ControlSocket.open(settings.beacons().broadcast(),
                 settings.controlPort());
-        Experiment experiment = new Experiment() {
+        ExperimentHooks hooks = new ExperimentHooks() {
             @Override
             public ActionResult setup() {
                 return PreflightCheck.onTheGround(copter).map(ActionResult::refused)
@@ -215,7 +215,7 @@ public final class Deployment {
             }
         };
         ControlAgent agent = new ControlAgent(new AgentSetup(settings.uavId(), copter,
-                Optional.of(node), plan, experiment, settings.autostart(), UavMain.version(),
+                Optional.of(node), plan, hooks, settings.autostart(), UavMain.version(),
                 copter.projection()),
                 security, socket, clock, InstantSource.system());
         // What it obeyed before a restart is a replay now (issue 23, attack 6).

@@ -141,7 +141,7 @@ public final class RealTimeSimulation {
     private void addAgent(List<ControlAgent> agents, UavSetup s, SynchronizedCopter copter,
             UavNode node, StartGate gate, int i) {
         control.ifPresent(c -> agents.add(new ControlAgent(new AgentSetup(s.id(), copter,
-                Optional.ofNullable(node), s.flightPlan(), gate.experiment(i, s.startDelay()),
+                Optional.ofNullable(node), s.flightPlan(), gate.hooks(i, s.startDelay()),
                 !c.waitStart(), c.software(), Optional.of(FleetBuilder.projection(scenario))),
                 c.security(), c.socket(), clock,
                 InstantSource.system())));

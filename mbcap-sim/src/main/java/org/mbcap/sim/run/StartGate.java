@@ -4,7 +4,7 @@ import java.util.Locale;
 import java.util.OptionalLong;
 import java.util.concurrent.atomic.AtomicLongArray;
 import org.mbcap.control.ActionResult;
-import org.mbcap.control.Experiment;
+import org.mbcap.control.ExperimentHooks;
 import org.mbcap.runtime.Clock;
 
 /**
@@ -51,8 +51,8 @@ final class StartGate {
      * delaySeconds} after its start: the virtual copter's mission is loaded already, so setup
      * only confirms it.
      */
-    Experiment experiment(int index, double delaySeconds) {
-        return new Experiment() {
+    ExperimentHooks hooks(int index, double delaySeconds) {
+        return new ExperimentHooks() {
             @Override
             public ActionResult setup() {
                 return ActionResult.done("ready: mission loaded");

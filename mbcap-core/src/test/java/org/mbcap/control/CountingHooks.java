@@ -3,22 +3,22 @@ package org.mbcap.control;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /** Experiment hooks for agent tests: they count their calls and do what they are told. */
-final class Experiments implements Experiment {
+final class CountingHooks implements ExperimentHooks {
 
     final AtomicInteger setups = new AtomicInteger();
     final AtomicInteger starts = new AtomicInteger();
     private final boolean setupWorks;
 
-    private Experiments(boolean setupWorks) {
+    private CountingHooks(boolean setupWorks) {
         this.setupWorks = setupWorks;
     }
 
-    static Experiments always() {
-        return new Experiments(true);
+    static CountingHooks always() {
+        return new CountingHooks(true);
     }
 
-    static Experiments failingSetup() {
-        return new Experiments(false);
+    static CountingHooks failingSetup() {
+        return new CountingHooks(false);
     }
 
     @Override
