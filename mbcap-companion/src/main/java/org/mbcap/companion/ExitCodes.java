@@ -28,7 +28,7 @@ public final class ExitCodes {
     public static final int NO_ANSWER = 5;
     /** Every UAV meant answered, but some refused the command (the detail says why). */
     public static final int REFUSED = 6;
-    /** Interrupted (Ctrl-C). */
+    /** Interrupted (Ctrl-C): the JVM's code for SIGINT, which no command returns itself. */
     public static final int INTERRUPTED = 130;
 
     /** What a command does, which says what its codes mean. */
@@ -64,6 +64,8 @@ public final class ExitCodes {
                 "no beacon heard", null, null);
         row(REFUSED, "some UAV refused the command (the detail says why)", null, null, null,
                 null);
+        String stopped = "interrupted by Ctrl-C";
+        row(INTERRUPTED, stopped, stopped, stopped, null, null);
     }
 
     /** The kind of each command. */

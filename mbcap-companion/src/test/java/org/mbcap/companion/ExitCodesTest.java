@@ -22,9 +22,13 @@ class ExitCodesTest {
         });
         String status = root.getSubcommands().get("status").getUsageMessage(
                 CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ");
-        assertThat(status).contains("5 no UAV heard").doesNotContain("6 ");
+        assertThat(status).contains("5 no UAV heard", "130 interrupted by Ctrl-C")
+                .doesNotContain("6 ");
         String land = root.getSubcommands().get("land").getUsageMessage(
                 CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ");
         assertThat(land).contains("0 every UAV meant confirmed", "6 some UAV refused");
+        String keygen = root.getSubcommands().get("keygen").getUsageMessage(
+                CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ");
+        assertThat(keygen).contains("3 the file exists").doesNotContain("130 ");
     }
 }
