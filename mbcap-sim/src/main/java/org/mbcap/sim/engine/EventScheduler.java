@@ -8,14 +8,13 @@ import org.mbcap.runtime.Clock;
  * runners"): events run in order of time, then {@link Phase}, then insertion, so a run with a
  * given seed is reproducible to the bit. The clock jumps from event to event.
  *
- * <p>The queue is a four-ary heap over parallel primitive arrays: each slot holds the event's
+ * <p>The queue is a binary heap over parallel primitive arrays: each slot holds the event's
  * time and one long packing its phase above its insertion number, so ordering two events
- * reads two arrays and never the event objects. Large fleets keep tens of thousands of events
- * pending, and comparisons through objects were a cache miss each. The heap holds int
- * handles into a pool of events rather than the events themselves: a sift moves primitives
- * only, where moving references paid the collector's write barrier at every level. Four
- * children a node halve the levels a removal sifts through, and lie side by side in the arrays:
- * at 16,000 pending events that is seven levels of a line each instead of fourteen.
+ * reads two arrays and never the event objects. The heap holds int handles into a pool of
+ * events rather than the events themselves: a sift moves primitives only, where moving
+ * references paid the collector's write barrier at every level. (A four-ary heap paid when
+ * every event sat in it; since the lanes below, it holds a few dozen entries and gained
+ * nothing measurable: docs/performance.md.)
  *
  * <p>Repeating events wait in {@link Lane}s, one per period, not in the heap: an event that
  * reruns {@code period} after each run at {@code t} joins its lane at {@code t + period}, and
@@ -282,7 +281,7 @@ public final class EventScheduler implements Clock {
         int i = size++;
         // Sift up: move parents that come later down until the new event's place is found.
         while (i > 0) {
-            int parent = (i - 1) >>> 2;
+            int parent = (i - 1) >>> 1;
             if (!before(time, key, times[parent], keys[parent])) {
                 break;
             }
@@ -309,12 +308,12 @@ public final class EventScheduler implements Clock {
         // Each time to the earliest of the children.
         int i = 0;
         while (true) {
-            int first = 4 * i + 1;
+            int first = 2 * i + 1;
             if (first >= last) {
                 break;
             }
             int child = first;
-            int end = Math.min(first + 4, last);
+            int end = Math.min(first + 2, last);
             for (int c = first + 1; c < end; c++) {
                 if (before(times[c], keys[c], times[child], keys[child])) {
                     child = c;
