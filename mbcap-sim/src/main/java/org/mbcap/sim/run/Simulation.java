@@ -39,7 +39,9 @@ import org.mbcap.sim.world.UavSetup;
  * virtual clock. Physics steps, telemetry at 4 Hz, beacons at 5 Hz, the state machine at 1 Hz
  * (each UAV with its own seeded phase) and the channel's deliveries are events; the collision
  * monitor watches ground truth every 100 ms. The same scenario and seed give the same run to
- * the bit.
+ * the bit. The fleet is wired by {@link FleetWiring}, as in the real-time engines; what is
+ * this engine's own is the scheduler and the delivery through {@link RepeatFilter} and {@link
+ * Inbox} (docs/architecture.md, "One beacon's way").
  */
 public final class Simulation {
 
@@ -65,7 +67,7 @@ public final class Simulation {
     private final FaultInjector faults;
     private final boolean faulty;
     private int[] takers = new int[16];
-    /** Whether frames reach the inboxes through {@link #frameEnded}, a fleet-wide pass. */
+    /** Whether frames reach the inboxes through {@link #takeFrame}, a fleet-wide pass. */
     private final boolean batched;
     private int flying;
     private boolean interrupted;
