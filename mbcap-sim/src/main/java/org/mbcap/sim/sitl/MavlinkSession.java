@@ -40,6 +40,7 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Consumer;
 import org.mbcap.runtime.Clock;
+import org.mbcap.uav.mavlink.Tlog;
 
 /**
  * One ground-station connection to a virtual copter: a reader thread that parses MAVLink2 with

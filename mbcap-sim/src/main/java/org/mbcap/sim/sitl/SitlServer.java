@@ -15,6 +15,7 @@ import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.runtime.Clock;
+import org.mbcap.uav.mavlink.Tlog;
 
 /**
  * Serves virtual copters the way ArduPilot's SITL does (mavlink-notes §2.2): copter i on TCP

@@ -32,6 +32,7 @@ final class FrameDecoder {
     private final LinkCounters counters;
     private long delivered;
     private long reportedSkipped;
+    private byte[] lastFrame = new byte[0];
 
     FrameDecoder(InputStream input, LinkCounters counters) {
         this.in = new CountingInputStream(input, counters);
@@ -76,12 +77,18 @@ final class FrameDecoder {
                 continue;
             }
             // Everything read so far that is not in a delivered frame was skipped.
-            delivered += packet.getRawBytes().length;
+            lastFrame = packet.getRawBytes();
+            delivered += lastFrame.length;
             reportSkipped(in.count - delivered);
             counters.messagesReceived.incrementAndGet();
             return new InboundMessage(packet.getSystemId(), packet.getComponentId(),
                     packet.isMavlink2(), payload);
         }
+    }
+
+    /** Returns the whole frame (header to checksum) of the message {@link #next} returned. */
+    byte[] lastFrame() {
+        return lastFrame;
     }
 
     private void reportSkipped(long skipped) {

@@ -204,6 +204,22 @@ public final class MavlinkCopter implements Copter, AutoCloseable {
         ticker.scheduleAtFixedRate(this::tickSafely, 0, TICK_MILLIS, TimeUnit.MILLISECONDS);
     }
 
+    /**
+     * Shows {@code tap} every frame on the link, both ways, whole: a telemetry log, a ground
+     * station (issue 22).
+     */
+    public void addFrameTap(MavlinkLink.FrameTap tap) {
+        link.addFrameTap(tap);
+    }
+
+    /**
+     * Sends {@code payload} (an io.dronefleet message) to the flight controller as this link's
+     * own; false while the link is down. For requests a ground station relays, not commands.
+     */
+    public boolean sendToVehicle(Object payload) {
+        return link.send(payload);
+    }
+
     /** Registers {@code listener} for link, mode, command, mission and status-text events. */
     public void addEventListener(Consumer<CopterEvent> listener) {
         eventListeners.add(listener);

@@ -3,8 +3,11 @@ package org.mbcap.uav.mavlink;
 import io.dronefleet.mavlink.MavlinkConnection;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.OutputStream;
+import java.util.List;
 import java.util.concurrent.ArrayBlockingQueue;
 import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
 
 /**
@@ -34,6 +37,19 @@ public final class MavlinkLink implements AutoCloseable {
         }
     }
 
+    /**
+     * Sees every frame on the link, whole, as it went: for a telemetry log ({@link Tlog}) and
+     * for ground stations (issue 22). Called on the link's reader or writer thread; must not
+     * block; what it throws is counted and ignored.
+     */
+    public interface FrameTap {
+        /** A frame from the flight controller that decoded as {@code message}. */
+        void fromVehicle(byte[] frame, InboundMessage message);
+
+        /** A frame this link sent to the flight controller. */
+        void toVehicle(byte[] frame, int offset, int length);
+    }
+
     private static final System.Logger LOG = System.getLogger(MavlinkLink.class.getName());
     private static final long FIRST_BACKOFF_MS = 250;
     private static final long MAX_BACKOFF_MS = 4000;
@@ -45,6 +61,7 @@ public final class MavlinkLink implements AutoCloseable {
     private final Handler handler;
     private final LinkCounters counters = new LinkCounters();
     private final BlockingQueue<Object> outbox = new ArrayBlockingQueue<>(QUEUE);
+    private final List<FrameTap> taps = new CopyOnWriteArrayList<>();
     private final Object transportLock = new Object();
     private Transport transport;
     private MavlinkConnection writer;
@@ -78,6 +95,11 @@ public final class MavlinkLink implements AutoCloseable {
         writerThread.setDaemon(true);
         readerThread.start();
         writerThread.start();
+    }
+
+    /** Adds {@code tap}, which sees every frame from now on. */
+    public void addFrameTap(FrameTap tap) {
+        taps.add(tap);
     }
 
     /** Returns the link's spec. */
@@ -183,8 +205,8 @@ public final class MavlinkLink implements AutoCloseable {
                     return;
                 }
                 transport = t;
-                writer = MavlinkConnection.builder(InputStream.nullInputStream(), t.output())
-                        .build();
+                writer = MavlinkConnection.builder(InputStream.nullInputStream(),
+                        tapped(t.output())).build();
             }
             counters.connects.incrementAndGet();
             handler.onConnected(t.describe());
@@ -195,6 +217,7 @@ public final class MavlinkLink implements AutoCloseable {
                 while (!closed) {
                     InboundMessage m = decoder.next();
                     heard = true;
+                    tap(decoder.lastFrame(), m);
                     dispatch(m);
                 }
                 reason = "closed";
@@ -233,6 +256,48 @@ public final class MavlinkLink implements AutoCloseable {
             LOG.log(System.Logger.Level.WARNING, "handling " + m.payload().getClass()
                     .getSimpleName() + " failed", e);
         }
+    }
+
+    private void tap(byte[] frame, InboundMessage m) {
+        for (FrameTap t : taps) {
+            try {
+                t.fromVehicle(frame, m);
+            } catch (RuntimeException e) {
+                counters.handlerErrors.incrementAndGet();
+            }
+        }
+    }
+
+    /** The transport's output, each frame also shown to the taps (one frame per write). */
+    private OutputStream tapped(OutputStream out) {
+        return new OutputStream() {
+            @Override
+            public void write(int b) throws IOException {
+                write(new byte[] {(byte) b}, 0, 1);
+            }
+
+            @Override
+            public void write(byte[] b, int off, int len) throws IOException {
+                out.write(b, off, len);
+                for (FrameTap t : taps) {
+                    try {
+                        t.toVehicle(b, off, len);
+                    } catch (RuntimeException e) {
+                        counters.handlerErrors.incrementAndGet();
+                    }
+                }
+            }
+
+            @Override
+            public void flush() throws IOException {
+                out.flush();
+            }
+
+            @Override
+            public void close() throws IOException {
+                out.close();
+            }
+        };
     }
 
     private void writeLoop() {

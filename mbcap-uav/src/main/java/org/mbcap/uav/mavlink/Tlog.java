@@ -1,4 +1,4 @@
-package org.mbcap.sim.sitl;
+package org.mbcap.uav.mavlink;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
@@ -61,7 +61,7 @@ public final class Tlog implements AutoCloseable {
             frames++;
         } catch (IOException e) {
             failed = true;
-            log.accept("sitl: cannot write " + file + ": " + e.getMessage()
+            log.accept("cannot write " + file + ": " + e.getMessage()
                     + "; the telemetry log stops here");
         }
     }
@@ -72,7 +72,7 @@ public final class Tlog implements AutoCloseable {
     }
 
     /** Wraps {@code link}'s output so that every frame written to it is logged too. */
-    OutputStream tee(OutputStream link) {
+    public OutputStream tee(OutputStream link) {
         return new OutputStream() {
             @Override
             public void write(int b) throws IOException {
@@ -105,7 +105,7 @@ public final class Tlog implements AutoCloseable {
             out.close();
         } catch (IOException e) {
             if (!failed) {
-                log.accept("sitl: cannot close " + file + ": " + e.getMessage());
+                log.accept("cannot close " + file + ": " + e.getMessage());
             }
         }
         failed = true;
