@@ -53,6 +53,8 @@ import org.mbcap.uav.mavlink.MavMissionItem;
 import org.mbcap.uav.mavlink.MavlinkCopter;
 import org.mbcap.uav.mavlink.MissionItems;
 import org.mbcap.uav.mavlink.UploadReport;
+import org.mbcap.uav.mavlink.gcs.Geo;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 
 /**
  * One flight of a deployed UAV, start to finish: open the logs and the beacon socket, connect
@@ -123,6 +125,7 @@ public final class Deployment {
         UdpBroadcastRadio radio = null;
         MavlinkCopter copter = null;
         ThreadedRunner runner = null;
+        LiveFleet live = LiveFleet.NONE;
         RemoteControl remote = RemoteControl.NONE;
         Flight flight = null;
         int code = ExitCodes.INTERNAL;
@@ -147,9 +150,22 @@ public final class Deployment {
             copter.addEventListener(rec::onCopterEvent);
             copter.addEventListener(this::report);
             copter.addTelemetryListener(rec::onTelemetry);
+            try {
+                live = LiveFleet.open(settings.live(), this::warn);
+                live.addMavlink(settings.uavId(), copter, Geo.of(copter), true);
+            } catch (IOException e) {
+                status("cannot show the flight to --gcs or write --tlog: " + e.getMessage());
+                outcome = "no ground-station port or telemetry log";
+                code = ExitCodes.UNAVAILABLE;
+                return code;
+            }
+            if (live.enabled()) {
+                status("live: " + live.describe() + live.tlog(settings.uavId())
+                        .map(f -> " (" + f.getFileName() + ")").orElse(""));
+            }
             copter.start();
             controller = new DeploymentController(copter);
-            flight = new Flight(copter, recorder, keeper);
+            flight = new Flight(copter, recorder, keeper, live);
             try {
                 code = flight.fly(radio);
             } finally {
@@ -175,6 +191,7 @@ public final class Deployment {
             if (copter != null) {
                 copter.close();
             }
+            live.close();
             if (flight != null && flight.node != null) {
                 recordBeacons(recorder, flight, radio);
             }
@@ -348,11 +365,14 @@ public final class Deployment {
         private final GapHistogram sentGaps = new GapHistogram();
         private RemoteControl remote = RemoteControl.NONE;
         private String outcome = "stopped";
+        private final LiveFleet live;
 
-        Flight(MavlinkCopter copter, FlightRecorder recorder, ReplayKeeper keeper) {
+        Flight(MavlinkCopter copter, FlightRecorder recorder, ReplayKeeper keeper,
+                LiveFleet live) {
             this.copter = copter;
             this.recorder = recorder;
             this.keeper = keeper;
+            this.live = live;
         }
 
         int fly(UdpBroadcastRadio radio) {
@@ -408,7 +428,10 @@ public final class Deployment {
                 radio.broadcast(data, offset, length);
             };
             node = new UavNode(settings.uavId(), settings.params(), copter, timed, plan,
-                    speed, this::onProtocolEvent, beaconSecurity(keeper.epoch()));
+                    speed, live.events(settings.uavId(), this::onProtocolEvent),
+                    beaconSecurity(keeper.epoch()));
+            // The ground stations are shown every UAV this one hears.
+            live.watch(settings.uavId(), node, clock, () -> heard.snapshot().keySet());
             // What it heard before a restart is a replay now (issue 23, attack 4).
             node.listener().verifier().ifPresent(keeper::keep);
             node.listener().reportTo(this::onRejected, heard);

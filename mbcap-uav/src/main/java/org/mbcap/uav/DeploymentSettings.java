@@ -7,6 +7,7 @@ import org.mbcap.mission.Mission;
 import org.mbcap.control.FleetKey;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.uav.mavlink.LinkSpec;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 
 /**
  * Everything a deployment needs, checked by the command line before anything is opened.
@@ -28,11 +29,14 @@ import org.mbcap.uav.mavlink.LinkSpec;
  * @param controlPort the UDP port of the control protocol
  * @param force whether to fly a mission whose first waypoint is far from home (the one
  *     pre-flight check {@code --force} overrides)
+ * @param live the ground stations shown the flight and the telemetry log ({@code --gcs},
+ *     {@code --tlog})
  */
 public record DeploymentSettings(LinkSpec fc, Path missionFile, Mission mission,
         BeaconTarget beacons, long uavId, String idSource, MbcapParams params, Path logDir,
         UavConfig config, boolean autostart, List<String> commandLine,
-        Optional<FleetKey> fleetKey, boolean requireAuth, int controlPort, boolean force) {
+        Optional<FleetKey> fleetKey, boolean requireAuth, int controlPort, boolean force,
+        LiveFleet.Settings live) {
 
     /** Copies the command line and checks that requiring signed beacons comes with a key. */
     public DeploymentSettings {

@@ -17,6 +17,8 @@ import org.mbcap.mission.MissionFormatException;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.uav.mavlink.LinkSpec;
 import org.mbcap.uav.mavlink.LinkSpecParser;
+import org.mbcap.uav.mavlink.gcs.GcsEndpoint;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 import org.mbcap.control.FleetKey;
 import org.mbcap.control.FleetKeyException;
 import picocli.CommandLine;
@@ -86,6 +88,19 @@ public final class UavMain implements Callable<Integer> {
                     + "What the UAV must remember between flights (docs/security.md) is kept "
                     + "beside it, in DIR's parent folder.")
     private Path log;
+
+    @Option(names = "--gcs", paramLabel = "udp:HOST:PORT", description = "Forward the "
+            + "autopilot's MAVLink to a ground station listening there (QGroundControl on "
+            + "14550, or MAVProxy --master=udp:HOST:PORT), with the neighbours MBCAP hears as "
+            + "ADSB_VEHICLE and its state changes as STATUSTEXT; it may read parameters, not "
+            + "command (docs/live-view.md); repeatable.")
+    private List<String> gcs = new ArrayList<>();
+
+    @Option(names = "--tlog", paramLabel = "DIR", description = "Write the autopilot link's "
+            + "MAVLink telemetry log, both ways and with MBCAP's messages, to "
+            + "DIR/uav-ID-<date-time>.tlog (MAVProxy's format: MAVExplorer, UAV Log Viewer, "
+            + "pymavlink read it).")
+    private Path tlog;
 
     @Option(names = "--config", paramLabel = "uav.json",
             description = "Further settings (see docs/deploy-raspberry-pi.md).")
@@ -160,6 +175,7 @@ public final class UavMain implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         LinkSpec link;
         BeaconTarget target;
+        LiveFleet.Settings live;
         long uavId;
         String idSource;
         MbcapParams params;
@@ -169,6 +185,13 @@ public final class UavMain implements Callable<Integer> {
             params = MbcapParams.preset(protocol.trim());
             idSource = "auto".equalsIgnoreCase(id.trim()) ? "mac" : "option";
             uavId = idSource.equals("mac") ? UavIds.fromNetworkInterfaces() : parseId(id);
+            List<GcsEndpoint> endpoints = new ArrayList<>();
+            for (String g : gcs) {
+                endpoints.add(GcsEndpoint.parse(g));
+            }
+            live = new LiveFleet.Settings(endpoints, Optional.ofNullable(tlog), "-"
+                    + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss",
+                            Locale.ROOT)));
         } catch (IllegalArgumentException | IllegalStateException e) {
             err.println("mbcap-uav: " + (e.getMessage().startsWith("unknown preset")
                     ? "--protocol: " + e.getMessage() : e.getMessage()));
@@ -250,7 +273,7 @@ public final class UavMain implements Callable<Integer> {
         List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
         Deployment deployment = new Deployment(new DeploymentSettings(link, mission, read,
                 target, uavId, idSource, params, dir, settings, autostart, args, key,
-                key.isPresent() && !insecure, controlPort, force),
+                key.isPresent() && !insecure, controlPort, force, live),
                 spec.commandLine().getOut());
         Thread hook = new Thread(() -> stopAndWait(deployment), "mbcap-uav-stop");
         Runtime.getRuntime().addShutdownHook(hook);

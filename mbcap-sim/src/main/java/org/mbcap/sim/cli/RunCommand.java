@@ -45,6 +45,8 @@ import org.mbcap.sim.scenario.ScenarioLoader;
 import org.mbcap.sim.sitl.FirmwareProfile;
 import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlProcesses;
+import org.mbcap.uav.mavlink.gcs.GcsEndpoint;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -162,6 +164,18 @@ public final class RunCommand implements Callable<Integer> {
             + "repeatable.")
     private List<Long> unarmable = new ArrayList<>();
 
+    @Option(names = "--gcs", paramLabel = "udp:HOST:PORT", description = "With --realtime or "
+            + "--via-mavlink: show the whole fleet live to a ground station listening there "
+            + "(QGroundControl, or MAVProxy --master=udp:HOST:PORT), one system id per UAV, "
+            + "with MBCAP's neighbours as ADSB_VEHICLE and its state changes as STATUSTEXT "
+            + "(docs/live-view.md); repeatable.")
+    private List<String> gcs = new ArrayList<>();
+
+    @Option(names = "--tlog", paramLabel = "DIR", description = "With --via-mavlink (or "
+            + "--realtime): write each UAV's MAVLink telemetry log DIR/uav-ID.tlog, as "
+            + "MAVProxy does (MAVExplorer, UAV Log Viewer, pymavlink read it).")
+    private Path tlog;
+
     @Option(names = "--no-report", description = "Write only run.json, metrics.json and "
             + "events.jsonl (--outputs none).")
     private boolean noReport;
@@ -201,6 +215,13 @@ public final class RunCommand implements Callable<Integer> {
         }
         if (udp && !realtime && !viaMavlink) {
             err.println("mbcap-sim: --udp needs --realtime or --via-mavlink");
+            return ExitCodes.USAGE;
+        }
+        LiveFleet.Settings liveSettings;
+        try {
+            liveSettings = liveSettings();
+        } catch (IllegalArgumentException e) {
+            err.println("mbcap-sim: " + e.getMessage());
             return ExitCodes.USAGE;
         }
         if (udpPort != null && (!udp || udpPort < 1 || udpPort > 65535)) {
@@ -295,21 +316,34 @@ public final class RunCommand implements Callable<Integer> {
             RunOptions options = new RunOptions(trackEvery, beacons, Optional.of(events),
                     Optional.of(this::progress), interrupted::get);
             SimulationResult result;
-            if (via.isPresent()) {
-                ViaMavlinkSimulation run = new ViaMavlinkSimulation(scenario, options, udp,
-                        beaconPort, via.get());
-                try {
-                    result = run.run();
-                } catch (IOException e) {
-                    err.println("\rmbcap-sim: --via-mavlink: " + e.getMessage());
-                    return ExitCodes.UNAVAILABLE;
+            LiveFleet live;
+            try {
+                live = LiveFleet.open(liveSettings, l -> err.println("mbcap-sim: " + l));
+            } catch (IOException e) {
+                err.println("mbcap-sim: --gcs: " + e.getMessage());
+                return ExitCodes.UNAVAILABLE;
+            }
+            if (live.enabled()) {
+                stdout.println("  live: " + live.describe());
+                stdout.flush();
+            }
+            try (live) {
+                if (via.isPresent()) {
+                    ViaMavlinkSimulation run = new ViaMavlinkSimulation(scenario, options, udp,
+                            beaconPort, via.get()).showTo(live);
+                    try {
+                        result = run.run();
+                    } catch (IOException e) {
+                        err.println("\rmbcap-sim: --via-mavlink: " + e.getMessage());
+                        return ExitCodes.UNAVAILABLE;
+                    }
+                    run.linkReports().forEach(l -> stdout.println("  " + l));
+                } else if (realtime) {
+                    result = new RealTimeSimulation(scenario, options, udp, beaconPort,
+                            controlSettings).showTo(live).run();
+                } else {
+                    result = new Simulation(scenario, options).run();
                 }
-                run.linkReports().forEach(l -> stdout.println("  " + l));
-            } else if (realtime) {
-                result = new RealTimeSimulation(scenario, options, udp, beaconPort,
-                        controlSettings).run();
-            } else {
-                result = new Simulation(scenario, options).run();
             }
             events.close();
             AtomicFiles.commit(eventsFile);
@@ -342,6 +376,19 @@ public final class RunCommand implements Callable<Integer> {
                 }
             }
         }
+    }
+
+    /** Checks --gcs and --tlog: real-time runs only, endpoints that parse. */
+    private LiveFleet.Settings liveSettings() {
+        if ((!gcs.isEmpty() || tlog != null) && !realtime && !viaMavlink) {
+            throw new IllegalArgumentException("--gcs and --tlog need --realtime or "
+                    + "--via-mavlink (a fast-time run is over before a ground station sees it)");
+        }
+        List<GcsEndpoint> endpoints = new ArrayList<>();
+        for (String g : gcs) {
+            endpoints.add(GcsEndpoint.parse(g));
+        }
+        return new LiveFleet.Settings(endpoints, Optional.ofNullable(tlog), "");
     }
 
     /**

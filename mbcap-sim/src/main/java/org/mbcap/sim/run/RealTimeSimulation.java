@@ -34,6 +34,8 @@ import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
 import org.mbcap.sim.world.UavSetup;
+import org.mbcap.uav.mavlink.gcs.Geo;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 
 /**
  * A real-time run of one scenario: the same protocol nodes as on a UAV, each on its three
@@ -56,6 +58,7 @@ public final class RealTimeSimulation {
     private final int udpPort;
     private final Optional<ControlSettings> control;
     private final Clock clock = Clock.system();
+    private LiveFleet live = LiveFleet.NONE;
 
     /** Prepares a real-time run; with {@code udp}, beacons go over real loopback UDP. */
     public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp) {
@@ -85,6 +88,12 @@ public final class RealTimeSimulation {
         this.udp = udp;
         this.udpPort = udpPort;
         this.control = control;
+    }
+
+    /** Shows the fleet to ground stations, as {@code fleet} says. */
+    public RealTimeSimulation showTo(LiveFleet fleet) {
+        this.live = fleet;
+        return this;
     }
 
     /** Returns a UDP port free on this host now, for {@code udpPort}. */
@@ -124,6 +133,8 @@ public final class RealTimeSimulation {
             SynchronizedCopter copter = new SynchronizedCopter(vc);
             copters.add(copter);
             byId.put(s.id(), copter);
+            live.addSimulated(s.id(), copter, Geo.fixed(FleetBuilder.projection(scenario),
+                    scenario.origin().altitude()), clock);
             if (params == null) {
                 uavs.add(new SimUav(s, vc, null));
                 addAgent(agents, s, copter, null, gate, i);
@@ -134,8 +145,9 @@ public final class RealTimeSimulation {
             Radio radio = attached.radio();
             DatagramSource source = attached.source();
             UavNode node = new UavNode(s.id(), params, copter, radio, s.flightPlan(), s.speed(),
-                    e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario, streams,
-                    s.id(), control));
+                    live.events(s.id(), e -> recorder.onProtocolEvent(self[0], e)),
+                    BeaconKeys.of(scenario, streams, s.id(), control));
+            live.watch(s.id(), node, clock);
             self[0] = new SimUav(s, vc, node);
             uavs.add(self[0]);
             runners.add(new ThreadedRunner(node, clock, source));

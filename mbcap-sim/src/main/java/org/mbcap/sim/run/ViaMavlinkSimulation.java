@@ -45,6 +45,8 @@ import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
 import org.mbcap.uav.mavlink.AutopilotClock;
 import org.mbcap.uav.mavlink.MavlinkCopter;
+import org.mbcap.uav.mavlink.gcs.Geo;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 
 /**
  * A scenario flown the ArduSim way (docs/via-mavlink.md): every UAV's protocol node drives a
@@ -81,6 +83,7 @@ public final class ViaMavlinkSimulation {
     private final ViaMavlinkOptions via;
     private final List<String> linkReports = new ArrayList<>();
     private final MavlinkFlight.RunStop stop = new MavlinkFlight.RunStop();
+    private LiveFleet live = LiveFleet.NONE;
 
     /** Prepares the run; {@code udp} sends beacons over real loopback UDP. */
     public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp,
@@ -131,6 +134,12 @@ public final class ViaMavlinkSimulation {
                     + "'s home in the scenario origin's " + projection);
         }
         return homes;
+    }
+
+    /** Shows the fleet to ground stations and logs its links, as {@code fleet} says. */
+    public ViaMavlinkSimulation showTo(LiveFleet fleet) {
+        this.live = fleet;
+        return this;
     }
 
     /** Returns one line per UAV on its MAVLink link, after {@link #run()}. */
@@ -214,6 +223,8 @@ public final class ViaMavlinkSimulation {
                     via.startupTimeout());
             flights.add(f);
             byId.put(s.id(), f);
+            live.addMavlink(s.id(), f.copter(), Geo.fixed(FleetBuilder.projection(scenario),
+                    scenario.origin().altitude()), false);
             ports.append(i == 0 ? "" : ", ").append("UAV ").append(s.id()).append(" on tcp:")
                     .append("127.0.0.1:").append(fleet.port(i));
         }
@@ -238,8 +249,9 @@ public final class ViaMavlinkSimulation {
                 SimUav[] self = new SimUav[1];
                 UavNode node = new UavNode(f.setup().id(), params, f.copter(), radio,
                         f.setup().flightPlan(), f.setup().speed(),
-                        e -> recorder.onProtocolEvent(self[0], e), BeaconKeys.of(scenario,
-                        streams, f.setup().id()));
+                        live.events(f.setup().id(), e -> recorder.onProtocolEvent(self[0], e)),
+                        BeaconKeys.of(scenario, streams, f.setup().id()));
+                live.watch(f.setup().id(), node, clock);
                 self[0] = new SimUav(f.setup(), f.model(), node);
                 f.attach(self[0], new ThreadedRunner(node, clock, source));
             }
