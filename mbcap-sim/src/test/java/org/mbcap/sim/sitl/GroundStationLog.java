@@ -55,7 +55,8 @@ final class GroundStationLog {
      * Compares every ADSB_VEHICLE of a moving UAV (hor_velocity over 1 m/s) with that UAV's own
      * GLOBAL_POSITION_INT, interpolated, at the moment nearest to it within {@code lagSeconds}
      * of wall time before the report arrived (a beacon tells where its sender was when it was
-     * built: up to a beacon period and a poll before the ground station hears of it).
+     * built: a 4 Hz position sample, a beacon period and a poll before the ground station
+     * hears of it).
      */
     Errors adsbErrors(double lagSeconds) {
         Map<Integer, List<Line>> tracks = new TreeMap<>();

@@ -157,7 +157,7 @@ class LiveJarTest {
         assertThat(gs.lines).filteredOn(l -> l.kind().equals("ADSB")).isNotEmpty()
                 .allMatch(l -> l.compid() == 191 && (int) l.d(0) == 3 - l.sysid()
                         && l.rest()[7].equals("UAV" + (3 - l.sysid())));
-        GroundStationLog.Errors e = gs.adsbErrors(0.6 / SPEEDUP + 0.05);
+        GroundStationLog.Errors e = gs.adsbErrors(0.7 / SPEEDUP + 0.05);
         System.out.println("jars: ADSB_VEHICLE vs true positions: " + e);
         assertThat(e.pairs()[1][2]).isGreaterThan(20);
         assertThat(e.pairs()[2][1]).isGreaterThan(20);
