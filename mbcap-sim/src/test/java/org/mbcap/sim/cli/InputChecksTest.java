@@ -60,6 +60,20 @@ class InputChecksTest {
     }
 
     @Test
+    void aGroundStationNeedsARealTimeRunAndAUdpAddress(@TempDir Path dir) throws Exception {
+        CliRun fast = run("run", "--demo", "--gcs", "udp:127.0.0.1:14550", "--out",
+                dir.toString());
+        assertThat(fast.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(fast.err()).isEqualTo("mbcap-sim: --gcs and --tlog need --realtime or "
+                + "--via-mavlink (a fast-time run is over before a ground station sees it)"
+                + System.lineSeparator());
+        CliRun tcp = run("run", "--demo", "--realtime", "--gcs", "tcp:127.0.0.1:5760",
+                "--out", dir.toString());
+        assertThat(tcp.code()).isEqualTo(ExitCodes.USAGE);
+        assertThat(tcp.err()).contains("--gcs tcp:127.0.0.1:5760: expected udp:HOST:PORT");
+    }
+
+    @Test
     void theBeaconPortMayNotBeTheControlPort(@TempDir Path dir) throws Exception {
         int port = org.mbcap.sim.run.RealTimeSimulation.freeUdpPort();
         CliRun o = run("run", "--demo", "--realtime", "--udp", "--udp-port",

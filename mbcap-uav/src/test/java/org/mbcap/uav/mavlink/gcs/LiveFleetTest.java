@@ -4,7 +4,11 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import io.dronefleet.mavlink.MavlinkConnection;
 import io.dronefleet.mavlink.common.AdsbVehicle;
+import io.dronefleet.mavlink.common.CommandLong;
+import io.dronefleet.mavlink.common.MavCmd;
+import io.dronefleet.mavlink.common.ParamRequestRead;
 import io.dronefleet.mavlink.common.GlobalPositionInt;
 import io.dronefleet.mavlink.common.MavSeverity;
 import io.dronefleet.mavlink.common.Statustext;
@@ -13,6 +17,11 @@ import java.net.DatagramPacket;
 import java.net.DatagramSocket;
 import java.net.InetSocketAddress;
 import java.net.SocketTimeoutException;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.net.InetAddress;
 import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -37,6 +46,10 @@ import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.Clock;
 import org.mbcap.uav.mavlink.Frames;
 import org.mbcap.uav.mavlink.InboundMessage;
+import org.mbcap.uav.mavlink.LinkSpecParser;
+import org.mbcap.uav.mavlink.MavlinkCopter;
+import org.mbcap.uav.mavlink.MavlinkCopterConfig;
+import org.mbcap.uav.mavlink.TestVehicle;
 
 /**
  * The parts of the live view that need no autopilot (issue 22): a simulated copter (the
@@ -48,6 +61,8 @@ class LiveFleetTest {
 
     private static final GeoPoint HOME = new GeoPoint(39.482, -0.346, 12.0);
     private static final UtmProjection PLANE = UtmProjection.forHome(HOME);
+    /** The UDP port the last datagram came from: the live port. */
+    private static volatile int lastSender;
 
     @Test
     void aSimulatedCopterIsShownAsAnArduCopterWithItsStateTexts(@TempDir Path dir)
@@ -116,6 +131,61 @@ class LiveFleetTest {
         }
     }
 
+    /**
+     * An autopilot that says system 1 shown as UAV 5 (SITL processes all say 1): its frames
+     * re-encoded as system 5; a ground station's parameter read reaches it addressed to 1, its
+     * arming command does not; the .tlog holds the link as it was (system 1).
+     */
+    @Test
+    void anAutopilotIsShownUnderItsFleetIdAndTakesOnlyParameterReads(@TempDir Path dir)
+            throws Exception {
+        try (TestVehicle vehicle = new TestVehicle(HOME.latitudeDeg(), HOME.longitudeDeg(),
+                HOME.altitude());
+                DatagramSocket gcs = new DatagramSocket(new InetSocketAddress("127.0.0.1", 0))) {
+            gcs.setSoTimeout(5000);
+            MavlinkCopter copter = new MavlinkCopter(LinkSpecParser.parse(vehicle.spec()),
+                    MavlinkCopterConfig.DEFAULTS, Clock.system());
+            try (LiveFleet live = LiveFleet.open(new LiveFleet.Settings(List.of(GcsEndpoint
+                    .parse("udp:127.0.0.1:" + gcs.getLocalPort())), Optional.of(dir), ""),
+                    s -> { })) {
+                live.addMavlink(5, copter, Geo.of(copter), false);
+                copter.start();
+                List<InboundMessage> got = receive(gcs, m -> m.payload() instanceof Heartbeat);
+                assertThat(got.get(0).systemId()).isEqualTo(5);
+                assertThat(got.get(0).componentId()).isEqualTo(1);
+                // What a ground station sends back, from the address it heard the UAV on.
+                MavlinkConnection back = MavlinkConnection.create(InputStream.nullInputStream(),
+                        new DatagramTo(gcs, "127.0.0.1"));
+                back.send2(255, 190, ParamRequestRead.builder().targetSystem(5)
+                        .targetComponent(1).paramId("WPNAV_SPEED").paramIndex(-1).build());
+                back.send2(255, 190, CommandLong.builder().targetSystem(5).targetComponent(1)
+                        .command(MavCmd.MAV_CMD_COMPONENT_ARM_DISARM).param1(1).build());
+                assertThat(TestVehicle.await(5, () -> !vehicle.received(
+                        ParamRequestRead.class).isEmpty())).isTrue();
+                ParamRequestRead relayed = vehicle.received(ParamRequestRead.class).get(0);
+                assertThat(relayed.targetSystem()).isEqualTo(1);
+                assertThat(relayed.paramId()).isEqualTo("WPNAV_SPEED");
+                Thread.sleep(300);
+                assertThat(vehicle.commands(400)).as("arming from the ground station").isEmpty();
+                assertThat(vehicle.armed()).isFalse();
+                assertThat(live.relayedRequests()).isEqualTo(1);
+            } finally {
+                copter.close();
+            }
+            ByteBuffer b = ByteBuffer.wrap(Files.readAllBytes(dir.resolve("uav-5.tlog")));
+            int fromVehicle = 0;
+            while (b.hasRemaining()) {
+                b.getLong();
+                int len = b.get(b.position() + 1) & 0xFF;
+                int sysid = b.get(b.position() + 5) & 0xFF;
+                fromVehicle += sysid == 1 ? 1 : 0;
+                assertThat(sysid).as("the link's own ids: the vehicle's and ours").isIn(1, 255);
+                b.position(b.position() + 12 + len);
+            }
+            assertThat(fromVehicle).isPositive();
+        }
+    }
+
     @Test
     void aBeaconIsAdsbTrafficWithItsPositionHeadingSpeedAndCallsign() {
         UtmPoint p0 = PLANE.toUtm(HOME).withZ(20);
@@ -171,6 +241,7 @@ class LiveFleetTest {
             } catch (SocketTimeoutException e) {
                 throw new AssertionError("missing " + left + " of the messages; got " + got);
             }
+            lastSender = p.getPort();
             for (InboundMessage m : Frames.decode(buf, p.getLength())) {
                 for (int i = 0; i < wanted.length; i++) {
                     if (!done[i] && wanted[i].test(m)) {
@@ -182,6 +253,30 @@ class LiveFleetTest {
             }
         }
         return got;
+    }
+
+    /** One datagram per frame to where the last datagram came from (the live port). */
+    private static final class DatagramTo extends OutputStream {
+        private final DatagramSocket socket;
+        private final InetSocketAddress to;
+        private final ByteArrayOutputStream frame = new ByteArrayOutputStream();
+
+        DatagramTo(DatagramSocket socket, String host) throws IOException {
+            this.socket = socket;
+            this.to = new InetSocketAddress(InetAddress.getByName(host), lastSender);
+        }
+
+        @Override
+        public void write(int b) {
+            frame.write(b);
+        }
+
+        @Override
+        public void flush() throws IOException {
+            byte[] f = frame.toByteArray();
+            frame.reset();
+            socket.send(new DatagramPacket(f, f.length, to));
+        }
     }
 
     /** A copter whose telemetry the test pushes. */
