@@ -13,6 +13,7 @@ import org.mbcap.control.ControlAgent;
 import org.mbcap.control.ControlEndpoint;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
+import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.copter.CopterConfig;
 import org.mbcap.sim.copter.SynchronizedCopter;
@@ -27,6 +28,8 @@ import org.mbcap.sim.scenario.ControlSettings;
 import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.UavSetup;
+import org.mbcap.uav.mavlink.gcs.Geo;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 
 /**
  * A real-time run of one scenario: the same protocol nodes as on a UAV, each on its three
@@ -49,6 +52,7 @@ public final class RealTimeSimulation {
     private final int udpPort;
     private final Optional<ControlSettings> control;
     private final Clock clock = Clock.system();
+    private LiveFleet live = LiveFleet.NONE;
 
     /** Prepares a real-time run; with {@code udp}, beacons go over real loopback UDP. */
     public RealTimeSimulation(Scenario scenario, RunOptions options, boolean udp) {
@@ -80,6 +84,12 @@ public final class RealTimeSimulation {
         this.control = control;
     }
 
+    /** Shows the fleet to ground stations, as {@code fleet} says. */
+    public RealTimeSimulation showTo(LiveFleet fleet) {
+        this.live = fleet;
+        return this;
+    }
+
     /** Returns a UDP port free on this host now, for {@code udpPort}. */
     public static int freeUdpPort() {
         return RealTimeRadios.freePort();
@@ -109,11 +119,14 @@ public final class RealTimeSimulation {
             SynchronizedCopter copter = new SynchronizedCopter(vc);
             copters.add(copter);
             byId.put(s.id(), copter);
+            live.addSimulated(s.id(), copter, Geo.fixed(FleetBuilder.projection(scenario),
+                    scenario.origin().altitude()), clock);
             UavNode node = null;
             if (fleet.params().isPresent()) {
                 RealTimeRadios.Attached attached = radios.attach(s.id(), copter::truePosition);
                 node = fleet.node(i, copter, attached.radio(), BeaconKeys.of(scenario, streams,
-                        s.id(), control));
+                        s.id(), control), live.events(s.id(), ProtocolListener.IGNORE));
+                live.watch(s.id(), node, clock);
                 runners.add(new ThreadedRunner(node, clock, attached.source()));
             }
             fleet.add(i, vc, node);

@@ -20,6 +20,7 @@ import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.Mission;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
+import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.UavNode;
 import org.mbcap.sim.fleet.BeaconKeys;
 import org.mbcap.sim.fleet.FleetBuilder;
@@ -35,6 +36,8 @@ import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
 import org.mbcap.uav.mavlink.AutopilotClock;
 import org.mbcap.uav.mavlink.MavlinkCopter;
+import org.mbcap.uav.mavlink.gcs.Geo;
+import org.mbcap.uav.mavlink.gcs.LiveFleet;
 
 /**
  * A scenario flown the ArduSim way (docs/via-mavlink.md): every UAV's protocol node drives a
@@ -71,6 +74,7 @@ public final class ViaMavlinkSimulation {
     private final ViaMavlinkOptions via;
     private final List<String> linkReports = new ArrayList<>();
     private final MavlinkFlight.RunStop stop = new MavlinkFlight.RunStop();
+    private LiveFleet live = LiveFleet.NONE;
 
     /** Prepares the run; {@code udp} sends beacons over real loopback UDP. */
     public ViaMavlinkSimulation(Scenario scenario, RunOptions options, boolean udp,
@@ -121,6 +125,12 @@ public final class ViaMavlinkSimulation {
                     + "'s home in the scenario origin's " + projection);
         }
         return homes;
+    }
+
+    /** Shows the fleet to ground stations and logs its links, as {@code fleet} says. */
+    public ViaMavlinkSimulation showTo(LiveFleet fleet) {
+        this.live = fleet;
+        return this;
     }
 
     /** Returns one line per UAV on its MAVLink link, after {@link #run()}. */
@@ -200,6 +210,8 @@ public final class ViaMavlinkSimulation {
                     via.log(), via.startupTimeout());
             flights.add(f);
             byId.put(s.id(), f);
+            live.addMavlink(s.id(), f.copter(), Geo.fixed(FleetBuilder.projection(scenario),
+                    scenario.origin().altitude()), false);
             ports.append(i == 0 ? "" : ", ").append("UAV ").append(s.id()).append(" on tcp:")
                     .append("127.0.0.1:").append(autopilots.port(i));
         }
@@ -219,7 +231,9 @@ public final class ViaMavlinkSimulation {
                 RealTimeRadios.Attached attached = radios.attach(f.setup().id(),
                         () -> f.truth().position());
                 UavNode node = fleet.node(i, f.copter(), attached.radio(),
-                        BeaconKeys.of(scenario, fleet.streams(), f.setup().id()));
+                        BeaconKeys.of(scenario, fleet.streams(), f.setup().id()),
+                        live.events(f.setup().id(), ProtocolListener.IGNORE));
+                live.watch(f.setup().id(), node, clock);
                 f.attach(fleet.add(i, f.model(), node), new ThreadedRunner(node, clock,
                         attached.source()));
             }
