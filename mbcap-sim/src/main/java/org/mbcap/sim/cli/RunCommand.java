@@ -573,9 +573,10 @@ public final class RunCommand implements Callable<Integer> {
                             u.finishedAt() - u.takeoffAt()), describe(u));
         }
         r.pace().ifPresent(p -> out.println(pace(p)));
-        out.printf(Locale.ROOT, "Collisions: %d soft (< 5 m), %d hard (< 4 m); minimum "
+        out.printf(Locale.ROOT, "Collisions: %d soft (< 5 m), %d hard (< 4 m)%s; minimum "
                 + "separation %s; risks detected %d; deadlocks %d avoided, %d failed.%n",
-                f.softCollisions(), f.hardCollisions(), f.minSeparation() == null ? "n/a"
+                f.softCollisions(), f.hardCollisions(), RunOutputs.withoutLanding(f),
+                f.minSeparation() == null ? "n/a"
                         : String.format(Locale.ROOT, "%.2f m", f.minSeparation()),
                 f.risksDetected(), f.deadlocksSolved(), f.deadlocksFailed());
         out.println("Outputs in " + dir.toAbsolutePath().normalize() + (report

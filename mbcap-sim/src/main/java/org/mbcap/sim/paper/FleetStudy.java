@@ -67,9 +67,11 @@ final class FleetStudy {
             uavs.put(u.id(), new Uav(u.id(), u.flightTime() == null ? Double.NaN
                     : u.flightTime(), u.pathLength(), u.risksDetected(), u.finished()));
         }
+        // Table 4 counts the paper's way, without landing UAVs (labelled in the table).
         return new Run(r.uavs().size(), r.scenario().seed(), r.scenario().protocol(),
-                r.collisions(CollisionMonitor.Severity.SOFT),
-                r.collisions(CollisionMonitor.Severity.HARD), m.fleet().risksDetected(),
+                r.collisionsWithoutLanding(CollisionMonitor.Severity.SOFT),
+                r.collisionsWithoutLanding(CollisionMonitor.Severity.HARD),
+                m.fleet().risksDetected(),
                 m.fleet().deadlocksSolved(), m.fleet().deadlocksFailed(), uavs,
                 r.simulatedSeconds());
     }

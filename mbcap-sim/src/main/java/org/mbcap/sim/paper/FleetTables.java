@@ -75,7 +75,9 @@ final class FleetTables {
                 + "(Algorithms 1-2: 5 x 5 km, 100 m apart, Gauss-Markov missions"
                 + (ctx.quick() ? " cut to 12 waypoints for the quick variant" : " of 100 "
                         + "waypoints") + "). Collisions are events below 5 m (soft) and 4 m "
-                + "(hard), without the landing UAVs; \"expected\" comes from the same fleets "
+                + "(hard), without the landing UAVs: the paper's way (`run` and metrics.json "
+                + "count every collision, and give this figure apart); \"expected\" comes "
+                + "from the same fleets "
                 + "flown without protocol. Each cell: ours / paper's.");
         md.table(List.of("protocol", "UAVs", "collisions expected", "risks detected",
                 "soft collisions", "hard collisions", "deadlocks avoided", "deadlock failures",

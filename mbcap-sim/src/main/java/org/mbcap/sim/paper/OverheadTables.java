@@ -108,8 +108,8 @@ final class OverheadTables {
         md.table(List.of("scenario", "UAV", "protocol", "on", "off", "Δ (s)", "verdict"), rows);
         long close = rows.stream().filter(r -> r.get(6).startsWith("close")).count();
         md.bullets(List.of(
-                "Collisions (soft or hard) in all runs with a protocol: " + collisions
-                        + " (the paper: none)",
+                "Collisions (soft or hard, without landing UAVs: the paper's way) in all "
+                        + "runs with a protocol: " + collisions + " (the paper: none)",
                 close + " of " + rows.size() + " overheads within ±50 % of the paper's",
                 "MBCAP-e's overhead lower than MBCAP-i's: UAV 1 in " + lowerUav1 + " of "
                         + TABLE1.size() + " scenarios, UAV 2 in " + lowerUav2 + " of "
@@ -158,8 +158,8 @@ final class OverheadTables {
                 + "Each cell: ours / paper's (the paper gives only Δ for MBCAP-i).");
         md.table(List.of("scenario", "wind", "UAV", "protocol", "on", "off", "Δ (s)",
                 "verdict"), rows);
-        md.bullets(List.of("Collisions in all runs with a protocol: " + collisions
-                + " (the paper: none)", windNote(ctx)));
+        md.bullets(List.of("Collisions (without landing UAVs: the paper's way) in all runs "
+                + "with a protocol: " + collisions + " (the paper: none)", windNote(ctx)));
         return new Section("table2", "Table 2. Flight time overhead in wind", md.toString(),
                 Section.files("table2.csv", csv.toString()));
     }

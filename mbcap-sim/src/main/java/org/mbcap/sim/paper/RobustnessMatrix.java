@@ -215,8 +215,10 @@ public final class RobustnessMatrix {
             t[i] = u.finishedAt() - u.takeoffAt();
         }
         int failures = (int) r.uavs().stream().filter(SimUav::emergencyLanded).count();
-        return new Run(r.collisions(org.mbcap.sim.world.CollisionMonitor.Severity.SOFT),
-                r.collisions(org.mbcap.sim.world.CollisionMonitor.Severity.HARD),
+        // The paper's way: without landing UAVs, as before issue 20.
+        return new Run(r.collisionsWithoutLanding(
+                        org.mbcap.sim.world.CollisionMonitor.Severity.SOFT),
+                r.collisionsWithoutLanding(org.mbcap.sim.world.CollisionMonitor.Severity.HARD),
                 r.minSeparation(), t, finished, failures, faults);
     }
 

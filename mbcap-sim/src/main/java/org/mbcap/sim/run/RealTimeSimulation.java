@@ -33,6 +33,7 @@ import org.mbcap.sim.scenario.ControlSettings;
 import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.LandingRule;
 import org.mbcap.sim.world.UavSetup;
 
 /**
@@ -259,9 +260,12 @@ public final class RealTimeSimulation {
                         SynchronizedCopter c = copters.get(i);
                         boolean air = c.armed() && !c.landed();
                         flown[i] |= air;
-                        monitor.place(i, c.truePosition(), air, c.mode() == FlightMode.LAND
-                                || uavs.get(i).setup().flightPlan()
-                                        .isFinished(c.lastReachedSeq()));
+                        UavSetup setup = uavs.get(i).setup();
+                        monitor.place(i, c.truePosition(), air, LandingRule.landing(
+                                c.mode() == FlightMode.LAND,
+                                setup.flightPlan().isFinished(c.lastReachedSeq()),
+                                LandingRule.landsAtEnd(setup.copterMission(),
+                                        scenario.vehicle().defaults().missionEnd())));
                         SimUav u = uavs.get(i);
                         if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
                             u.finished(recorder.seconds(now));
@@ -294,8 +298,10 @@ public final class RealTimeSimulation {
                     }
                     int flying = airborne;
                     options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(), 1.0,
-                            monitor.count(CollisionMonitor.Severity.SOFT, false),
-                            monitor.count(CollisionMonitor.Severity.HARD, false), flying));
+                            (monitor.count(CollisionMonitor.Severity.SOFT, false)
+                            + monitor.count(CollisionMonitor.Severity.SOFT, true)),
+                            (monitor.count(CollisionMonitor.Severity.HARD, false)
+                            + monitor.count(CollisionMonitor.Severity.HARD, true)), flying));
                 }
                 sleepUntil(now + PHYSICS_PERIOD);
             }

@@ -62,8 +62,11 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
      * @param seed the run seed
      * @param uavs UAVs in the run
      * @param finished UAVs that finished their mission
-     * @param softCollisions collision events below 5 m, without landing UAVs (Table 4)
-     * @param hardCollisions collision events below 4 m, without landing UAVs (Table 4)
+     * @param softCollisions every collision event below 5 m, landing UAVs included
+     * @param hardCollisions every collision event below 4 m, landing UAVs included
+     * @param softCollisionsWithoutLanding soft events without a landing UAV: the paper's way
+     *     of counting (Table 4, reference §7.5)
+     * @param hardCollisionsWithoutLanding hard events without a landing UAV: the paper's way
      * @param softCollisionsLanding soft events that involve a landing UAV
      * @param hardCollisionsLanding hard events that involve a landing UAV
      * @param minSeparation smallest distance between two airborne UAVs [m]; null if none close
@@ -80,7 +83,9 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
      * @param couldNotFly UAVs that could not fly as planned; left out when none did not
      */
     public record Fleet(String protocol, long seed, int uavs, int finished, long softCollisions,
-            long hardCollisions, long softCollisionsLanding, long hardCollisionsLanding,
+            long hardCollisions, long softCollisionsWithoutLanding,
+            long hardCollisionsWithoutLanding, long softCollisionsLanding,
+            long hardCollisionsLanding,
             Double minSeparation, int risksDetected, int deadlocksSolved, int deadlocksFailed,
             int emergencyLandings, long beaconsSent, int beaconMinBytes, int beaconMaxBytes,
             ChannelStats channel, double simulatedSeconds, boolean interrupted,
@@ -126,7 +131,11 @@ public record RunMetrics(Fleet fleet, List<Uav> uavs) {
         }
         List<CollisionMonitor.Event> c = result.collisions();
         Fleet fleet = new Fleet(result.scenario().protocol().label(), result.scenario().seed(),
-                uavs.size(), finished, count(c, CollisionMonitor.Severity.SOFT, false),
+                uavs.size(), finished, count(c, CollisionMonitor.Severity.SOFT, false)
+                        + count(c, CollisionMonitor.Severity.SOFT, true),
+                count(c, CollisionMonitor.Severity.HARD, false)
+                        + count(c, CollisionMonitor.Severity.HARD, true),
+                count(c, CollisionMonitor.Severity.SOFT, false),
                 count(c, CollisionMonitor.Severity.HARD, false),
                 count(c, CollisionMonitor.Severity.SOFT, true),
                 count(c, CollisionMonitor.Severity.HARD, true), finite(result.minSeparation()),

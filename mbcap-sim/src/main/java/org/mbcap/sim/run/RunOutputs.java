@@ -280,8 +280,7 @@ public final class RunOutputs {
         summary.put("Seed", Long.toString(s.seed()));
         summary.put("UAVs", f.uavs() + " (" + f.finished() + " finished)");
         summary.put("Collisions", f.softCollisions() + " soft (< 5 m), " + f.hardCollisions()
-                + " hard (< 4 m)" + (f.softCollisionsLanding() > 0 ? ", "
-                + f.softCollisionsLanding() + " with a landing UAV" : ""));
+                + " hard (< 4 m)" + withoutLanding(f));
         summary.put("Minimum separation", f.minSeparation() == null ? "n/a"
                 : fmt("%.2f m", f.minSeparation()));
         summary.put("Risks detected", Integer.toString(f.risksDetected()));
@@ -318,6 +317,20 @@ public final class RunOutputs {
         return new RunReport("mbcap-sim: " + s.name(), summary, tracks, r.markers(),
                 List.of(perUav, channel), List.of(), Optional.of(new GeoReference(
                         FleetBuilder.projection(s), s.origin().altitude())));
+    }
+
+    /**
+     * Returns, after a count of every collision, the paper's count without landing UAVs
+     * when it differs (", of which 1 soft / 0 hard without landing UAVs, the paper's way"),
+     * else nothing: the run summary's main figure counts every collision (issue 20).
+     */
+    public static String withoutLanding(RunMetrics.Fleet f) {
+        if (f.softCollisionsLanding() == 0 && f.hardCollisionsLanding() == 0) {
+            return "";
+        }
+        return String.format(java.util.Locale.ROOT, " (%d soft / %d hard without landing UAVs,"
+                + " the paper's way)", f.softCollisionsWithoutLanding(),
+                f.hardCollisionsWithoutLanding());
     }
 
     private static String fmt(String format, Object... args) {

@@ -37,6 +37,7 @@ import org.mbcap.sim.scenario.CopterParams;
 import org.mbcap.sim.scenario.FaultSpec;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.LandingRule;
 import org.mbcap.sim.world.UavSetup;
 
 /**
@@ -72,6 +73,8 @@ public final class Simulation {
     private final FaultInjector faults;
     private final boolean faulty;
     private int[] takers = new int[16];
+    /** Per UAV: whether it goes down after its last waypoint (else it holds there). */
+    private boolean[] landsAtEnd;
     /** Whether frames reach the inboxes through {@link #frameEnded}, a fleet-wide pass. */
     private final boolean batched;
     private int flying;
@@ -327,6 +330,18 @@ public final class Simulation {
         return faults;
     }
 
+    private boolean landsAtEnd(int i) {
+        if (landsAtEnd == null) {
+            landsAtEnd = new boolean[uavs.size()];
+            for (int k = 0; k < uavs.size(); k++) {
+                SimUav u = uavs.get(k);
+                landsAtEnd[k] = LandingRule.landsAtEnd(u.setup().copterMission(),
+                        u.copter().config().missionEnd());
+            }
+        }
+        return landsAtEnd[i];
+    }
+
     /** Ground truth at {@code now}: finished UAVs, collisions. */
     private void observe(long now) {
         double t = seconds(now);
@@ -334,10 +349,12 @@ public final class Simulation {
             SimUav u = uavs.get(i);
             VirtualCopter c = u.copter();
             // Landing as the reference's detector counts it (§7.5): in LAND, or past the last
-            // waypoint on the way down; the protocol is off then (paper §4.4).
+            // waypoint on the way down; the protocol is off then (paper §4.4). A UAV holding
+            // at its last waypoint is not landing (LandingRule).
             monitor.place(i, c.truePosition(), c.armed() && !c.landed(),
-                    c.mode() == FlightMode.LAND
-                            || u.setup().flightPlan().isFinished(c.lastReachedSeq()));
+                    LandingRule.landing(c.mode() == FlightMode.LAND,
+                            u.setup().flightPlan().isFinished(c.lastReachedSeq()),
+                            landsAtEnd(i)));
             if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
                 u.finished(t);
                 flying--;
@@ -364,8 +381,10 @@ public final class Simulation {
                 double wallSeconds = (wall - wallStart) / 1e9;
                 options.progress().get().report(seconds(now), scenario.timeLimit(),
                         seconds(now) / Math.max(wallSeconds, 1e-9),
-                        monitor.count(CollisionMonitor.Severity.SOFT, false),
-                        monitor.count(CollisionMonitor.Severity.HARD, false), flying);
+                        monitor.count(CollisionMonitor.Severity.SOFT, false)
+                                + monitor.count(CollisionMonitor.Severity.SOFT, true),
+                        monitor.count(CollisionMonitor.Severity.HARD, false)
+                                + monitor.count(CollisionMonitor.Severity.HARD, true), flying);
             }
         }
     }

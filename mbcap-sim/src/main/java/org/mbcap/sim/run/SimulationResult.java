@@ -112,8 +112,16 @@ public record SimulationResult(Scenario scenario, List<SimUav> uavs,
         return uavs.stream().allMatch(u -> !Double.isNaN(u.finishedAt()));
     }
 
-    /** Counts the collision events of {@code severity}, leaving out those with a landing UAV. */
-    public long collisions(CollisionMonitor.Severity severity) {
+    /** Counts every collision event of {@code severity}, landing UAVs included. */
+    public long allCollisions(CollisionMonitor.Severity severity) {
+        return collisions.stream().filter(e -> e.severity() == severity).count();
+    }
+
+    /**
+     * Counts the collision events of {@code severity}, leaving out those with a landing UAV:
+     * the paper's way (Table 4, reference §7.5), which the paper reproduction keeps.
+     */
+    public long collisionsWithoutLanding(CollisionMonitor.Severity severity) {
         return collisions.stream().filter(e -> e.severity() == severity
                 && !e.involvesLanding()).count();
     }

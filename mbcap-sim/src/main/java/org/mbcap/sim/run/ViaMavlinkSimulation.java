@@ -25,6 +25,7 @@ import org.mbcap.protocol.MbcapParams;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
 import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.MissionEnd;
 import org.mbcap.sim.engine.EventScheduler;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.fleet.BeaconKeys;
@@ -41,6 +42,7 @@ import org.mbcap.sim.sitl.SitlOptions;
 import org.mbcap.sim.sitl.SitlProcesses;
 import org.mbcap.sim.sitl.SitlServer;
 import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.LandingRule;
 import org.mbcap.sim.world.UavSetup;
 import org.mbcap.uav.FlightSteps;
 import org.mbcap.uav.mavlink.AutopilotClock;
@@ -365,9 +367,12 @@ public final class ViaMavlinkSimulation {
                 nextMonitor += MONITOR_PERIOD;
                 for (int i = 0; i < n; i++) {
                     MavlinkFlight.Truth s = flights.get(i).truth();
-                    monitor.place(i, s.position(), s.air(), s.mode() == FlightMode.LAND
-                            || flights.get(i).setup().flightPlan()
-                                    .isFinished(s.lastReachedSeq()));
+                    UavSetup setup = flights.get(i).setup();
+                    // A real autopilot holds at a mission's end unless the mission lands.
+                    monitor.place(i, s.position(), s.air(), LandingRule.landing(
+                            s.mode() == FlightMode.LAND,
+                            setup.flightPlan().isFinished(s.lastReachedSeq()),
+                            LandingRule.landsAtEnd(setup.copterMission(), MissionEnd.HOLD)));
                 }
                 monitor.check(recorder.seconds(now));
             }
@@ -382,8 +387,10 @@ public final class ViaMavlinkSimulation {
                 }
                 double s = recorder.seconds(now);
                 options.progress().ifPresent(p -> p.report(s, scenario.timeLimit(),
-                        via.speedup(), monitor.count(CollisionMonitor.Severity.SOFT, false),
-                        monitor.count(CollisionMonitor.Severity.HARD, false),
+                        via.speedup(), (monitor.count(CollisionMonitor.Severity.SOFT, false)
+                            + monitor.count(CollisionMonitor.Severity.SOFT, true)),
+                        (monitor.count(CollisionMonitor.Severity.HARD, false)
+                            + monitor.count(CollisionMonitor.Severity.HARD, true)),
                         (int) flights.stream().filter(f -> !f.ended()).count()));
             }
             long next = Math.min(nextSample, Math.min(nextMonitor, nextPoll));

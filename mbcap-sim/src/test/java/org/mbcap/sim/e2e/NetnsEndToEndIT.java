@@ -83,7 +83,7 @@ class NetnsEndToEndIT {
         // The layout is a real encounter: flown blind (fast time) it collides.
         SimulationResult blind = new Simulation(scenario.withProtocol(Protocol.NONE),
                 RunOptions.quiet()).run();
-        assertThat(blind.collisions(CollisionMonitor.Severity.HARD))
+        assertThat(blind.collisionsWithoutLanding(CollisionMonitor.Severity.HARD))
                 .as("without a protocol the layout collides").isPositive();
 
         FleetKey key = FleetKey.generate(new SecureRandom());

@@ -108,9 +108,9 @@ class FaultInjectionTest {
     @Test
     void aRadioDeadFromTheStartLeavesBothBlindAndTheyCollide() throws Exception {
         SimulationResult healthy = fly("");
-        assertThat(healthy.collisions(CollisionMonitor.Severity.HARD)).isZero();
+        assertThat(healthy.collisionsWithoutLanding(CollisionMonitor.Severity.HARD)).isZero();
         SimulationResult dead = fly("{\"radioDeath\": {\"uav\": 2, \"at\": 0}}");
-        assertThat(dead.collisions(CollisionMonitor.Severity.HARD)).isPositive();
+        assertThat(dead.collisionsWithoutLanding(CollisionMonitor.Severity.HARD)).isPositive();
         assertThat(dead.uavs()).allMatch(u -> u.states().stream()
                 .allMatch(x -> x.state() == ProtocolState.NORMAL));
     }
@@ -118,7 +118,7 @@ class FaultInjectionTest {
     @Test
     void aSilentPartnerMidEncounterIsLeftByTheGlobalTimeout() throws Exception {
         SimulationResult r = fly("{\"radioDeath\": {\"uav\": 2, \"afterFirstRisk\": 2}}");
-        assertThat(r.collisions(CollisionMonitor.Severity.HARD)).isZero();
+        assertThat(r.collisionsWithoutLanding(CollisionMonitor.Severity.HARD)).isZero();
         assertThat(r.allFinished()).isTrue();
         // Fig. 2's global timeout is 120 s: the survivor waits it out, then goes on. Measured
         // on its own states: from leaving NORMAL to coming back to it (what the healthy
@@ -138,7 +138,7 @@ class FaultInjectionTest {
     void aDroppedFlightControllerLinkDelaysTheEncounterButEndsIt() throws Exception {
         SimulationResult r = fly("{\"linkDrop\": {\"uav\": 1, \"afterFirstRisk\": 0, "
                 + "\"duration\": 10}}");
-        assertThat(r.collisions(CollisionMonitor.Severity.HARD)).isZero();
+        assertThat(r.collisionsWithoutLanding(CollisionMonitor.Severity.HARD)).isZero();
         assertThat(r.allFinished()).isTrue();
         assertThat(r.uavs().get(0).finishedAt()).isGreaterThan(fly("").uavs().get(0)
                 .finishedAt());
@@ -149,7 +149,7 @@ class FaultInjectionTest {
         SimulationResult r = fly("{\"nonCooperative\": [2]}");
         assertThat(r.uavs().get(1).node()).isEmpty();
         assertThat(r.uavs().get(0).node()).isPresent();
-        assertThat(r.collisions(CollisionMonitor.Severity.HARD)).isPositive();
+        assertThat(r.collisionsWithoutLanding(CollisionMonitor.Severity.HARD)).isPositive();
     }
 
     @Test

@@ -59,7 +59,8 @@ class SimulationTest {
         Scenario threeAtOnce = example("three-at-once");
         assertThat(threeAtOnce.vehicle()).isEqualTo(VehicleProfile.ARDUCOPTER_4);
         SimulationResult atOnce = fly(threeAtOnce);
-        assertThat(atOnce.collisions(CollisionMonitor.Severity.HARD)).isGreaterThanOrEqualTo(1);
+        assertThat(atOnce.collisionsWithoutLanding(CollisionMonitor.Severity.HARD))
+                .isGreaterThanOrEqualTo(1);
         assertThat(atOnce.minSeparation()).isLessThan(4.0);
         // 3.5's stop from 10 m/s is half as long (arducopter-measured.md): UAV 3 stops short
         // of UAV 1, with less than the 10 m the protocol's own stops leave.
@@ -75,7 +76,8 @@ class SimulationTest {
     @Test
     void withoutTheProtocolTheFaceToFacePairCollides() throws Exception {
         SimulationResult r = fly(example("face-to-face").withProtocol(Protocol.NONE));
-        assertThat(r.collisions(CollisionMonitor.Severity.HARD)).isGreaterThanOrEqualTo(1);
+        assertThat(r.collisionsWithoutLanding(CollisionMonitor.Severity.HARD))
+                .isGreaterThanOrEqualTo(1);
         assertThat(r.minSeparation()).isLessThan(1.0);
         assertThat(RunMetrics.of(r).fleet().beaconsSent()).isZero();
     }
