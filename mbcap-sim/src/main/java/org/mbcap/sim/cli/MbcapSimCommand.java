@@ -14,7 +14,8 @@ import picocli.CommandLine.Spec;
                 + "under MBCAP-e, in fast time, and writes its outputs to mbcap-out/demo.", ""},
         subcommands = {RunCommand.class, PaperCommand.class, BrakeTestCommand.class,
             CopterTestCommand.class,
-            BenchCommand.class, RobustnessCommand.class, SweepCommand.class,
+            BenchCommand.class, RobustnessCommand.class, SafetyCommand.class,
+            SweepCommand.class,
             MergeCommand.class, StatusCommand.class, SitlCommand.class,
             CommandLine.HelpCommand.class})
 public final class MbcapSimCommand implements Callable<Integer> {

@@ -3,6 +3,7 @@ package org.mbcap.sim.cli;
 import java.util.List;
 import org.mbcap.sim.paper.PaperStudy;
 import org.mbcap.sim.paper.RobustnessStudy;
+import org.mbcap.sim.paper.SafetyStudy;
 import org.mbcap.sim.scenario.ScenarioException;
 import org.mbcap.sim.study.Manifest;
 import org.mbcap.sim.study.Study;
@@ -19,7 +20,7 @@ final class StudyCatalogue {
 
     /** The kinds, for messages. */
     static final List<String> KINDS = List.of(PaperStudy.KIND, RobustnessStudy.KIND,
-            SweepStudy.KIND);
+            SafetyStudy.KIND, SweepStudy.KIND);
 
     private StudyCatalogue() {
     }
@@ -38,6 +39,7 @@ final class StudyCatalogue {
             s = switch (d.kind()) {
                 case PaperStudy.KIND -> PaperStudy.of(d);
                 case RobustnessStudy.KIND -> RobustnessStudy.of(d);
+                case SafetyStudy.KIND -> SafetyStudy.of(d);
                 case SweepStudy.KIND -> SweepStudy.of(d);
                 default -> throw new StudyException("study kind '" + d.kind() + "' is unknown "
                         + "to this build (it knows " + String.join(", ", KINDS) + ")");
