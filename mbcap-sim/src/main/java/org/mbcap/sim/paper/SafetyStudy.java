@@ -161,8 +161,8 @@ public final class SafetyStudy implements Study {
     /** Returns every case, part by part, in a stable order. */
     List<Case> cases() {
         List<Case> out = new ArrayList<>();
-        int fleetUavs = quick ? 12 : 100;
-        int bigUavs = quick ? 20 : 200;
+        int fleetUavs = quick ? 10 : 100;
+        int bigUavs = quick ? 16 : 200;
         for (int k = 0; k < fleetSeeds; k++) {
             long seed = FLEET_SEED + k;
             out.add(new Case("fleet100", "seed" + seed, fleetUavs + " UAVs on "
