@@ -2,11 +2,17 @@ package org.mbcap.sim.run;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
+import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioLoader;
 import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.LandingRule;
+import org.mbcap.sim.world.UavSetup;
 
 /**
  * Issue 20, item 3: metrics.json and the run summary count every collision, the paper's
@@ -75,5 +81,31 @@ class HonestCollisionCountTest {
         assertThat(r.allCollisions(CollisionMonitor.Severity.HARD)).isEqualTo(f.hardCollisions());
         assertThat(r.collisionsWithoutLanding(CollisionMonitor.Severity.HARD))
                 .isEqualTo(f.hardCollisionsWithoutLanding());
+    }
+
+    @Test
+    void everyMissionOfThePaperLandsAtItsEndSoItsCountsDoNotMove() throws Exception {
+        // The landing rule changed only for missions that hold at their end: every paper
+        // scenario and the random fleets land there, so the paper's tables count as before.
+        List<Path> files;
+        try (Stream<Path> s = Files.list(Path.of("../scenarios/paper"))) {
+            files = s.filter(f -> f.toString().endsWith(".json")).sorted().toList();
+        }
+        assertThat(files).hasSizeGreaterThanOrEqualTo(10);
+        List<Scenario> scenarios = new java.util.ArrayList<>();
+        for (Path f : files) {
+            scenarios.add(ScenarioLoader.load(f));
+        }
+        scenarios.add(ScenarioLoader.load(Path.of("../scenarios/examples/random-fleet-25.json")));
+        for (Scenario s : scenarios) {
+            for (UavSetup u : FleetBuilder.build(s)) {
+                assertThat(LandingRule.landsAtEnd(u.copterMission(),
+                        s.vehicle().defaults().missionEnd())).as(s.name() + " UAV " + u.id())
+                        .isTrue();
+            }
+        }
+        Scenario hold = throughTheEnd("hold");
+        assertThat(LandingRule.landsAtEnd(FleetBuilder.build(hold).get(0).copterMission(),
+                hold.vehicle().defaults().missionEnd())).isFalse();
     }
 }
