@@ -47,8 +47,9 @@ public final class ExitCodes {
                     + " the file and the line)",
             UNAVAILABLE, "unavailable: a port, a copter link, a SITL binary or an output"
                     + " cannot be used (the message says which)",
-            CHECK_FAILED, "a check failed (robustness: see robustness.md; paper, sweep, merge:"
-                    + " a study's check; copter-test: a row off)",
+            CHECK_FAILED, "a check failed (robustness: see robustness.md; safety: a target of"
+                    + " MBCAP-e+ missed, see safety.md; paper, sweep, merge: a study's check;"
+                    + " copter-test: a row off)",
             UAV_NOT_FLOWN, "over MAVLink, some UAV could not fly (its autopilot not ready or not"
                     + " armed within --startup-timeout, a failed upload, its autopilot lost or"
                     + " rebooted in flight); the summary names it",
@@ -68,6 +69,8 @@ public final class ExitCodes {
             Map.entry("copter-test", List.of(OK, INTERNAL, USAGE, CHECK_FAILED)),
             Map.entry("bench", List.of(OK, INTERNAL, USAGE, UNAVAILABLE, INTERRUPTED)),
             Map.entry("robustness", List.of(OK, INTERNAL, USAGE, UNAVAILABLE, CHECK_FAILED,
+                    INCOMPLETE)),
+            Map.entry("safety", List.of(OK, INTERNAL, USAGE, UNAVAILABLE, CHECK_FAILED,
                     INCOMPLETE)),
             Map.entry("sweep", List.of(OK, INTERNAL, USAGE, BAD_INPUT, CHECK_FAILED,
                     INCOMPLETE)),

@@ -64,7 +64,8 @@ class HelpTextTest {
         assertThat(root.getSubcommands().get("run").getUsageMessage(
                 CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " "))
                 .contains("6 over MAVLink, some UAV could not fly");
-        for (String study : List.of("paper", "robustness", "sweep", "merge", "status")) {
+        for (String study : List.of("paper", "robustness", "safety", "sweep", "merge",
+                "status")) {
             assertThat(root.getSubcommands().get(study).getUsageMessage(
                     CommandLine.Help.Ansi.OFF).replaceAll("\\s+", " ")).as(study)
                     .contains("7 a study's records are incomplete");
