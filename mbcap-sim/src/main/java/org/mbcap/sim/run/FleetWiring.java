@@ -11,6 +11,7 @@ import org.mbcap.net.Radio;
 import org.mbcap.protocol.MbcapParams;
 import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.MissionEnd;
 import org.mbcap.sim.copter.VirtualCopter;
 import org.mbcap.sim.engine.RandomStreams;
 import org.mbcap.sim.fleet.FleetBuilder;
@@ -19,6 +20,7 @@ import org.mbcap.sim.fleet.SimUav;
 import org.mbcap.sim.radio.ChannelStats;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.world.CollisionMonitor;
+import org.mbcap.sim.world.LandingRule;
 import org.mbcap.sim.world.UavSetup;
 
 /**
@@ -49,6 +51,8 @@ final class FleetWiring {
     private final List<SimUav> uavs;
     private final RunRecorder recorder;
     private final CollisionMonitor monitor;
+    /** Per UAV: 0 not known yet, 1 it lands after its last waypoint, 2 it holds there. */
+    private final byte[] landsAtEnd;
 
     /**
      * Wires the fleet of {@code scenario}, its times (and the event log's) counted from {@code
@@ -63,6 +67,7 @@ final class FleetWiring {
         this.setups = FleetBuilder.build(scenario);
         this.ids = setups.stream().mapToLong(UavSetup::id).toArray();
         this.uavs = Arrays.asList(new SimUav[setups.size()]);
+        this.landsAtEnd = new byte[setups.size()];
         options.eventLog().ifPresent(l -> l.rebase(t0));
         this.recorder = new RunRecorder(options.eventLog(), t0, truth);
         this.monitor = CollisionMonitor.paper(ids);
@@ -139,11 +144,25 @@ final class FleetWiring {
      * Places UAV {@code index} for the next {@link #check}: at true position {@code p},
      * counting if {@code airborne}, and landing as the reference's detector counts it (§7.5):
      * in LAND ({@code mode}), or past the last waypoint ({@code lastReachedSeq}) on the way
-     * down; the protocol is off then (paper §4.4).
+     * down, {@code end} what its copter does when a mission ends at a waypoint.
      */
-    void place(int index, UtmPoint p, boolean airborne, FlightMode mode, int lastReachedSeq) {
-        monitor.place(index, p, airborne, mode == FlightMode.LAND
-                || setups.get(index).flightPlan().isFinished(lastReachedSeq));
+    void place(int index, UtmPoint p, boolean airborne, FlightMode mode, int lastReachedSeq,
+            MissionEnd end) {
+        // Landing as the reference's detector counts it (§7.5): in LAND, or past the last
+        // waypoint on the way down; the protocol is off then (paper §4.4). A UAV holding at
+        // its last waypoint is not landing (LandingRule, issue 20).
+        monitor.place(index, p, airborne, LandingRule.landing(mode == FlightMode.LAND,
+                setups.get(index).flightPlan().isFinished(lastReachedSeq),
+                landsAtEnd(index, end)));
+    }
+
+    /** Whether UAV {@code index} goes down after its last waypoint ({@code end}: its copter). */
+    private boolean landsAtEnd(int index, MissionEnd end) {
+        if (landsAtEnd[index] == 0) {
+            landsAtEnd[index] = LandingRule.landsAtEnd(setups.get(index).copterMission(), end)
+                    ? (byte) 1 : (byte) 2;
+        }
+        return landsAtEnd[index] == 1;
     }
 
     /** Checks the fleet for collisions at {@code now}, where {@link #place} put each UAV. */
@@ -157,8 +176,10 @@ final class FleetWiring {
      */
     void progress(double seconds, double pace, int flying) {
         options.progress().ifPresent(p -> p.report(seconds, scenario.timeLimit(), pace,
-                monitor.count(CollisionMonitor.Severity.SOFT, false),
-                monitor.count(CollisionMonitor.Severity.HARD, false), flying));
+                monitor.count(CollisionMonitor.Severity.SOFT, false)
+                        + monitor.count(CollisionMonitor.Severity.SOFT, true),
+                monitor.count(CollisionMonitor.Severity.HARD, false)
+                        + monitor.count(CollisionMonitor.Severity.HARD, true), flying));
     }
 
     /**

@@ -235,7 +235,8 @@ public final class RealTimeSimulation {
                         SynchronizedCopter c = copters.get(i);
                         boolean air = c.armed() && !c.landed();
                         flown[i] |= air;
-                        fleet.place(i, c.truePosition(), air, c.mode(), c.lastReachedSeq());
+                        fleet.place(i, c.truePosition(), air, c.mode(), c.lastReachedSeq(),
+                                scenario.vehicle().defaults().missionEnd());
                         SimUav u = uavs.get(i);
                         if (Double.isNaN(u.finishedAt()) && started[i] && c.finished()) {
                             u.finished(recorder.seconds(now));

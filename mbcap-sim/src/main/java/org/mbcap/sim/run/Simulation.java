@@ -316,7 +316,7 @@ public final class Simulation {
             SimUav u = uavs.get(i);
             VirtualCopter c = u.copter();
             fleet.place(i, c.truePosition(), c.armed() && !c.landed(), c.mode(),
-                    c.lastReachedSeq());
+                    c.lastReachedSeq(), c.config().missionEnd());
             if (Double.isNaN(u.finishedAt()) && !Double.isNaN(u.takeoffAt()) && c.finished()) {
                 u.finished(t);
                 flying--;

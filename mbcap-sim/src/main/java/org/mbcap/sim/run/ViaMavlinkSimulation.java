@@ -18,10 +18,11 @@ import java.util.function.IntUnaryOperator;
 import org.mbcap.geo.GeoPoint;
 import org.mbcap.geo.UtmProjection;
 import org.mbcap.mission.Mission;
+import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.Clock;
 import org.mbcap.runtime.ThreadedRunner;
-import org.mbcap.protocol.ProtocolListener;
 import org.mbcap.runtime.UavNode;
+import org.mbcap.sim.copter.MissionEnd;
 import org.mbcap.sim.fleet.BeaconKeys;
 import org.mbcap.sim.fleet.FleetBuilder;
 import org.mbcap.sim.scenario.Scenario;
@@ -336,7 +337,9 @@ public final class ViaMavlinkSimulation {
                 nextMonitor += MONITOR_PERIOD;
                 for (int i = 0; i < n; i++) {
                     MavlinkFlight.Truth s = flights.get(i).truth();
-                    fleet.place(i, s.position(), s.air(), s.mode(), s.lastReachedSeq());
+                    // A real autopilot holds at a mission's end unless the mission lands.
+                    fleet.place(i, s.position(), s.air(), s.mode(), s.lastReachedSeq(),
+                            MissionEnd.HOLD);
                 }
                 fleet.check(now);
             }
