@@ -286,8 +286,8 @@ final class SafetyReport {
                 "soft (all)", "soft (w/o landing)", "deadlock failures", "emergency landings",
                 "risks", "overhead per risk (s)", "mean overhead (s)", "unfinished UAVs",
                 "min separation (m)"), table);
-        md.figure("safety.svg", "Hard collisions per run (every one counted), by part and "
-                + "protocol.");
+        md.figure("safety.svg", "Hard collisions per run (every one counted), by part, under "
+                + "MBCAP-e, MBCAP-i and MBCAP-e+ (without protocol: the table).");
         Markdown causes = new Markdown();
         causes.paragraph("Hard collisions by cause, over every part, classified from each "
                 + "run's own event log (events.jsonl: protocol states, risks and collisions; "
@@ -326,10 +326,15 @@ final class SafetyReport {
     }
 
     private static String plot(List<Row> rows) {
+        // Without protocol the fleets collide tens of times a run: that would flatten the
+        // protocols' lines to the axis, so it stays in the table and safety.csv.
         SvgPlot.Builder plot = SvgPlot.builder("Safety: hard collisions per run (all) by part")
                 .xAxis("part (" + partLegend() + ")", "").yAxis("hard collisions per run", "")
                 .yFromZero();
         for (Protocol p : SafetyStudy.PROTOCOLS) {
+            if (p == Protocol.NONE) {
+                continue;
+            }
             List<PlotPoint> pts = new ArrayList<>();
             for (Row r : rows) {
                 if (r.protocol().equals(p.label())) {
@@ -337,8 +342,8 @@ final class SafetyReport {
                             (double) r.hard() / r.runs()));
                 }
             }
-            plot.series(p.label(), p == Protocol.NONE ? SeriesStyle.DASHED_LINE
-                    : SeriesStyle.LINE_AND_MARKERS, pts);
+            plot.series(p.label(), p == Protocol.MBCAP_E_PLUS ? SeriesStyle.LINE_AND_MARKERS
+                    : SeriesStyle.DASHED_LINE, pts);
         }
         return plot.build().toSvg();
     }
