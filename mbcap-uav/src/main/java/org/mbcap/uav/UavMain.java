@@ -24,6 +24,7 @@ import org.mbcap.control.FleetKeyException;
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -110,15 +111,8 @@ public final class UavMain implements Callable<Integer> {
             + "Without it the UAV waits, beaconing on the ground, for a start command.")
     private boolean autostart;
 
-    @Option(names = "--fleet-key", paramLabel = "FILE", description = "The fleet key "
-            + "(mbcap-companion keygen): authenticates commands and status, signs beacons, "
-            + "and makes the UAV ignore beacons and commands not signed with it.")
-    private Path fleetKey;
-
-    @Option(names = "--insecure", description = "Bench tests and mixed fleets only (logged): "
-            + "with --fleet-key, also accept unsigned beacons; without a key, answer the control "
-            + "protocol unsigned. Without a key and without this, the UAV refuses to run.")
-    private boolean insecure;
+    @Mixin
+    private FleetKeyOptions keys;
 
     @Option(names = "--require-auth", description = "Accepted for old command lines: with "
             + "--fleet-key, signed beacons are required by default (docs/security.md).")
@@ -197,16 +191,15 @@ public final class UavMain implements Callable<Integer> {
                     ? "--protocol: " + e.getMessage() : e.getMessage()));
             return ExitCodes.USAGE;
         }
-        if (fleetKey == null && !insecure) {
-            err.println("mbcap-uav: no fleet key: give --fleet-key FILE (made with "
-                    + "mbcap-companion keygen) or, for bench tests, --insecure");
+        if (keys.missing().isPresent()) {
+            err.println("mbcap-uav: no fleet key: " + keys.missing().get());
             return ExitCodes.USAGE;
         }
-        if (requireAuth && fleetKey == null) {
+        if (requireAuth && !keys.hasKey()) {
             err.println("mbcap-uav: --require-auth needs --fleet-key");
             return ExitCodes.USAGE;
         }
-        if (requireAuth && insecure) {
+        if (requireAuth && keys.insecure()) {
             err.println("mbcap-uav: give --require-auth or --insecure, not both");
             return ExitCodes.USAGE;
         }
@@ -220,14 +213,12 @@ public final class UavMain implements Callable<Integer> {
                     + "the control protocol needs its own (default 14655)");
             return ExitCodes.USAGE;
         }
-        Optional<FleetKey> key = Optional.empty();
-        if (fleetKey != null) {
-            try {
-                key = Optional.of(FleetKey.read(fleetKey));
-            } catch (FleetKeyException e) {
-                err.println("mbcap-uav: --fleet-key " + e.getMessage());
-                return ExitCodes.BAD_INPUT;
-            }
+        Optional<FleetKey> key;
+        try {
+            key = keys.read();
+        } catch (FleetKeyException e) {
+            err.println("mbcap-uav: --fleet-key " + e.getMessage());
+            return ExitCodes.BAD_INPUT;
         }
         Mission read;
         UavConfig settings;
@@ -273,7 +264,7 @@ public final class UavMain implements Callable<Integer> {
         List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
         Deployment deployment = new Deployment(new DeploymentSettings(link, mission, read,
                 target, uavId, idSource, params, dir, settings, autostart, args, key,
-                key.isPresent() && !insecure, controlPort, force, live),
+                key.isPresent() && !keys.insecure(), controlPort, force, live),
                 spec.commandLine().getOut());
         Thread hook = new Thread(() -> stopAndWait(deployment), "mbcap-uav-stop");
         Runtime.getRuntime().addShutdownHook(hook);

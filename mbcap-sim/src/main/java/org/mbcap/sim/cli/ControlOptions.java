@@ -3,14 +3,14 @@ package org.mbcap.sim.cli;
 import java.io.IOException;
 import java.net.InetAddress;
 import java.net.UnknownHostException;
-import java.nio.file.Path;
 import java.util.Optional;
 import org.mbcap.control.ControlProtocol;
 import org.mbcap.control.ControlSecurity;
 import org.mbcap.control.ControlSocket;
-import org.mbcap.control.FleetKey;
 import org.mbcap.control.FleetKeyException;
 import org.mbcap.sim.scenario.ControlSettings;
+import org.mbcap.uav.FleetKeyOptions;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -36,15 +36,8 @@ public final class ControlOptions {
             defaultValue = "127.255.255.255")
     private String broadcast;
 
-    @Option(names = "--fleet-key", paramLabel = "FILE", description = "The fleet key "
-            + "(mbcap-companion keygen) that signs status and beacons, and authenticates "
-            + "commands; the UAVs then ignore beacons and commands not signed with it.")
-    private Path fleetKey;
-
-    @Option(names = "--insecure", description = "Without --fleet-key: answer the control "
-            + "protocol without a key, anyone on the network may command the UAVs; with it: "
-            + "accept unsigned beacons too (bench tests only, logged).")
-    private boolean insecure;
+    @Mixin
+    private FleetKeyOptions keys;
 
     @Option(names = "--wait-start", description = "Keep the UAVs on the ground until "
             + "mbcap-companion sends setup and start; each takes off its start delay later.")
@@ -57,7 +50,7 @@ public final class ControlOptions {
 
     /** Tells whether any control option was given. */
     boolean requested() {
-        return port != null || fleetKey != null || insecure || waitStart;
+        return port != null || keys.given() || waitStart;
     }
 
     /**
@@ -76,9 +69,9 @@ public final class ControlOptions {
             throw new UsageException("the control protocol (--control-port, --fleet-key, "
                     + "--insecure, --wait-start) needs --realtime");
         }
-        if (fleetKey == null && !insecure) {
-            throw new UsageException("the control protocol needs --fleet-key FILE (make one "
-                    + "with mbcap-companion keygen) or, for bench tests, --insecure");
+        Optional<String> missing = keys.missing();
+        if (missing.isPresent()) {
+            throw new UsageException("the control protocol needs a key: " + missing.get());
         }
         int p = port != null ? port : ControlProtocol.DEFAULT_PORT;
         if (p < 1 || p > 65535) {
@@ -90,10 +83,10 @@ public final class ControlOptions {
         } catch (UnknownHostException e) {
             throw new UsageException("--control-broadcast: unknown address " + broadcast);
         }
-        ControlSecurity security = fleetKey == null ? ControlSecurity.insecure()
-                : ControlSecurity.signed(FleetKey.read(fleetKey));
+        ControlSecurity security = keys.read().map(ControlSecurity::signed)
+                .orElseGet(ControlSecurity::insecure);
         return Optional.of(new ControlSettings(ControlSocket.open(address, p), security,
-                waitStart, software, fleetKey != null && insecure));
+                waitStart, software, keys.acceptsUnsigned()));
     }
 
     /** Returns the line the run prints about its control protocol. */
