@@ -43,9 +43,9 @@ public final class FleetKeyOptions {
         return fleetKey != null && insecure;
     }
 
-    /** Returns what to give when neither option was, or empty when one was. */
+    /** Returns what to give ("--fleet-key FILE ... or --insecure") when neither was, else empty. */
     public Optional<String> missing() {
-        return given() ? Optional.empty() : Optional.of("give --fleet-key FILE (made with "
+        return given() ? Optional.empty() : Optional.of("--fleet-key FILE (made with "
                 + "mbcap-companion keygen) or, for bench tests, --insecure");
     }
 

@@ -192,7 +192,7 @@ public final class UavMain implements Callable<Integer> {
             return ExitCodes.USAGE;
         }
         if (keys.missing().isPresent()) {
-            err.println("mbcap-uav: no fleet key: " + keys.missing().get());
+            err.println("mbcap-uav: no fleet key: give " + keys.missing().get());
             return ExitCodes.USAGE;
         }
         if (requireAuth && !keys.hasKey()) {

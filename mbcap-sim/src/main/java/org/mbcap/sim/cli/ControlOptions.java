@@ -71,7 +71,7 @@ public final class ControlOptions {
         }
         Optional<String> missing = keys.missing();
         if (missing.isPresent()) {
-            throw new UsageException("the control protocol needs a key: " + missing.get());
+            throw new UsageException("the control protocol needs " + missing.get());
         }
         int p = port != null ? port : ControlProtocol.DEFAULT_PORT;
         if (p < 1 || p > 65535) {
