@@ -114,6 +114,10 @@
           <includes>
             <include>**/*IT.java</include>
           </includes>
+          <!-- Two JVMs: each IT waits on real clocks (jars flying in real time, a Slurm
+               queue), and each builds its own network namespaces on a subnet and names of
+               its own (TestNetwork), so two can run at once. -->
+          <forkCount>2</forkCount>
           <trimStackTrace>false</trimStackTrace>
         </configuration>
         <executions>
