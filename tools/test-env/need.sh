@@ -5,7 +5,7 @@
 set -euo pipefail
 declare -A package=([socat]=socat [ip]=iproute2 [slurmctld]=slurmctld [slurmd]=slurmd
     [sbatch]=slurm-client [scontrol]=slurm-client [sinfo]=slurm-client [munged]=munge
-    [mungekey]=munge [parallel]=parallel)
+    [mungekey]=munge [parallel]=parallel [script]=bsdutils)
 missing=()
 for cmd in "$@"; do
     command -v "$cmd" >/dev/null || missing+=("${package[$cmd]:-$cmd}")
