@@ -9,6 +9,7 @@ import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.PlanarGeometry;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.protocol.DetectorInput.Overridden;
@@ -63,6 +64,11 @@ import org.mbcap.protocol.Stage.StandStill;
  */
 public final class Figure2 implements CollisionRules {
 
+    /** Largest climb rate [m/s] of a UAV that holds at its mission's end. */
+    private static final double HOLD_VERTICAL_SPEED = 0.2;
+    /** Largest distance [m] from the last waypoint's altitude of a UAV that holds there. */
+    private static final double HOLD_ALTITUDE_ERROR = 1.0;
+
     private final long myId;
     private final MbcapParams params;
     private final FlightPlan plan;
@@ -75,6 +81,7 @@ public final class Figure2 implements CollisionRules {
     private final long globalNanos;
     private final long stopNanos;
     private final long stabilizationNanos;
+    private final PlusRules plus;
 
     /** Creates the rules of UAV {@code myId} flying {@code plan} with {@code params}. */
     public Figure2(long myId, MbcapParams params, FlightPlan plan) {
@@ -90,6 +97,7 @@ public final class Figure2 implements CollisionRules {
         this.globalNanos = MbcapParams.nanos(params.globalTimeout());
         this.stopNanos = MbcapParams.nanos(params.stopTimeout());
         this.stabilizationNanos = MbcapParams.nanos(params.stabilizationTimeout());
+        this.plus = params.plus();
     }
 
     @Override
@@ -137,7 +145,11 @@ public final class Figure2 implements CollisionRules {
         }
         watchResume(c, ms);
         watchMoveAside(c, ms);
-        if (globalTimeout(c) || otherStartedLanding(c) || ownMissionEnded(c, ms)) {
+        if (plus.avoidLanding() && c.stage instanceof Normal) {
+            holdAside(c, ms, in.heard());
+        }
+        if (globalTimeout(c) || otherStartedLanding(c, in.own(), ms, in.heard())
+                || ownMissionEnded(c, ms)) {
             return c.build();
         }
         if (in.own().isEmpty()) {
@@ -148,12 +160,138 @@ public final class Figure2 implements CollisionRules {
         if (c.stage instanceof Normal n) {
             updateNormal(c, n, own, ms, in.heard());
         } else {
-            overtaken = updateOther(c, in.heard());
+            overtaken = updateOther(c, ms, in.heard());
+        }
+        if (plus.watchAll() && c.stage instanceof Overtaking o
+                && stopForThird(c, o, own, in.heard())) {
+            return c.build();
         }
         if (c.stage.partner().isPresent()) {
             transition(c, ms, own, overtaken);
         }
         return c.build();
+    }
+
+    // ---- MBCAP-e+ (docs/mbcap-e-plus.md) -----------------------------------------------------
+
+    /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: while overtaking, checks every UAV but the partner
+     * and stops for the highest-id one it would meet: the partner is released (the event goes
+     * up, as at the end of an overtaking), and the UAV brakes for the third as for a risk in
+     * Normal (Fig. 2 i, then a). Returns whether it did.
+     */
+    private boolean stopForThird(Cycle c, Overtaking o, OwnPrediction own,
+            List<HeardBeacon> heard) {
+        RiskDetector.Reach reach = riskDetector.reach(own);
+        HeardBeacon risky = null;
+        UtmPoint at = null;
+        for (int k = 0; k < heard.size(); k++) {
+            HeardBeacon h = heard.get(k);
+            if (h.senderId() == o.partnerId() || ignoredNow(c, h) || yieldsToMe(h)) {
+                continue;
+            }
+            Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
+            if (risk.isPresent() && (risky == null || h.senderId() > risky.senderId())) {
+                risky = h;
+                at = risk.get();
+            }
+        }
+        if (risky == null) {
+            return false;
+        }
+        long partner = o.partnerId();
+        c.risks.remove(partner);
+        c.event++;
+        c.changeState(new Normal(c.now, Optional.empty()), partner,
+                "a third UAV ahead while overtaking");
+        c.risksDetected++;
+        c.risks.put(risky.senderId(), at);
+        c.report(new ProtocolEvent.RiskDetected(c.now, myId, risky.senderId(), at));
+        if (c.attempt(CopterCommand.BRAKE, "brake")) {
+            c.stage = new Braking(c.now, risky, c.now);
+        }
+        return true;
+    }
+
+    /**
+     * Tells whether {@code h} is the UAV just dealt with, ignored for the recheck timeout; the
+     * ignore ends when it runs out. Under MBCAP-e+ ({@link PlusRules#avoidLanding}) a landing
+     * or holding UAV is never ignored: it stays where it is, so it stays an obstacle.
+     */
+    private boolean ignoredNow(Cycle c, HeardBeacon h) {
+        if (c.ignored.isEmpty() || c.ignored.get().uav() != h.senderId()) {
+            return false;
+        }
+        if (c.now - c.ignored.get().since() >= recheckNanos) {
+            c.ignored = Optional.empty();
+            return false;
+        }
+        return !(plus.avoidLanding() && h.beacon().landing());
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: tells whether {@code h} waits in Go on please for
+     * this UAV. It has moved (or stands) at least ds off this UAV's path (§4.5), so it is no
+     * risk to it, even when this UAV meets it again after dealing with a third.
+     */
+    private boolean yieldsToMe(HeardBeacon h) {
+        Beacon b = h.beacon();
+        return plus.watchAll() && b.state() == ProtocolState.GO_ON_PLEASE && b.isAvoiding(myId)
+                && !b.landing();
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#avoidLanding}: a UAV hovering at its mission's end (the
+     * mission done, in AUTO or GUIDED, neither climbing nor descending, at the last waypoint's
+     * altitude) that a stopped UAV waits for moves off that UAV's path to a safe spot (§4.5),
+     * as a low-priority UAV in Stand still does, and holds there.
+     */
+    private void holdAside(Cycle c, MotionState ms, List<HeardBeacon> heard) {
+        FlightMode mode = ms.telemetry().mode();
+        if (!plan.isFinished(ms.telemetry().lastReachedSeq())
+                || (mode != FlightMode.AUTO && mode != FlightMode.GUIDED)
+                || Math.abs(ms.telemetry().verticalSpeed()) > HOLD_VERTICAL_SPEED
+                || Math.abs(ms.position().z() - plan.lastPoint().z()) > HOLD_ALTITUDE_ERROR
+                || ms.speed() > params.stabilizationSpeed()) {
+            return;
+        }
+        for (int k = 0; k < heard.size(); k++) {
+            Beacon b = heard.get(k).beacon();
+            if (b.state() == ProtocolState.STAND_STILL && b.isAvoiding(myId) && !b.landing()) {
+                Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
+                        b.plannedSpeed());
+                if (spot.isPresent()) {
+                    c.order(new CopterCommand.GoTo(spot.get()), "hold aside: off the path of UAV "
+                            + b.senderId());
+                    return;
+                }
+            }
+        }
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#avoidLanding}: tells whether the landing UAV at {@code at}
+     * still stands on the own remaining route (a Stand-still prediction: the position, then
+     * the waypoints to fly), closer than ds and within the landing clearance in altitude.
+     * Without such a prediction, whether it is within the risk distance.
+     */
+    private boolean blocksRoute(Optional<OwnPrediction> own, MotionState ms, UtmPoint at) {
+        List<UtmPoint> route = own.isPresent()
+                && own.get().builtIn() == ProtocolState.STAND_STILL
+                ? own.get().points() : List.of();
+        if (Math.abs(at.z() - ms.position().z()) >= plus.landingClearance()) {
+            return false;
+        }
+        if (route.size() < 2) {
+            return at.distance2d(ms.position()) < params.riskDistance();
+        }
+        for (int i = 0; i + 1 < route.size(); i++) {
+            if (PlanarGeometry.distanceToSegment(at, route.get(i), route.get(i + 1))
+                    < params.safetyDistance()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**
@@ -259,11 +397,26 @@ public final class Figure2 implements CollisionRules {
         return true;
     }
 
-    private boolean otherStartedLanding(Cycle c) {
+    private boolean otherStartedLanding(Cycle c, Optional<OwnPrediction> own, MotionState ms,
+            List<HeardBeacon> heard) {
         Optional<HeardBeacon> partner = c.stage.partner();
         if (partner.isEmpty() || !partner.get().beacon().landing()
                 || c.stage instanceof Normal) {
             return false;
+        }
+        if (plus.avoidLanding() && c.stage instanceof StandStill st) {
+            // MBCAP-e+: wait while it is in the way (it may move aside, or land), following
+            // its newest beacon.
+            for (int k = 0; k < heard.size(); k++) {
+                if (heard.get(k).senderId() == st.partnerId()) {
+                    c.stage = new StandStill(st.since(), st.partnerId(),
+                            Optional.of(heard.get(k)));
+                    partner = c.stage.partner();
+                }
+            }
+            if (blocksRoute(own, ms, partner.get().beacon().position())) {
+                return true;
+            }
         }
         if (c.stage instanceof Overtaking || resume(c, "resume")) {
             finishSituation(c, "other UAV is landing", false);
@@ -304,11 +457,8 @@ public final class Figure2 implements CollisionRules {
         for (int k = 0; k < heard.size(); k++) {
             HeardBeacon h = heard.get(k);
             long id = h.senderId();
-            if (c.ignored.isPresent() && c.ignored.get().uav() == id) {
-                if (c.now - c.ignored.get().since() < recheckNanos) {
-                    continue;
-                }
-                c.ignored = Optional.empty();
+            if (ignoredNow(c, h) || yieldsToMe(h)) {
+                continue;
             }
             Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
             if (risk.isPresent()) {
@@ -342,7 +492,7 @@ public final class Figure2 implements CollisionRules {
      * Step 2.2: follow the UAV being dealt with, or switch to a higher one in Stand still.
      * Returns whether the partner, in Go on please, has been overtaken: its event went up.
      */
-    private boolean updateOther(Cycle c, List<HeardBeacon> heard) {
+    private boolean updateOther(Cycle c, MotionState ms, List<HeardBeacon> heard) {
         Stage s = c.stage;
         Optional<HeardBeacon> partner = s.partner();
         if (s instanceof StandStill st && c.now - st.since() < standStillNanos) {
@@ -362,11 +512,11 @@ public final class Figure2 implements CollisionRules {
                 return false;
             }
         }
-        if (partner.isEmpty()) {
-            return false;
+        if (partner.isEmpty() && !plus.reacquire()) {
+            return false;  // the paper forgets a partner whose beacons expired
         }
         HeardBeacon newer = null;
-        long id = partner.get().senderId();
+        long id = s.partnerId();
         for (int k = 0; k < heard.size() && newer == null; k++) {
             if (heard.get(k).senderId() == id) {
                 newer = heard.get(k);
@@ -374,8 +524,13 @@ public final class Figure2 implements CollisionRules {
         }
         boolean overtaken = false;
         if (newer != null && !(s instanceof StandStill)) {
-            overtaken = s instanceof GoOnPlease
-                    && Beacon.isNewerEvent(newer.beacon().event(), partner.get().beacon().event());
+            if (s instanceof GoOnPlease && plus.signalForMe()) {
+                overtaken = overtakenByPartner(partner, newer.beacon(), ms.position());
+            } else {
+                overtaken = s instanceof GoOnPlease && partner.isPresent()
+                        && Beacon.isNewerEvent(newer.beacon().event(),
+                                partner.get().beacon().event());
+            }
             List<UtmPoint> pts = newer.beacon().points();
             if (!c.risks.containsKey(id)
                     && newer.beacon().state() == ProtocolState.GO_ON_PLEASE && pts.size() > 1) {
@@ -384,6 +539,27 @@ public final class Figure2 implements CollisionRules {
         }
         c.stage = withPartner(s, Optional.ofNullable(newer));  // empty once silent past expiry
         return overtaken;
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#signalForMe}: whether a UAV in Go on please has been passed.
+     * The partner must be back in Normal dealing with no one; then either its event went up
+     * while it was overtaking this UAV, or it is farther than the overtaken distance and its
+     * prediction leads away from {@code me}. An event that went up because the partner
+     * finished with a third UAV, or stopped for one while overtaking, is not the signal.
+     */
+    private boolean overtakenByPartner(Optional<HeardBeacon> was, Beacon now, UtmPoint me) {
+        if (now.state() != ProtocolState.NORMAL || now.idAvoiding() != Beacon.NO_UAV) {
+            return false;  // still dealing with someone: with a third, it has not passed yet
+        }
+        if (was.isPresent() && Beacon.isNewerEvent(now.event(), was.get().beacon().event())
+                && was.get().beacon().state() == ProtocolState.OVERTAKING
+                && was.get().beacon().isAvoiding(myId)) {
+            return true;
+        }
+        List<UtmPoint> pts = now.points();
+        return pts.size() > 1 && pts.get(0).distance2d(me) > params.overtakenDistance()
+                && pts.get(pts.size() - 1).distance2d(me) > pts.get(0).distance2d(me);
     }
 
     // ---- step 3: transitions ----------------------------------------------------------------

@@ -46,6 +46,7 @@ import org.mbcap.beacon.PointEncoding;
  * @param lookAhead how many points are predicted (Eq. 2 or fixed)
  * @param brakeModel dbrake of Eq. 2
  * @param pointEncoding float64 (MBCAP-e) or float32 (MBCAP-i) points on the wire
+ * @param plus the rules MBCAP-e+ adds, {@link PlusRules#PAPER} (all off) for the paper's two
  */
 public record MbcapParams(
         String name,
@@ -78,7 +79,8 @@ public record MbcapParams(
         double stabilizationTimeout,
         LookAhead lookAhead,
         BrakeModel brakeModel,
-        PointEncoding pointEncoding) {
+        PointEncoding pointEncoding,
+        PlusRules plus) {
 
     /** The protocol of the paper (Sensors 2019), with the reference's HEAD constants. */
     public static final MbcapParams MBCAP_E = new MbcapParams("MBCAP-e",
@@ -87,7 +89,7 @@ public record MbcapParams(
             2.5, 1.5, 1.0, 0.0, -0.6,
             5.0, 5.0, 20.0, 4.0, 5.0, 120.0,
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
-            LookAhead.EQUATION_2, BrakeModel.LOITER_FIT, PointEncoding.DOUBLE);
+            LookAhead.EQUATION_2, BrakeModel.LOITER_FIT, PointEncoding.DOUBLE, PlusRules.PAPER);
 
     /**
      * The original protocol the paper compares against (reference Decision 1): 50 predicted
@@ -101,13 +103,13 @@ public record MbcapParams(
             2.5, 1.5, 0.1, 20.0, -0.6,
             5.0, 3.0, 20.0, 4.0, 5.0, 60.0,
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
-            LookAhead.fixed(50, 90.0), BrakeModel.LOITER_FIT, PointEncoding.FLOAT);
+            LookAhead.fixed(50, 90.0), BrakeModel.LOITER_FIT, PointEncoding.FLOAT,
+            PlusRules.PAPER);
 
     /**
      * MBCAP-e+ (issue 20, docs/mbcap-e-plus.md): MBCAP-e's beacon, prediction and priority
-     * rules, extended for conflicts among more than two UAVs. For now the same values as
-     * {@link #MBCAP_E} under its own name; its rules are added one by one, each switched on
-     * here.
+     * rules and values, extended for conflicts among more than two UAVs: every rule of {@link
+     * PlusRules} on.
      */
     public static final MbcapParams MBCAP_E_PLUS = new MbcapParams("MBCAP-e+",
             0.2, 5, 0.5, 1.0, 10.0,
@@ -115,7 +117,7 @@ public record MbcapParams(
             2.5, 1.5, 1.0, 0.0, -0.6,
             5.0, 5.0, 20.0, 4.0, 5.0, 120.0,
             400.0, 2.0, 1.0, 0.6, 5.0, 10.0,
-            LookAhead.EQUATION_2, BrakeModel.LOITER_FIT, PointEncoding.DOUBLE);
+            LookAhead.EQUATION_2, BrakeModel.LOITER_FIT, PointEncoding.DOUBLE, PlusRules.ALL);
 
     /** Checks every value is in a range the protocol can work with. */
     public MbcapParams {
@@ -151,6 +153,7 @@ public record MbcapParams(
         require(lookAhead != null, "lookAhead", "is required");
         require(brakeModel != null, "brakeModel", "is required");
         require(pointEncoding != null, "pointEncoding", "is required");
+        require(plus != null, "plus", "is required");
     }
 
     /** Returns the preset called {@code name} ("MBCAP-e", "MBCAP-i" or "MBCAP-e+", any case). */

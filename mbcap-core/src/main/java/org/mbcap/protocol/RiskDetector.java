@@ -16,8 +16,10 @@ import org.mbcap.geo.UtmPoint;
  *
  * <p>Against a UAV in Stand still or Go on please only its current position counts (§4.4,
  * "Short-term position status"); against a landing UAV there is never a risk (§4.4, "Risk
- * detection during landing disabled"). Stateless and thread-safe; a time-checked comparison
- * costs O(n), not O(n·m).
+ * detection during landing disabled"). MBCAP-e+ ({@link PlusRules}) adds two cases: a landing
+ * UAV's position is a risk while it is near the own altitude, and a UAV braking for another
+ * (Normal, dealing with someone) is checked without the time window. Stateless and
+ * thread-safe; a time-checked comparison costs O(n), not O(n·m).
  */
 public final class RiskDetector {
 
@@ -85,8 +87,12 @@ public final class RiskDetector {
         List<UtmPoint> mine = own.points();
         Beacon b = other.beacon();
         List<UtmPoint> theirs = b.points();
-        if (b.landing() || mine.isEmpty() || theirs.isEmpty()) {
+        if (mine.isEmpty() || theirs.isEmpty()) {
             return Optional.empty();
+        }
+        if (b.landing()) {
+            return params.plus().avoidLanding() ? landingConflict(mine, theirs.get(0))
+                    : Optional.empty();
         }
         boolean shortTerm = b.state() == ProtocolState.STAND_STILL
                 || b.state() == ProtocolState.GO_ON_PLEASE;
@@ -96,7 +102,8 @@ public final class RiskDetector {
         }
         boolean checkTime = b.state() == ProtocolState.NORMAL
                 && b.speed() >= params.minSpeed() && theirs.size() > 1
-                && own.speed() >= params.minSpeed() && mine.size() > 1;
+                && own.speed() >= params.minSpeed() && mine.size() > 1
+                && !(params.plus().stoppedIsObstacle() && b.idAvoiding() != Beacon.NO_UAV);
         if (checkTime) {
             return timedConflict(own, other, theirCount);
         }
@@ -126,6 +133,23 @@ public final class RiskDetector {
                 if (Math.abs(ti - j * hop) < window && clash(mine.get(i), theirs.get(j))) {
                     return Optional.of(mine.get(i));
                 }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /**
+     * MBCAP-e+ ({@link PlusRules#avoidLanding}): the first own point closer than ds (Eq. 5)
+     * to a landing UAV's current position {@code at}, counted only while it is within the
+     * landing clearance of that point's altitude (a UAV that has come down, or landed, is no
+     * risk). It stands still, so ds, the margin a UAV that moved aside keeps, is enough.
+     */
+    private Optional<UtmPoint> landingConflict(List<UtmPoint> mine, UtmPoint at) {
+        double clearance = params.plus().landingClearance();
+        double ds = params.safetyDistance();
+        for (UtmPoint p : mine) {
+            if (Math.abs(p.z() - at.z()) < clearance && p.distance2d(at) < ds) {
+                return Optional.of(p);
             }
         }
         return Optional.empty();
