@@ -145,8 +145,11 @@ public final class Figure2 implements CollisionRules {
         }
         watchResume(c, ms);
         watchMoveAside(c, ms);
-        if (plus.avoidLanding() && c.stage instanceof Normal) {
+        if (plus.avoidLanding() && c.stage instanceof Normal
+                && plan.isFinished(ms.telemetry().lastReachedSeq())) {
             holdAside(c, ms, in.heard());
+        } else if (plus.watchAll() && c.stage instanceof GoOnPlease g) {
+            giveWayAside(c, g, ms, in.heard());
         }
         if (globalTimeout(c) || otherStartedLanding(c, in.own(), ms, in.heard())
                 || ownMissionEnded(c, ms)) {
@@ -187,7 +190,7 @@ public final class Figure2 implements CollisionRules {
         UtmPoint at = null;
         for (int k = 0; k < heard.size(); k++) {
             HeardBeacon h = heard.get(k);
-            if (h.senderId() == o.partnerId() || ignoredNow(c, h) || yieldsToMe(h)) {
+            if (h.senderId() == o.partnerId() || ignoredNow(c, h)) {
                 continue;
             }
             Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
@@ -230,17 +233,6 @@ public final class Figure2 implements CollisionRules {
     }
 
     /**
-     * MBCAP-e+, {@link PlusRules#watchAll}: tells whether {@code h} waits in Go on please for
-     * this UAV. It has moved (or stands) at least ds off this UAV's path (§4.5), so it is no
-     * risk to it, even when this UAV meets it again after dealing with a third.
-     */
-    private boolean yieldsToMe(HeardBeacon h) {
-        Beacon b = h.beacon();
-        return plus.watchAll() && b.state() == ProtocolState.GO_ON_PLEASE && b.isAvoiding(myId)
-                && !b.landing();
-    }
-
-    /**
      * MBCAP-e+, {@link PlusRules#avoidLanding}: a UAV hovering at its mission's end (the
      * mission done, in AUTO or GUIDED, neither climbing nor descending, at the last waypoint's
      * altitude) that a stopped UAV waits for moves off that UAV's path to a safe spot (§4.5),
@@ -248,8 +240,7 @@ public final class Figure2 implements CollisionRules {
      */
     private void holdAside(Cycle c, MotionState ms, List<HeardBeacon> heard) {
         FlightMode mode = ms.telemetry().mode();
-        if (!plan.isFinished(ms.telemetry().lastReachedSeq())
-                || (mode != FlightMode.AUTO && mode != FlightMode.GUIDED)
+        if ((mode != FlightMode.AUTO && mode != FlightMode.GUIDED)
                 || Math.abs(ms.telemetry().verticalSpeed()) > HOLD_VERTICAL_SPEED
                 || Math.abs(ms.position().z() - plan.lastPoint().z()) > HOLD_ALTITUDE_ERROR
                 || ms.speed() > params.stabilizationSpeed()) {
@@ -270,16 +261,47 @@ public final class Figure2 implements CollisionRules {
     }
 
     /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: a UAV giving way to its partner in Go on please
+     * that a third UAV waits for in Stand still, closer than ds to the third's route, moves off
+     * that route to a safe spot (§4.5) and gives way there: otherwise the third waits for it,
+     * it for its partner, and its partner, perhaps, for the third, until the global timeout
+     * lands them (a deadlock of three).
+     */
+    private void giveWayAside(Cycle c, GoOnPlease g, MotionState ms, List<HeardBeacon> heard) {
+        if (ms.speed() > params.stabilizationSpeed()) {
+            return;
+        }
+        for (int k = 0; k < heard.size(); k++) {
+            Beacon b = heard.get(k).beacon();
+            if (b.senderId() != g.partnerId() && b.state() == ProtocolState.STAND_STILL
+                    && b.isAvoiding(myId) && !b.landing()) {
+                Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
+                        b.plannedSpeed());
+                if (spot.isPresent()) {
+                    c.order(new CopterCommand.GoTo(spot.get()), "give way aside: off the path"
+                            + " of UAV " + b.senderId());
+                    return;
+                }
+            }
+        }
+    }
+
+    /**
      * MBCAP-e+, {@link PlusRules#avoidLanding}: tells whether the landing UAV at {@code at}
      * still stands on the own remaining route (a Stand-still prediction: the position, then
      * the waypoints to fly), closer than ds and within the landing clearance in altitude.
      * Without such a prediction, whether it is within the risk distance.
      */
     private boolean blocksRoute(Optional<OwnPrediction> own, MotionState ms, UtmPoint at) {
-        List<UtmPoint> route = own.isPresent()
-                && own.get().builtIn() == ProtocolState.STAND_STILL
-                ? own.get().points() : List.of();
-        if (Math.abs(at.z() - ms.position().z()) >= plus.landingClearance()) {
+        return blocksRoute(own.orElse(null), ms, at, plus.landingClearance());
+    }
+
+    /** As above, for a UAV within {@code vertical} of the own altitude; {@code own} may be null. */
+    private boolean blocksRoute(OwnPrediction own, MotionState ms, UtmPoint at,
+            double vertical) {
+        List<UtmPoint> route = own != null && own.builtIn() == ProtocolState.STAND_STILL
+                ? own.points() : List.of();
+        if (Math.abs(at.z() - ms.position().z()) >= vertical) {
             return false;
         }
         if (route.size() < 2) {
@@ -457,7 +479,7 @@ public final class Figure2 implements CollisionRules {
         for (int k = 0; k < heard.size(); k++) {
             HeardBeacon h = heard.get(k);
             long id = h.senderId();
-            if (ignoredNow(c, h) || yieldsToMe(h)) {
+            if (ignoredNow(c, h)) {
                 continue;
             }
             Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
@@ -579,7 +601,7 @@ public final class Figure2 implements CollisionRules {
                 }
             }
         } else if (c.stage instanceof StandStill s) {
-            standStill(c, s, ms, other);
+            standStill(c, s, ms, own, other);
         } else if (c.stage instanceof Overtaking o) {
             if (myId > otherId && c.now - o.since() > passingNanos && overtaken(c, ms, own,
                     other)) {
@@ -594,7 +616,8 @@ public final class Figure2 implements CollisionRules {
     }
 
     /** Step 3.2: after SStimeout, negotiate (Fig. 2 b, c, d, h, j). */
-    private void standStill(Cycle c, StandStill s, MotionState ms, Beacon other) {
+    private void standStill(Cycle c, StandStill s, MotionState ms, OwnPrediction own,
+            Beacon other) {
         if (c.now - s.since() < standStillNanos) {
             return;
         }
@@ -606,6 +629,15 @@ public final class Figure2 implements CollisionRules {
             return;
         }
         boolean mutual = other.isAvoiding(myId) && s.partnerId() == otherId;
+        if (!mutual && plus.watchAll() && other.state() == ProtocolState.GO_ON_PLEASE
+                && other.idAvoiding() != Beacon.NO_UAV
+                && !blocksRoute(own, ms, other.position(), params.riskAltitudeDifference())) {
+            // MBCAP-e+: it gives way to a third UAV, holding off the own route: pass it.
+            if (resume(c, "resume")) {
+                finishSituation(c, "other UAV gives way to a third, off the route", false);
+            }
+            return;
+        }
         if (!mutual) {
             if (other.idAvoiding() != Beacon.NO_UAV && !other.isAvoiding(myId)) {
                 // The other is busy with a third UAV: wait in Stand still until it is done

@@ -16,9 +16,10 @@ import org.mbcap.geo.UtmPoint;
  *
  * <p>Against a UAV in Stand still or Go on please only its current position counts (§4.4,
  * "Short-term position status"); against a landing UAV there is never a risk (§4.4, "Risk
- * detection during landing disabled"). MBCAP-e+ ({@link PlusRules}) adds two cases: a landing
- * UAV's position is a risk while it is near the own altitude, and a UAV braking for another
- * (Normal, dealing with someone) is checked without the time window. Stateless and
+ * detection during landing disabled"). MBCAP-e+ ({@link PlusRules}) adds three cases: a landing
+ * UAV's position is a risk while it is near the own altitude, a UAV braking for another
+ * (Normal, dealing with someone) is checked without the time window, and a UAV in Go on
+ * please is an obstacle of radius ds. Stateless and
  * thread-safe; a time-checked comparison costs O(n), not O(n·m).
  */
 public final class RiskDetector {
@@ -107,11 +108,31 @@ public final class RiskDetector {
         if (checkTime) {
             return timedConflict(own, other, theirCount);
         }
+        if (params.plus().stoppedIsObstacle() && b.state() == ProtocolState.GO_ON_PLEASE) {
+            return obstacleConflict(mine, theirs.get(0));
+        }
         for (UtmPoint p : mine) {
             for (int j = 0; j < theirCount; j++) {
                 if (clash(p, theirs.get(j))) {
                     return Optional.of(p);
                 }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /**
+     * MBCAP-e+ ({@link PlusRules#stoppedIsObstacle}): the first own point closer than ds (Eq.
+     * 5) horizontally, and within the risk altitude difference, to a UAV holding in Go on
+     * please at {@code at}. It holds a spot ds off someone's path (§4.5), so ds, the margin
+     * Eq. 5 gives a UAV passing one that stands still, is the margin to pass it by.
+     */
+    private Optional<UtmPoint> obstacleConflict(List<UtmPoint> mine, UtmPoint at) {
+        double ds = params.safetyDistance();
+        for (UtmPoint p : mine) {
+            if (Math.abs(p.z() - at.z()) < params.riskAltitudeDifference()
+                    && p.distance2d(at) < ds) {
+                return Optional.of(p);
             }
         }
         return Optional.empty();

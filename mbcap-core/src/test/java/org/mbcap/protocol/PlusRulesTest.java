@@ -71,7 +71,32 @@ class PlusRulesTest {
                 .isInstanceOf(Overtaking.class);
     }
 
+    @Test
+    void aUavGivingWayThatBlocksAThirdUavsRouteMovesOffIt() {
+        HeardBeacon partner = beacon(4, 0, ProtocolState.OVERTAKING, false, ME, at(0, 60));
+        HeardBeacon waiting = new HeardBeacon(new Beacon(5, 1, ProtocolState.STAND_STILL, false,
+                ME, 10f, 0f, 0, List.of(at(-50, 0), at(500, 0))), NOW, NOW);
+        DetectorState before = state(new GoOnPlease(NOW - 3 * SECOND, 4, Optional.of(partner)));
+        DetectorInput.Tick tick = new DetectorInput.Tick(NOW, Optional.of(Fixtures.motion(NOW,
+                at(0, 0), 0, 0, 1, at(0, 0))), Optional.of(own(before)), true,
+                List.of(partner, waiting));
+        assertThat(commands(new Figure2(ME, E, PLAN).step(before, tick))).isEmpty();
+        List<CopterCommand> plus = commands(new Figure2(ME, PLUS, PLAN).step(before, tick));
+        assertThat(plus).hasSize(1);
+        UtmPoint spot = ((CopterCommand.GoTo) plus.get(0)).spot();
+        assertThat(Math.abs(spot.y() - Fixtures.Y0)).isGreaterThan(PLUS.safetyDistance());
+    }
+
     // ---- stoppedIsObstacle and avoidLanding (risk detection) -------------------------------
+
+    @Test
+    void aUavGivingWayToAThirdIsAnObstacleOfRadiusDs() {
+        HeardBeacon tenOff = beacon(9, 0, ProtocolState.GO_ON_PLEASE, false, 7, at(30, 10));
+        assertThat(new RiskDetector(E).firstConflict(own(), tenOff)).isPresent();
+        assertThat(new RiskDetector(PLUS).firstConflict(own(), tenOff)).isEmpty();
+        HeardBeacon fiveOff = beacon(9, 0, ProtocolState.GO_ON_PLEASE, false, 7, at(30, 5));
+        assertThat(new RiskDetector(PLUS).firstConflict(own(), fiveOff)).isPresent();
+    }
 
     @Test
     void aUavBrakingForAnotherIsCheckedWhereItIsNotWhereItPredictedItselfToBe() {
