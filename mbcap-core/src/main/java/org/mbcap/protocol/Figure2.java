@@ -170,7 +170,7 @@ public final class Figure2 implements CollisionRules {
             return c.build();
         }
         if (c.stage.partner().isPresent()) {
-            transition(c, ms, own, overtaken);
+            transition(c, ms, own, overtaken, in.heard());
         }
         return c.build();
     }
@@ -251,7 +251,7 @@ public final class Figure2 implements CollisionRules {
             if (b.state() == ProtocolState.STAND_STILL && b.isAvoiding(myId) && !b.landing()) {
                 Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
                         b.plannedSpeed());
-                if (spot.isPresent()) {
+                if (spot.isPresent() && clearOfOthers(ms.position(), spot.get(), heard)) {
                     c.order(new CopterCommand.GoTo(spot.get()), "hold aside: off the path of UAV "
                             + b.senderId());
                     return;
@@ -261,11 +261,12 @@ public final class Figure2 implements CollisionRules {
     }
 
     /**
-     * MBCAP-e+, {@link PlusRules#watchAll}: a UAV giving way to its partner in Go on please
-     * that a third UAV waits for in Stand still, closer than ds to the third's route, moves off
-     * that route to a safe spot (§4.5) and gives way there: otherwise the third waits for it,
-     * it for its partner, and its partner, perhaps, for the third, until the global timeout
-     * lands them (a deadlock of three).
+     * MBCAP-e+, {@link PlusRules#watchAll}: a UAV in Go on please that a UAV waits for in
+     * Stand still (its partner, or a third), closer than ds to that UAV's route, moves off the
+     * route to a safe spot (§4.5) and gives way there: otherwise a third waits for it, it for
+     * its partner, and its partner, perhaps, for the third, until the global timeout lands
+     * them (a deadlock of three); and a partner that came back after dealing with a third
+     * would overtake it on its route.
      */
     private void giveWayAside(Cycle c, GoOnPlease g, MotionState ms, List<HeardBeacon> heard) {
         if (ms.speed() > params.stabilizationSpeed()) {
@@ -273,17 +274,51 @@ public final class Figure2 implements CollisionRules {
         }
         for (int k = 0; k < heard.size(); k++) {
             Beacon b = heard.get(k).beacon();
-            if (b.senderId() != g.partnerId() && b.state() == ProtocolState.STAND_STILL
-                    && b.isAvoiding(myId) && !b.landing()) {
+            if (b.state() == ProtocolState.STAND_STILL && b.isAvoiding(myId) && !b.landing()) {
                 Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
                         b.plannedSpeed());
-                if (spot.isPresent()) {
+                if (spot.isPresent() && clearOfOthers(ms.position(), spot.get(), heard)) {
                     c.order(new CopterCommand.GoTo(spot.get()), "give way aside: off the path"
                             + " of UAV " + b.senderId());
                     return;
                 }
             }
         }
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: the safe spot {@code spot}, or, when the way to it
+     * passes closer than ds to a third UAV and the spot as far on the other side of the
+     * other's path is safe and clear, that one. The planner (§4.5) knows the other's path
+     * only; a spot beside a third UAV that also gives way is a collision when either moves.
+     */
+    private UtmPoint clearSide(UtmPoint me, UtmPoint spot, Beacon other,
+            List<HeardBeacon> heard) {
+        if (clearOfOthers(me, spot, heard)) {
+            return spot;
+        }
+        UtmPoint mirror = new UtmPoint(2 * me.x() - spot.x(), 2 * me.y() - spot.y(), spot.z());
+        if (clearOfOthers(me, mirror, heard) && safeSpotPlanner.safeSpot(mirror,
+                other.points(), other.plannedSpeed()).isEmpty()) {
+            return mirror;
+        }
+        return spot;
+    }
+
+    /**
+     * Tells whether the straight way from {@code me} to {@code spot} keeps ds from every heard
+     * UAV's position: the safe-spot planner (§4.5) knows one path only, and a move aside into
+     * a third UAV that waits nearby is a collision the rules above would have caused.
+     */
+    private boolean clearOfOthers(UtmPoint me, UtmPoint spot, List<HeardBeacon> heard) {
+        for (int k = 0; k < heard.size(); k++) {
+            UtmPoint p = heard.get(k).beacon().position();
+            if (Math.abs(p.z() - me.z()) < params.riskAltitudeDifference()
+                    && PlanarGeometry.distanceToSegment(p, me, spot) < params.safetyDistance()) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**
@@ -586,7 +621,8 @@ public final class Figure2 implements CollisionRules {
 
     // ---- step 3: transitions ----------------------------------------------------------------
 
-    private void transition(Cycle c, MotionState ms, OwnPrediction own, boolean overtaken) {
+    private void transition(Cycle c, MotionState ms, OwnPrediction own, boolean overtaken,
+            List<HeardBeacon> heard) {
         Beacon other = c.stage.partner().orElseThrow().beacon();
         long otherId = other.senderId();
         if (c.stage instanceof Normal n) {
@@ -601,7 +637,7 @@ public final class Figure2 implements CollisionRules {
                 }
             }
         } else if (c.stage instanceof StandStill s) {
-            standStill(c, s, ms, own, other);
+            standStill(c, s, ms, own, other, heard);
         } else if (c.stage instanceof Overtaking o) {
             if (myId > otherId && c.now - o.since() > passingNanos && overtaken(c, ms, own,
                     other)) {
@@ -617,7 +653,7 @@ public final class Figure2 implements CollisionRules {
 
     /** Step 3.2: after SStimeout, negotiate (Fig. 2 b, c, d, h, j). */
     private void standStill(Cycle c, StandStill s, MotionState ms, OwnPrediction own,
-            Beacon other) {
+            Beacon other, List<HeardBeacon> heard) {
         if (c.now - s.since() < standStillNanos) {
             return;
         }
@@ -648,6 +684,12 @@ public final class Figure2 implements CollisionRules {
             return;
         }
         if (myId > otherId && other.state() == ProtocolState.GO_ON_PLEASE) {
+            if (plus.watchAll() && c.now - s.since() < standStillNanos + 2 * stopNanos
+                    && blocksRoute(own, ms, other.position(), params.riskAltitudeDifference())) {
+                // MBCAP-e+: it gives way on the own route, and moves off it first; if it does
+                // not within two stop timeouts, go on as the paper does.
+                return;
+            }
             if (resume(c, "resume")) {
                 c.changeState(new Overtaking(c.now, otherId, s.partner()), otherId,
                         "going on permission granted");  // Fig. 2 h
@@ -655,6 +697,9 @@ public final class Figure2 implements CollisionRules {
         } else if (myId < otherId && other.state() == ProtocolState.STAND_STILL) {
             Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), other.points(),
                     other.plannedSpeed());
+            if (spot.isPresent() && plus.watchAll()) {
+                spot = Optional.of(clearSide(ms.position(), spot.get(), other, heard));
+            }
             if (spot.isPresent()) {
                 if (c.attempt(new CopterCommand.GoTo(spot.get()), "goto")) {
                     c.changeState(new MovingAside(c.now, otherId, s.partner(), spot.get(),

@@ -4,6 +4,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioException;
@@ -53,6 +55,39 @@ class MbcapEPlusFlightTest {
         assertThat(plus.minSeparation()).isGreaterThan(7.0);
         assertThat(plus.allFinished()).isTrue();
     }
+
+    /**
+     * A family of four-heading convergences (UAVs 2-4 taking off 0-17 s after UAV 1; 64 were
+     * flown: 30 collide hard under MBCAP-e, none under MBCAP-e+), eight of those that collide
+     * under MBCAP-e (min separation 0.00-3.40 m).
+     */
+    @ParameterizedTest(name = "take-offs {0} s")
+    @ValueSource(strings = {
+        "0/0/17", "0/5/10", "0/10/17", "5/10/5", "5/10/17", "10/5/0", "10/10/10", "17/10/17"})
+    void fourHeadingConvergencesWithStaggeredTakeOffs(String delays) throws Exception {
+        String[] d = delays.split("/");
+        Scenario s = ScenarioLoader.parse(Path.of("four-" + delays.replace('/', '-') + ".json"),
+                FOUR_HEADINGS.formatted(d[0], d[1], d[2]));
+        SimulationResult paper = fly(s.withProtocol(Protocol.MBCAP_E));
+        SimulationResult plus = fly(s.withProtocol(Protocol.MBCAP_E_PLUS));
+        assertThat(hardCollisions(paper)).isPositive();
+        assertThat(hardCollisions(plus)).isZero();
+        assertThat(plus.minSeparation()).isGreaterThan(HARD);
+        assertThat(plus.allFinished()).isTrue();
+        assertThat(RunMetrics.of(plus).fleet().deadlocksFailed()).isZero();
+    }
+
+    private static final String FOUR_HEADINGS = """
+            {"name": "four", "seed": 1, "altitude": 30, "timeLimit": 400, "uavs": [
+              {"id": 1, "speed": 10, "waypoints": [{"east": -150, "north": 0},
+                {"east": 150, "north": 0}]},
+              {"id": 2, "speed": 10, "startDelay": %s, "waypoints": [{"east": 0, "north": -150},
+                {"east": 0, "north": 150}]},
+              {"id": 3, "speed": 10, "startDelay": %s, "waypoints": [{"east": 150, "north": 0},
+                {"east": -150, "north": 0}]},
+              {"id": 4, "speed": 10, "startDelay": %s, "waypoints": [{"east": 0, "north": 150},
+                {"east": 0, "north": -150}]}
+            ]}""";
 
     /**
      * Rule avoidLanding: a UAV holding at its mission's end is an obstacle; the passing UAV
