@@ -154,6 +154,8 @@ public record MbcapParams(
         require(brakeModel != null, "brakeModel", "is required");
         require(pointEncoding != null, "pointEncoding", "is required");
         require(plus != null, "plus", "is required");
+        require(plus.beaconJitter() < beaconPeriod / 2, "plus.beaconJitter",
+                "must be below half the beacon period");
     }
 
     /** Returns the preset called {@code name} ("MBCAP-e", "MBCAP-i" or "MBCAP-e+", any case). */
@@ -219,6 +221,11 @@ public record MbcapParams(
     /** Returns the beacon period [ns]. */
     public long beaconPeriodNanos() {
         return nanos(beaconPeriod);
+    }
+
+    /** Returns the beacon jitter of {@link PlusRules#beaconJitter} [ns]; 0 for the paper's. */
+    public long beaconJitterNanos() {
+        return nanos(plus.beaconJitter());
     }
 
     /** Returns the hop time between predicted points [ns]. */

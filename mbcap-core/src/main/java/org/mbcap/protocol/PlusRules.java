@@ -19,27 +19,37 @@ package org.mbcap.protocol;
  *     (the paper forgets it for good)
  * @param landingClearance how far below (or above) a landing UAV must be to no longer count
  *     [m]; used by {@code avoidLanding}
+ * @param beaconJitter each beacon goes out up to this much before or after its period [s],
+ *     uniformly (0: strictly periodic, as the paper's), so two UAVs whose frames collide at
+ *     a hidden receiver do not collide again at every period
  */
 public record PlusRules(boolean watchAll, boolean stoppedIsObstacle, boolean signalForMe,
-        boolean avoidLanding, boolean reacquire, double landingClearance) {
+        boolean avoidLanding, boolean reacquire, double landingClearance,
+        double beaconJitter) {
 
     /** Every rule off: the paper's protocol. */
     public static final PlusRules PAPER = new PlusRules(false, false, false, false, false,
-            15.0);
+            15.0, 0.0);
 
     /** Every rule on: MBCAP-e+. */
-    public static final PlusRules ALL = new PlusRules(true, true, true, true, true, 15.0);
+    public static final PlusRules ALL = new PlusRules(true, true, true, true, true, 15.0,
+            0.02);
 
-    /** Checks the clearance. */
+    /** Checks the clearance and the jitter. */
     public PlusRules {
         if (!(Double.isFinite(landingClearance) && landingClearance > 0)) {
             throw new IllegalArgumentException("plus.landingClearance must be > 0, was "
                     + landingClearance);
         }
+        if (!(Double.isFinite(beaconJitter) && beaconJitter >= 0)) {
+            throw new IllegalArgumentException("plus.beaconJitter must be >= 0, was "
+                    + beaconJitter);
+        }
     }
 
     /** Tells whether any rule is on. */
     public boolean any() {
-        return watchAll || stoppedIsObstacle || signalForMe || avoidLanding || reacquire;
+        return watchAll || stoppedIsObstacle || signalForMe || avoidLanding || reacquire
+                || beaconJitter > 0;
     }
 }

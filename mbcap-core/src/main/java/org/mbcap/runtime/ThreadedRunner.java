@@ -3,6 +3,7 @@ package org.mbcap.runtime;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.ThreadLocalRandom;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.LongConsumer;
@@ -43,10 +44,11 @@ public final class ThreadedRunner implements AutoCloseable {
         running = true;
         String prefix = "uav-" + node.id() + "-";
         threads.add(start(prefix + "beaconing", () -> periodic(
-                node.params().beaconPeriodNanos(), node::stepBeaconing)));
+                node.params().beaconPeriodNanos(), node.params().beaconJitterNanos(),
+                node::stepBeaconing)));
         threads.add(start(prefix + "listener", this::listen));
         threads.add(start(prefix + "detector", () -> periodic(
-                node.params().riskCheckPeriodNanos(), node::stepDetector)));
+                node.params().riskCheckPeriodNanos(), 0, node::stepDetector)));
     }
 
     /** Returns the names of the running threads. */
@@ -89,8 +91,11 @@ public final class ThreadedRunner implements AutoCloseable {
         return t;
     }
 
-    /** Runs {@code task} at a fixed rate: the next run is due one period after the last one. */
-    private void periodic(long periodNanos, LongConsumer task) {
+    /**
+     * Runs {@code task} at a fixed rate: the next run is due one period after the last one,
+     * moved by a uniform draw within ±{@code jitterNanos} (MBCAP-e+'s beacon jitter; 0: none).
+     */
+    private void periodic(long periodNanos, long jitterNanos, LongConsumer task) {
         long next = clock.nanoTime();
         while (running) {
             long now = clock.nanoTime();
@@ -105,6 +110,9 @@ public final class ThreadedRunner implements AutoCloseable {
             }
             runSafely(task, clock.nanoTime());
             next += periodNanos;
+            if (jitterNanos > 0) {
+                next += ThreadLocalRandom.current().nextLong(-jitterNanos, jitterNanos + 1);
+            }
             if (clock.nanoTime() - next > periodNanos) {
                 next = clock.nanoTime();  // overrun: skip missed periods instead of bursting
             }

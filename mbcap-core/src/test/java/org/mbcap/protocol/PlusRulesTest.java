@@ -1,6 +1,7 @@
 package org.mbcap.protocol;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.mbcap.protocol.Fixtures.SECOND;
 import static org.mbcap.protocol.Fixtures.at;
 
@@ -40,7 +41,22 @@ class PlusRulesTest {
         assertThat(MbcapParams.MBCAP_E.plus().any()).isFalse();
         assertThat(MbcapParams.MBCAP_I.plus().any()).isFalse();
         assertThat(MbcapParams.MBCAP_E_PLUS.plus()).isEqualTo(PlusRules.ALL);
+        // --protocol mbcap-e+ (the deployment jar, the simulator); the status names the preset.
+        assertThat(MbcapParams.preset("mbcap-e+")).isSameAs(MbcapParams.MBCAP_E_PLUS);
+        assertThat(MbcapParams.preset("mbcap-e+").name()).isEqualTo("MBCAP-e+");
         assertThat(MbcapParamsJson.fromJson(MbcapParamsJson.toJson(PLUS))).isEqualTo(PLUS);
+    }
+
+    @Test
+    void onlyMbcapEPlusJittersItsBeacons() {
+        assertThat(MbcapParams.MBCAP_E.beaconJitterNanos()).isZero();
+        assertThat(MbcapParams.MBCAP_I.beaconJitterNanos()).isZero();
+        assertThat(PLUS.beaconJitterNanos()).isEqualTo(20_000_000L);  // ±10 % of 200 ms
+        assertThatThrownBy(() -> MbcapParamsJson.fromJson("{\"preset\": \"MBCAP-e+\", "
+                + "\"plus\": {\"watchAll\": true, \"stoppedIsObstacle\": true, "
+                + "\"signalForMe\": true, \"avoidLanding\": true, \"reacquire\": true, "
+                + "\"landingClearance\": 15, \"beaconJitter\": 0.1}}"))
+                .hasMessageContaining("plus.beaconJitter");
     }
 
     // ---- watchAll -------------------------------------------------------------------------

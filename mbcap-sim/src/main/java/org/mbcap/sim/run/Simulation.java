@@ -169,13 +169,19 @@ public final class Simulation {
             if (u.node().isPresent()) {
                 UavNode node = u.node().orElseThrow();
                 long beaconPeriod = params.beaconPeriodNanos();
-                scheduler.every(start + phase.nextLong(beaconPeriod), beaconPeriod,
-                        Phase.BEACONING, now -> {
-                            node.stepBeaconing(now);
-                            if (options.recordBeacons()) {
-                                u.recordPrediction(this::seconds);
-                            }
-                        });
+                EventScheduler.Task beacon = now -> {
+                    node.stepBeaconing(now);
+                    if (options.recordBeacons()) {
+                        u.recordPrediction(this::seconds);
+                    }
+                };
+                long firstBeacon = start + phase.nextLong(beaconPeriod);
+                if (params.beaconJitterNanos() > 0) {
+                    jittered(firstBeacon, beaconPeriod, params.beaconJitterNanos(),
+                            streams.stream("beacon-jitter", u.id()), beacon);
+                } else {
+                    scheduler.every(firstBeacon, beaconPeriod, Phase.BEACONING, beacon);
+                }
                 long checkPeriod = params.riskCheckPeriodNanos();
                 Consumer<Listener> arrivals = l -> inbox.drainTo(k, l);
                 scheduler.every(start + phase.nextLong(checkPeriod), checkPeriod,
@@ -189,6 +195,23 @@ public final class Simulation {
             observe(now);
             if (now % SECOND == 0) {
                 everySecond(now);
+            }
+        });
+    }
+
+    /**
+     * Runs {@code task} in the beaconing phase at {@code first}, then each period later moved
+     * by a uniform draw within ±{@code jitter} ns from {@code random} (MBCAP-e+'s beacon
+     * jitter, {@link org.mbcap.protocol.PlusRules#beaconJitter}).
+     */
+    private void jittered(long first, long period, long jitter, RandomGenerator random,
+            EventScheduler.Task task) {
+        scheduler.at(first, Phase.BEACONING, new EventScheduler.Task() {
+            @Override
+            public void run(long now) {
+                task.run(now);
+                scheduler.at(now + period + random.nextLong(-jitter, jitter + 1),
+                        Phase.BEACONING, this);
             }
         });
     }

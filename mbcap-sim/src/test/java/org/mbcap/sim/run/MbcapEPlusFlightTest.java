@@ -2,10 +2,14 @@ package org.mbcap.sim.run;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.io.ByteArrayOutputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.util.Optional;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.mbcap.log.JsonlEventLog;
 import org.mbcap.sim.scenario.Protocol;
 import org.mbcap.sim.scenario.Scenario;
 import org.mbcap.sim.scenario.ScenarioException;
@@ -106,6 +110,24 @@ class MbcapEPlusFlightTest {
         assertThat(RunMetrics.of(plus).fleet().deadlocksFailed()).isZero();
         // The passer finished its mission (the holder hovers to the time limit).
         assertThat(plus.uavs().get(1).finishedAt()).isLessThan(s.timeLimit());
+    }
+
+    /** Beacon jitter draws from the run's seed: the same seed flies the same run. */
+    @Test
+    void theSameSeedGivesTheSameRunWithJitteredBeacons() throws Exception {
+        Scenario s = resource("four-headings").withProtocol(Protocol.MBCAP_E_PLUS);
+        String a = events(s);
+        assertThat(events(s)).isEqualTo(a);
+        assertThat(events(s.withSeed(2))).isNotEqualTo(a);
+    }
+
+    private static String events(Scenario s) throws Exception {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        try (JsonlEventLog log = new JsonlEventLog(bytes, 0, JsonlEventLog.Flush.BUFFERED)) {
+            new Simulation(s, new RunOptions(1, false, Optional.of(log), Optional.empty(),
+                    () -> false)).run();
+        }
+        return bytes.toString(StandardCharsets.UTF_8);
     }
 
     private static Scenario resource(String name) throws ScenarioException {
