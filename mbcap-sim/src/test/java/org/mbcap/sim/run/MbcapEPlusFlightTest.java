@@ -29,7 +29,7 @@ class MbcapEPlusFlightTest {
     /**
      * Rule watchAll (with signalForMe): the overtaker sees the third UAV waiting for it, where
      * MBCAP-e sees it only back in Normal, inside its braking distance (measured: 0.10 m under
-     * MBCAP-e, 7.60 m under MBCAP-e+).
+     * MBCAP-e, 7.61 m under MBCAP-e+).
      */
     @Test
     void theOvertakerStopsForTheThirdUavOfThreeAtOnce() throws Exception {
@@ -46,7 +46,7 @@ class MbcapEPlusFlightTest {
 
     /**
      * Rules watchAll, stoppedIsObstacle and signalForMe together: four headings on one crossing
-     * (measured: 1.71 m under MBCAP-e, 7.58 m under MBCAP-e+).
+     * (measured: 0.09 m and two hard collisions under MBCAP-e, 7.59 m under MBCAP-e+).
      */
     @Test
     void fourUavsFromFourHeadingsPassWithoutCollision() throws Exception {
