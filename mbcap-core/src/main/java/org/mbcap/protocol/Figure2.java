@@ -28,7 +28,8 @@ import org.mbcap.protocol.Stage.StandStill;
 /**
  * The MBCAP state machine of paper Fig. 2 (§4.2, §4.5) as the reference runs it in its
  * CollisionDetector thread (reference §3.4), for one UAV: the rules of the presets MBCAP-e and
- * MBCAP-i, which differ in their parameters only.
+ * MBCAP-i, which differ in their parameters only. MBCAP-e+ adds the rules of {@link PlusRules}
+ * (docs/mbcap-e-plus.md), each in a method that says so, and each off in the paper's presets.
  *
  * <p>Transitions, with the letters of Fig. 2 (as §4.2 and §5.4.2 use them), what takes them
  * and the reference step:
