@@ -219,8 +219,10 @@ public final class Figure2 implements CollisionRules {
 
     /**
      * Tells whether {@code h} is the UAV just dealt with, ignored for the recheck timeout; the
-     * ignore ends when it runs out. Under MBCAP-e+ ({@link PlusRules#avoidLanding}) a landing
-     * or holding UAV is never ignored: it stays where it is, so it stays an obstacle.
+     * ignore ends when it runs out. Under MBCAP-e+ a UAV that deals with this one again (its
+     * beacon avoids it: it braked for it) is not ignored ({@link PlusRules#watchAll}): the two
+     * met again inside the recheck window. Nor is a landing or holding UAV ({@link
+     * PlusRules#avoidLanding}): it stays where it is, so it stays an obstacle.
      */
     private boolean ignoredNow(Cycle c, HeardBeacon h) {
         if (c.ignored.isEmpty() || c.ignored.get().uav() != h.senderId()) {
@@ -229,6 +231,9 @@ public final class Figure2 implements CollisionRules {
         if (c.now - c.ignored.get().since() >= recheckNanos) {
             c.ignored = Optional.empty();
             return false;
+        }
+        if (plus.watchAll() && h.beacon().isAvoiding(myId)) {
+            return false;  // it deals with this UAV again: a new conflict, not the old one
         }
         return !(plus.avoidLanding() && h.beacon().landing());
     }

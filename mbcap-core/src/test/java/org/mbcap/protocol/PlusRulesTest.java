@@ -185,6 +185,20 @@ class PlusRulesTest {
                 .isInstanceOf(Stage.Normal.class);
     }
 
+    @Test
+    void theUavJustDealtWithIsCheckedAgainOnceItDealsWithThisOneAgain() {
+        // Just resumed after a situation with UAV 4, which is ignored for the recheck timeout;
+        // UAV 4 came back and brakes for this UAV, 30 m ahead on its path.
+        HeardBeacon braking = beacon(4, 7, ProtocolState.NORMAL, false, ME, at(30, 0));
+        DetectorState before = new DetectorState(new Stage.Normal(NOW - SECOND,
+                Optional.empty()), 1, Optional.of(new DetectorState.Ignored(4, NOW - SECOND)),
+                Map.of(), OptionalInt.empty(), OptionalLong.empty(), ProtocolActivity.ACTIVE,
+                new DetectorState.Counts(0, 0, 0));
+        assertThat(commands(step(E, before, List.of(braking)))).isEmpty();
+        assertThat(commands(step(PLUS, before, List.of(braking))))
+                .containsExactly(CopterCommand.BRAKE);
+    }
+
     // ---- reacquire ------------------------------------------------------------------------
 
     @Test
