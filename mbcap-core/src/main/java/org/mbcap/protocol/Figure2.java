@@ -280,6 +280,12 @@ public final class Figure2 implements CollisionRules {
         }
         for (int k = 0; k < heard.size(); k++) {
             Beacon b = heard.get(k).beacon();
+            if (b.state() == ProtocolState.OVERTAKING && b.isAvoiding(myId)) {
+                return;  // never move while a UAV passes this one
+            }
+        }
+        for (int k = 0; k < heard.size(); k++) {
+            Beacon b = heard.get(k).beacon();
             if (b.state() == ProtocolState.STAND_STILL && b.isAvoiding(myId) && !b.landing()) {
                 Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
                         b.plannedSpeed());

@@ -89,7 +89,8 @@ class PlusRulesTest {
 
     @Test
     void aUavGivingWayThatBlocksAThirdUavsRouteMovesOffIt() {
-        HeardBeacon partner = beacon(4, 0, ProtocolState.OVERTAKING, false, ME, at(0, 60));
+        // The partner deals with a third UAV for now.
+        HeardBeacon partner = beacon(4, 0, ProtocolState.STAND_STILL, false, 8, at(0, 60));
         HeardBeacon waiting = new HeardBeacon(new Beacon(5, 1, ProtocolState.STAND_STILL, false,
                 ME, 10f, 0f, 0, List.of(at(-50, 0), at(500, 0))), NOW, NOW);
         DetectorState before = state(new GoOnPlease(NOW - 3 * SECOND, 4, Optional.of(partner)));
@@ -101,6 +102,12 @@ class PlusRulesTest {
         assertThat(plus).hasSize(1);
         UtmPoint spot = ((CopterCommand.GoTo) plus.get(0)).spot();
         assertThat(Math.abs(spot.y() - Fixtures.Y0)).isGreaterThan(PLUS.safetyDistance());
+
+        // It never moves while its partner passes it.
+        HeardBeacon passing = beacon(4, 0, ProtocolState.OVERTAKING, false, ME, at(0, 60));
+        DetectorInput.Tick whilePassed = new DetectorInput.Tick(NOW, tick.motion(), tick.own(),
+                true, List.of(passing, waiting));
+        assertThat(commands(new Figure2(ME, PLUS, PLAN).step(before, whilePassed))).isEmpty();
     }
 
     // ---- stoppedIsObstacle and avoidLanding (risk detection) -------------------------------
