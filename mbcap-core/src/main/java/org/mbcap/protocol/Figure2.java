@@ -9,6 +9,7 @@ import org.mbcap.beacon.Beacon;
 import org.mbcap.beacon.HeardBeacon;
 import org.mbcap.beacon.ProtocolState;
 import org.mbcap.copter.FlightMode;
+import org.mbcap.geo.PlanarGeometry;
 import org.mbcap.geo.UtmPoint;
 import org.mbcap.mission.FlightPlan;
 import org.mbcap.protocol.DetectorInput.Overridden;
@@ -27,7 +28,8 @@ import org.mbcap.protocol.Stage.StandStill;
 /**
  * The MBCAP state machine of paper Fig. 2 (§4.2, §4.5) as the reference runs it in its
  * CollisionDetector thread (reference §3.4), for one UAV: the rules of the presets MBCAP-e and
- * MBCAP-i, which differ in their parameters only.
+ * MBCAP-i, which differ in their parameters only. MBCAP-e+ adds the rules of {@link PlusRules}
+ * (docs/mbcap-e-plus.md), each in a method that says so, and each off in the paper's presets.
  *
  * <p>Transitions, with the letters of Fig. 2 (as §4.2 and §5.4.2 use them), what takes them
  * and the reference step:
@@ -63,6 +65,11 @@ import org.mbcap.protocol.Stage.StandStill;
  */
 public final class Figure2 implements CollisionRules {
 
+    /** Largest climb rate [m/s] of a UAV that holds at its mission's end. */
+    private static final double HOLD_VERTICAL_SPEED = 0.2;
+    /** Largest distance [m] from the last waypoint's altitude of a UAV that holds there. */
+    private static final double HOLD_ALTITUDE_ERROR = 1.0;
+
     private final long myId;
     private final MbcapParams params;
     private final FlightPlan plan;
@@ -75,6 +82,7 @@ public final class Figure2 implements CollisionRules {
     private final long globalNanos;
     private final long stopNanos;
     private final long stabilizationNanos;
+    private final PlusRules plus;
 
     /** Creates the rules of UAV {@code myId} flying {@code plan} with {@code params}. */
     public Figure2(long myId, MbcapParams params, FlightPlan plan) {
@@ -90,6 +98,7 @@ public final class Figure2 implements CollisionRules {
         this.globalNanos = MbcapParams.nanos(params.globalTimeout());
         this.stopNanos = MbcapParams.nanos(params.stopTimeout());
         this.stabilizationNanos = MbcapParams.nanos(params.stabilizationTimeout());
+        this.plus = params.plus();
     }
 
     @Override
@@ -137,7 +146,14 @@ public final class Figure2 implements CollisionRules {
         }
         watchResume(c, ms);
         watchMoveAside(c, ms);
-        if (globalTimeout(c) || otherStartedLanding(c) || ownMissionEnded(c, ms)) {
+        if (plus.avoidLanding() && c.stage instanceof Normal
+                && plan.isFinished(ms.telemetry().lastReachedSeq())) {
+            holdAside(c, ms, in.heard());
+        } else if (plus.watchAll() && c.stage instanceof GoOnPlease g) {
+            giveWayAside(c, g, ms, in.heard());
+        }
+        if (globalTimeout(c) || otherStartedLanding(c, in.own(), ms, in.heard())
+                || ownMissionEnded(c, ms)) {
             return c.build();
         }
         if (in.own().isEmpty()) {
@@ -148,12 +164,203 @@ public final class Figure2 implements CollisionRules {
         if (c.stage instanceof Normal n) {
             updateNormal(c, n, own, ms, in.heard());
         } else {
-            overtaken = updateOther(c, in.heard());
+            overtaken = updateOther(c, ms, in.heard());
+        }
+        if (plus.watchAll() && c.stage instanceof Overtaking o
+                && stopForThird(c, o, own, in.heard())) {
+            return c.build();
         }
         if (c.stage.partner().isPresent()) {
-            transition(c, ms, own, overtaken);
+            transition(c, ms, own, overtaken, in.heard());
         }
         return c.build();
+    }
+
+    // ---- MBCAP-e+ (docs/mbcap-e-plus.md) -----------------------------------------------------
+
+    /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: while overtaking, checks every UAV but the partner
+     * and stops for the highest-id one it would meet: the partner is released (the event goes
+     * up, as at the end of an overtaking), and the UAV brakes for the third as for a risk in
+     * Normal (Fig. 2 i, then a). Returns whether it did.
+     */
+    private boolean stopForThird(Cycle c, Overtaking o, OwnPrediction own,
+            List<HeardBeacon> heard) {
+        RiskDetector.Reach reach = riskDetector.reach(own);
+        HeardBeacon risky = null;
+        UtmPoint at = null;
+        for (int k = 0; k < heard.size(); k++) {
+            HeardBeacon h = heard.get(k);
+            if (h.senderId() == o.partnerId() || ignoredNow(c, h)) {
+                continue;
+            }
+            Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
+            if (risk.isPresent() && (risky == null || h.senderId() > risky.senderId())) {
+                risky = h;
+                at = risk.get();
+            }
+        }
+        if (risky == null) {
+            return false;
+        }
+        long partner = o.partnerId();
+        c.risks.remove(partner);
+        c.event++;
+        c.changeState(new Normal(c.now, Optional.empty()), partner,
+                "a third UAV ahead while overtaking");
+        c.risksDetected++;
+        c.risks.put(risky.senderId(), at);
+        c.report(new ProtocolEvent.RiskDetected(c.now, myId, risky.senderId(), at));
+        if (c.attempt(CopterCommand.BRAKE, "brake")) {
+            c.stage = new Braking(c.now, risky, c.now);
+        }
+        return true;
+    }
+
+    /**
+     * Tells whether {@code h} is the UAV just dealt with, ignored for the recheck timeout; the
+     * ignore ends when it runs out. Under MBCAP-e+ a UAV that deals with this one again (its
+     * beacon avoids it: it braked for it) is not ignored ({@link PlusRules#watchAll}): the two
+     * met again inside the recheck window. Nor is a landing or holding UAV ({@link
+     * PlusRules#avoidLanding}): it stays where it is, so it stays an obstacle.
+     */
+    private boolean ignoredNow(Cycle c, HeardBeacon h) {
+        if (c.ignored.isEmpty() || c.ignored.get().uav() != h.senderId()) {
+            return false;
+        }
+        if (c.now - c.ignored.get().since() >= recheckNanos) {
+            c.ignored = Optional.empty();
+            return false;
+        }
+        if (plus.watchAll() && h.beacon().isAvoiding(myId)) {
+            return false;  // it deals with this UAV again: a new conflict, not the old one
+        }
+        return !(plus.avoidLanding() && h.beacon().landing());
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#avoidLanding}: a UAV hovering at its mission's end (the
+     * mission done, in AUTO or GUIDED, neither climbing nor descending, at the last waypoint's
+     * altitude) that a stopped UAV waits for moves off that UAV's path to a safe spot (§4.5),
+     * as a low-priority UAV in Stand still does, and holds there.
+     */
+    private void holdAside(Cycle c, MotionState ms, List<HeardBeacon> heard) {
+        FlightMode mode = ms.telemetry().mode();
+        if ((mode != FlightMode.AUTO && mode != FlightMode.GUIDED)
+                || Math.abs(ms.telemetry().verticalSpeed()) > HOLD_VERTICAL_SPEED
+                || Math.abs(ms.position().z() - plan.lastPoint().z()) > HOLD_ALTITUDE_ERROR
+                || ms.speed() > params.stabilizationSpeed()) {
+            return;
+        }
+        for (int k = 0; k < heard.size(); k++) {
+            Beacon b = heard.get(k).beacon();
+            if (b.state() == ProtocolState.STAND_STILL && b.isAvoiding(myId) && !b.landing()) {
+                Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
+                        b.plannedSpeed());
+                if (spot.isPresent() && clearOfOthers(ms.position(), spot.get(), heard)) {
+                    c.order(new CopterCommand.GoTo(spot.get()), "hold aside: off the path of UAV "
+                            + b.senderId());
+                    return;
+                }
+            }
+        }
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: a UAV in Go on please that a UAV waits for in
+     * Stand still (its partner, or a third), closer than ds to that UAV's route, moves off the
+     * route to a safe spot (§4.5) and gives way there: otherwise a third waits for it, it for
+     * its partner, and its partner, perhaps, for the third, until the global timeout lands
+     * them (a deadlock of three); and a partner that came back after dealing with a third
+     * would overtake it on its route.
+     */
+    private void giveWayAside(Cycle c, GoOnPlease g, MotionState ms, List<HeardBeacon> heard) {
+        if (ms.speed() > params.stabilizationSpeed()) {
+            return;
+        }
+        for (int k = 0; k < heard.size(); k++) {
+            Beacon b = heard.get(k).beacon();
+            if (b.state() == ProtocolState.OVERTAKING && b.isAvoiding(myId)) {
+                return;  // never move while a UAV passes this one
+            }
+        }
+        for (int k = 0; k < heard.size(); k++) {
+            Beacon b = heard.get(k).beacon();
+            if (b.state() == ProtocolState.STAND_STILL && b.isAvoiding(myId) && !b.landing()) {
+                Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), b.points(),
+                        b.plannedSpeed());
+                if (spot.isPresent() && clearOfOthers(ms.position(), spot.get(), heard)) {
+                    c.order(new CopterCommand.GoTo(spot.get()), "give way aside: off the path"
+                            + " of UAV " + b.senderId());
+                    return;
+                }
+            }
+        }
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#watchAll}: the safe spot {@code spot}, or, when the way to it
+     * passes closer than ds to a third UAV and the spot as far on the other side of the
+     * other's path is safe and clear, that one. The planner (§4.5) knows the other's path
+     * only; a spot beside a third UAV that also gives way is a collision when either moves.
+     */
+    private UtmPoint clearSide(UtmPoint me, UtmPoint spot, Beacon other,
+            List<HeardBeacon> heard) {
+        if (clearOfOthers(me, spot, heard)) {
+            return spot;
+        }
+        UtmPoint mirror = new UtmPoint(2 * me.x() - spot.x(), 2 * me.y() - spot.y(), spot.z());
+        if (clearOfOthers(me, mirror, heard) && safeSpotPlanner.safeSpot(mirror,
+                other.points(), other.plannedSpeed()).isEmpty()) {
+            return mirror;
+        }
+        return spot;
+    }
+
+    /**
+     * Tells whether the straight way from {@code me} to {@code spot} keeps ds from every heard
+     * UAV's position: the safe-spot planner (§4.5) knows one path only, and a move aside into
+     * a third UAV that waits nearby is a collision the rules above would have caused.
+     */
+    private boolean clearOfOthers(UtmPoint me, UtmPoint spot, List<HeardBeacon> heard) {
+        for (int k = 0; k < heard.size(); k++) {
+            UtmPoint p = heard.get(k).beacon().position();
+            if (Math.abs(p.z() - me.z()) < params.riskAltitudeDifference()
+                    && PlanarGeometry.distanceToSegment(p, me, spot) < params.safetyDistance()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * MBCAP-e+, {@link PlusRules#avoidLanding}: tells whether the landing UAV at {@code at}
+     * still stands on the own remaining route (a Stand-still prediction: the position, then
+     * the waypoints to fly), closer than ds and within the landing clearance in altitude.
+     * Without such a prediction, whether it is within the risk distance.
+     */
+    private boolean blocksRoute(Optional<OwnPrediction> own, MotionState ms, UtmPoint at) {
+        return blocksRoute(own.orElse(null), ms, at, plus.landingClearance());
+    }
+
+    /** As above, for a UAV within {@code vertical} of the own altitude; {@code own} may be null. */
+    private boolean blocksRoute(OwnPrediction own, MotionState ms, UtmPoint at,
+            double vertical) {
+        List<UtmPoint> route = own != null && own.builtIn() == ProtocolState.STAND_STILL
+                ? own.points() : List.of();
+        if (Math.abs(at.z() - ms.position().z()) >= vertical) {
+            return false;
+        }
+        if (route.size() < 2) {
+            return at.distance2d(ms.position()) < params.riskDistance();
+        }
+        for (int i = 0; i + 1 < route.size(); i++) {
+            if (PlanarGeometry.distanceToSegment(at, route.get(i), route.get(i + 1))
+                    < params.safetyDistance()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**
@@ -259,11 +466,26 @@ public final class Figure2 implements CollisionRules {
         return true;
     }
 
-    private boolean otherStartedLanding(Cycle c) {
+    private boolean otherStartedLanding(Cycle c, Optional<OwnPrediction> own, MotionState ms,
+            List<HeardBeacon> heard) {
         Optional<HeardBeacon> partner = c.stage.partner();
         if (partner.isEmpty() || !partner.get().beacon().landing()
                 || c.stage instanceof Normal) {
             return false;
+        }
+        if (plus.avoidLanding() && c.stage instanceof StandStill st) {
+            // MBCAP-e+: wait while it is in the way (it may move aside, or land), following
+            // its newest beacon.
+            for (int k = 0; k < heard.size(); k++) {
+                if (heard.get(k).senderId() == st.partnerId()) {
+                    c.stage = new StandStill(st.since(), st.partnerId(),
+                            Optional.of(heard.get(k)));
+                    partner = c.stage.partner();
+                }
+            }
+            if (blocksRoute(own, ms, partner.get().beacon().position())) {
+                return true;
+            }
         }
         if (c.stage instanceof Overtaking || resume(c, "resume")) {
             finishSituation(c, "other UAV is landing", false);
@@ -304,11 +526,8 @@ public final class Figure2 implements CollisionRules {
         for (int k = 0; k < heard.size(); k++) {
             HeardBeacon h = heard.get(k);
             long id = h.senderId();
-            if (c.ignored.isPresent() && c.ignored.get().uav() == id) {
-                if (c.now - c.ignored.get().since() < recheckNanos) {
-                    continue;
-                }
-                c.ignored = Optional.empty();
+            if (ignoredNow(c, h)) {
+                continue;
             }
             Optional<UtmPoint> risk = riskDetector.firstConflict(own, reach, h);
             if (risk.isPresent()) {
@@ -342,7 +561,7 @@ public final class Figure2 implements CollisionRules {
      * Step 2.2: follow the UAV being dealt with, or switch to a higher one in Stand still.
      * Returns whether the partner, in Go on please, has been overtaken: its event went up.
      */
-    private boolean updateOther(Cycle c, List<HeardBeacon> heard) {
+    private boolean updateOther(Cycle c, MotionState ms, List<HeardBeacon> heard) {
         Stage s = c.stage;
         Optional<HeardBeacon> partner = s.partner();
         if (s instanceof StandStill st && c.now - st.since() < standStillNanos) {
@@ -362,11 +581,11 @@ public final class Figure2 implements CollisionRules {
                 return false;
             }
         }
-        if (partner.isEmpty()) {
-            return false;
+        if (partner.isEmpty() && !plus.reacquire()) {
+            return false;  // the paper forgets a partner whose beacons expired
         }
         HeardBeacon newer = null;
-        long id = partner.get().senderId();
+        long id = s.partnerId();
         for (int k = 0; k < heard.size() && newer == null; k++) {
             if (heard.get(k).senderId() == id) {
                 newer = heard.get(k);
@@ -374,8 +593,13 @@ public final class Figure2 implements CollisionRules {
         }
         boolean overtaken = false;
         if (newer != null && !(s instanceof StandStill)) {
-            overtaken = s instanceof GoOnPlease
-                    && Beacon.isNewerEvent(newer.beacon().event(), partner.get().beacon().event());
+            if (s instanceof GoOnPlease && plus.signalForMe()) {
+                overtaken = overtakenByPartner(partner, newer.beacon(), ms.position());
+            } else {
+                overtaken = s instanceof GoOnPlease && partner.isPresent()
+                        && Beacon.isNewerEvent(newer.beacon().event(),
+                                partner.get().beacon().event());
+            }
             List<UtmPoint> pts = newer.beacon().points();
             if (!c.risks.containsKey(id)
                     && newer.beacon().state() == ProtocolState.GO_ON_PLEASE && pts.size() > 1) {
@@ -386,9 +610,31 @@ public final class Figure2 implements CollisionRules {
         return overtaken;
     }
 
+    /**
+     * MBCAP-e+, {@link PlusRules#signalForMe}: whether a UAV in Go on please has been passed.
+     * The partner must be back in Normal dealing with no one; then either its event went up
+     * while it was overtaking this UAV, or it is farther than the overtaken distance and its
+     * prediction leads away from {@code me}. An event that went up because the partner
+     * finished with a third UAV, or stopped for one while overtaking, is not the signal.
+     */
+    private boolean overtakenByPartner(Optional<HeardBeacon> was, Beacon now, UtmPoint me) {
+        if (now.state() != ProtocolState.NORMAL || now.idAvoiding() != Beacon.NO_UAV) {
+            return false;  // still dealing with someone: with a third, it has not passed yet
+        }
+        if (was.isPresent() && Beacon.isNewerEvent(now.event(), was.get().beacon().event())
+                && was.get().beacon().state() == ProtocolState.OVERTAKING
+                && was.get().beacon().isAvoiding(myId)) {
+            return true;
+        }
+        List<UtmPoint> pts = now.points();
+        return pts.size() > 1 && pts.get(0).distance2d(me) > params.overtakenDistance()
+                && pts.get(pts.size() - 1).distance2d(me) > pts.get(0).distance2d(me);
+    }
+
     // ---- step 3: transitions ----------------------------------------------------------------
 
-    private void transition(Cycle c, MotionState ms, OwnPrediction own, boolean overtaken) {
+    private void transition(Cycle c, MotionState ms, OwnPrediction own, boolean overtaken,
+            List<HeardBeacon> heard) {
         Beacon other = c.stage.partner().orElseThrow().beacon();
         long otherId = other.senderId();
         if (c.stage instanceof Normal n) {
@@ -403,7 +649,7 @@ public final class Figure2 implements CollisionRules {
                 }
             }
         } else if (c.stage instanceof StandStill s) {
-            standStill(c, s, ms, other);
+            standStill(c, s, ms, own, other, heard);
         } else if (c.stage instanceof Overtaking o) {
             if (myId > otherId && c.now - o.since() > passingNanos && overtaken(c, ms, own,
                     other)) {
@@ -418,7 +664,8 @@ public final class Figure2 implements CollisionRules {
     }
 
     /** Step 3.2: after SStimeout, negotiate (Fig. 2 b, c, d, h, j). */
-    private void standStill(Cycle c, StandStill s, MotionState ms, Beacon other) {
+    private void standStill(Cycle c, StandStill s, MotionState ms, OwnPrediction own,
+            Beacon other, List<HeardBeacon> heard) {
         if (c.now - s.since() < standStillNanos) {
             return;
         }
@@ -430,6 +677,15 @@ public final class Figure2 implements CollisionRules {
             return;
         }
         boolean mutual = other.isAvoiding(myId) && s.partnerId() == otherId;
+        if (!mutual && plus.watchAll() && other.state() == ProtocolState.GO_ON_PLEASE
+                && other.idAvoiding() != Beacon.NO_UAV
+                && !blocksRoute(own, ms, other.position(), params.riskAltitudeDifference())) {
+            // MBCAP-e+: it gives way to a third UAV, holding off the own route: pass it.
+            if (resume(c, "resume")) {
+                finishSituation(c, "other UAV gives way to a third, off the route", false);
+            }
+            return;
+        }
         if (!mutual) {
             if (other.idAvoiding() != Beacon.NO_UAV && !other.isAvoiding(myId)) {
                 // The other is busy with a third UAV: wait in Stand still until it is done
@@ -440,6 +696,12 @@ public final class Figure2 implements CollisionRules {
             return;
         }
         if (myId > otherId && other.state() == ProtocolState.GO_ON_PLEASE) {
+            if (plus.watchAll() && c.now - s.since() < standStillNanos + 2 * stopNanos
+                    && blocksRoute(own, ms, other.position(), params.riskAltitudeDifference())) {
+                // MBCAP-e+: it gives way on the own route, and moves off it first; if it does
+                // not within two stop timeouts, go on as the paper does.
+                return;
+            }
             if (resume(c, "resume")) {
                 c.changeState(new Overtaking(c.now, otherId, s.partner()), otherId,
                         "going on permission granted");  // Fig. 2 h
@@ -447,6 +709,9 @@ public final class Figure2 implements CollisionRules {
         } else if (myId < otherId && other.state() == ProtocolState.STAND_STILL) {
             Optional<UtmPoint> spot = safeSpotPlanner.safeSpot(ms.position(), other.points(),
                     other.plannedSpeed());
+            if (spot.isPresent() && plus.watchAll()) {
+                spot = Optional.of(clearSide(ms.position(), spot.get(), other, heard));
+            }
             if (spot.isPresent()) {
                 if (c.attempt(new CopterCommand.GoTo(spot.get()), "goto")) {
                     c.changeState(new MovingAside(c.now, otherId, s.partner(), spot.get(),

@@ -16,8 +16,11 @@ import org.mbcap.geo.UtmPoint;
  *
  * <p>Against a UAV in Stand still or Go on please only its current position counts (§4.4,
  * "Short-term position status"); against a landing UAV there is never a risk (§4.4, "Risk
- * detection during landing disabled"). Stateless and thread-safe; a time-checked comparison
- * costs O(n), not O(n·m).
+ * detection during landing disabled"). MBCAP-e+ ({@link PlusRules}) adds three cases: a landing
+ * UAV's position is a risk while it is near the own altitude, a UAV braking for another
+ * (Normal, dealing with someone) is checked without the time window, and a UAV in Go on
+ * please is an obstacle of radius ds. Stateless and
+ * thread-safe; a time-checked comparison costs O(n), not O(n·m).
  */
 public final class RiskDetector {
 
@@ -85,8 +88,12 @@ public final class RiskDetector {
         List<UtmPoint> mine = own.points();
         Beacon b = other.beacon();
         List<UtmPoint> theirs = b.points();
-        if (b.landing() || mine.isEmpty() || theirs.isEmpty()) {
+        if (mine.isEmpty() || theirs.isEmpty()) {
             return Optional.empty();
+        }
+        if (b.landing()) {
+            return params.plus().avoidLanding() ? landingConflict(mine, theirs.get(0))
+                    : Optional.empty();
         }
         boolean shortTerm = b.state() == ProtocolState.STAND_STILL
                 || b.state() == ProtocolState.GO_ON_PLEASE;
@@ -96,15 +103,36 @@ public final class RiskDetector {
         }
         boolean checkTime = b.state() == ProtocolState.NORMAL
                 && b.speed() >= params.minSpeed() && theirs.size() > 1
-                && own.speed() >= params.minSpeed() && mine.size() > 1;
+                && own.speed() >= params.minSpeed() && mine.size() > 1
+                && !(params.plus().stoppedIsObstacle() && b.idAvoiding() != Beacon.NO_UAV);
         if (checkTime) {
             return timedConflict(own, other, theirCount);
+        }
+        if (params.plus().stoppedIsObstacle() && b.state() == ProtocolState.GO_ON_PLEASE) {
+            return obstacleConflict(mine, theirs.get(0));
         }
         for (UtmPoint p : mine) {
             for (int j = 0; j < theirCount; j++) {
                 if (clash(p, theirs.get(j))) {
                     return Optional.of(p);
                 }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /**
+     * MBCAP-e+ ({@link PlusRules#stoppedIsObstacle}): the first own point closer than ds (Eq.
+     * 5) horizontally, and within the risk altitude difference, to a UAV holding in Go on
+     * please at {@code at}. It holds a spot ds off someone's path (§4.5), so ds, the margin
+     * Eq. 5 gives a UAV passing one that stands still, is the margin to pass it by.
+     */
+    private Optional<UtmPoint> obstacleConflict(List<UtmPoint> mine, UtmPoint at) {
+        double ds = params.safetyDistance();
+        for (UtmPoint p : mine) {
+            if (Math.abs(p.z() - at.z()) < params.riskAltitudeDifference()
+                    && p.distance2d(at) < ds) {
+                return Optional.of(p);
             }
         }
         return Optional.empty();
@@ -126,6 +154,23 @@ public final class RiskDetector {
                 if (Math.abs(ti - j * hop) < window && clash(mine.get(i), theirs.get(j))) {
                     return Optional.of(mine.get(i));
                 }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /**
+     * MBCAP-e+ ({@link PlusRules#avoidLanding}): the first own point closer than ds (Eq. 5)
+     * to a landing UAV's current position {@code at}, counted only while it is within the
+     * landing clearance of that point's altitude (a UAV that has come down, or landed, is no
+     * risk). It stands still, so ds, the margin a UAV that moved aside keeps, is enough.
+     */
+    private Optional<UtmPoint> landingConflict(List<UtmPoint> mine, UtmPoint at) {
+        double clearance = params.plus().landingClearance();
+        double ds = params.safetyDistance();
+        for (UtmPoint p : mine) {
+            if (Math.abs(p.z() - at.z()) < clearance && p.distance2d(at) < ds) {
+                return Optional.of(p);
             }
         }
         return Optional.empty();
