@@ -38,9 +38,9 @@ public final class SafetyCommand implements Callable<Integer> {
             description = "100-UAV random fleets, at least 16 (default: ${DEFAULT-VALUE}).")
     private int fleetSeeds;
 
-    @Option(names = "--big-fleet-seeds", paramLabel = "N", defaultValue = "1",
-            description = "200-UAV fleets on each area (default: ${DEFAULT-VALUE}, sized to "
-                    + "keep the study within 40 min on 2 cores; docs/safety.md).")
+    @Option(names = "--big-fleet-seeds", paramLabel = "N", defaultValue = "4",
+            description = "200-UAV fleets on each area (default: ${DEFAULT-VALUE}; "
+                    + "docs/safety.md gives each part's cost).")
     private int bigFleetSeeds;
 
     @Option(names = "--gps-seeds", paramLabel = "N", defaultValue = "3",
