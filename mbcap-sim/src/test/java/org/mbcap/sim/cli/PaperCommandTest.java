@@ -43,7 +43,8 @@ class PaperCommandTest {
             }
         }
         String md = Files.readString(dir.resolve("paper.md"));
-        assertThat(md).contains("Collisions (soft or hard) in all runs with a protocol: 0");
+        assertThat(md).contains("Collisions (soft or hard, without landing UAVs: the paper's way)"
+                + " in all runs with a protocol: 0");
 
         List<String> t4 = Files.readAllLines(dir.resolve("table4.csv"));
         assertThat(t4.get(0)).isEqualTo("protocol,uavs,collisions_expected,risks_detected,"

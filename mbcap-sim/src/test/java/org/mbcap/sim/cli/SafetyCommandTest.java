@@ -26,9 +26,9 @@ class SafetyCommandTest {
         assertThat(list.code()).isZero();
         List<String> ids = list.out().lines().map(l -> l.split("\t")[0]).toList();
         assertThat(new HashSet<>(ids)).hasSameSizeAs(ids);
-        // 16 fleets of 100 UAVs, 1 of 200 on each area, 264 convergences, 48 parked, 5
+        // 16 fleets of 100 UAVs, 4 of 200 on each area, 264 convergences, 48 parked, 5
         // scenarios x 6 GPS levels x 3 seeds, 3 grids: each under four protocols.
-        assertThat(ids).hasSize(4 * (16 + 1 + 1 + 264 + 48 + 90 + 3));
+        assertThat(ids).hasSize(4 * (16 + 4 + 4 + 264 + 48 + 90 + 3));
         assertThat(ids).filteredOn(i -> i.startsWith("fleet100.")).hasSize(64)
                 .contains("fleet100.seed1001.none", "fleet100.seed1016.mbcap-e+")
                 .noneMatch(i -> i.matches("fleet100\\.seed([1-9]|1[0-2])\\..*"));
@@ -36,9 +36,9 @@ class SafetyCommandTest {
                 "gps.s3-face-to-face.bias5.seed303.mbcap-e", "grid.pairs100.none",
                 "parked.cross.d100.lat5.parked-high.mbcap-e+", "fleet200-10km.seed2001.none");
         assertThat(CliRun.run("safety", "--list").out()).isEqualTo(list.out());
-        assertThat(CliRun.run("safety", "--big-fleet-seeds", "2", "--list").out().lines())
-                .hasSize(ids.size() + 2 * 4).contains("fleet200-5km.seed2002.mbcap-e\t"
-                        + "fleet200-5km: 200 UAVs on 5.0 km square, seed 2002, mbcap-e");
+        assertThat(CliRun.run("safety", "--big-fleet-seeds", "5", "--list").out().lines())
+                .hasSize(ids.size() + 2 * 4).contains("fleet200-5km.seed2005.mbcap-e\t"
+                        + "fleet200-5km: 200 UAVs on 5.0 km square, seed 2005, mbcap-e");
         CliRun few = CliRun.run("safety", "--fleet-seeds", "15", "--list");
         assertThat(few.code()).isEqualTo(ExitCodes.USAGE);
         assertThat(few.err()).contains("--fleet-seeds must be >= 16");
