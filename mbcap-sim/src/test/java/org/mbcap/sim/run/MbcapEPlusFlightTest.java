@@ -34,12 +34,7 @@ class MbcapEPlusFlightTest {
     @Test
     void theOvertakerStopsForTheThirdUavOfThreeAtOnce() throws Exception {
         Scenario s = ScenarioLoader.load(Path.of("../scenarios/examples/three-at-once.json"));
-        SimulationResult paper = fly(s.withProtocol(Protocol.MBCAP_E));
-        SimulationResult plus = fly(s.withProtocol(Protocol.MBCAP_E_PLUS));
-        assertThat(hardCollisions(paper)).isPositive();
-        assertThat(paper.minSeparation()).isLessThan(HARD);
-        assertThat(hardCollisions(plus)).isZero();
-        assertThat(plus.minSeparation()).isGreaterThan(7.0);
+        SimulationResult plus = collidesUnderMbcapEOnly(s);
         assertThat(plus.allFinished()).isTrue();
         assertThat(RunMetrics.of(plus).fleet().deadlocksFailed()).isZero();
     }
@@ -51,12 +46,7 @@ class MbcapEPlusFlightTest {
     @Test
     void fourUavsFromFourHeadingsPassWithoutCollision() throws Exception {
         Scenario s = resource("four-headings");
-        SimulationResult paper = fly(s.withProtocol(Protocol.MBCAP_E));
-        SimulationResult plus = fly(s.withProtocol(Protocol.MBCAP_E_PLUS));
-        assertThat(hardCollisions(paper)).isPositive();
-        assertThat(paper.minSeparation()).isLessThan(HARD);
-        assertThat(hardCollisions(plus)).isZero();
-        assertThat(plus.minSeparation()).isGreaterThan(7.0);
+        SimulationResult plus = collidesUnderMbcapEOnly(s);
         assertThat(plus.allFinished()).isTrue();
     }
 
@@ -101,12 +91,7 @@ class MbcapEPlusFlightTest {
     @Test
     void aUavHoldingAtItsMissionEndIsAvoided() throws Exception {
         Scenario s = resource("hold-at-end");
-        SimulationResult paper = fly(s.withProtocol(Protocol.MBCAP_E));
-        SimulationResult plus = fly(s.withProtocol(Protocol.MBCAP_E_PLUS));
-        assertThat(hardCollisions(paper)).isPositive();
-        assertThat(paper.minSeparation()).isLessThan(HARD);
-        assertThat(hardCollisions(plus)).isZero();
-        assertThat(plus.minSeparation()).isGreaterThan(7.0);
+        SimulationResult plus = collidesUnderMbcapEOnly(s);
         assertThat(RunMetrics.of(plus).fleet().deadlocksFailed()).isZero();
         // The passer finished its mission (the holder hovers to the time limit).
         assertThat(plus.uavs().get(1).finishedAt()).isLessThan(s.timeLimit());
@@ -132,6 +117,20 @@ class MbcapEPlusFlightTest {
 
     private static Scenario resource(String name) throws ScenarioException {
         return ScenarioLoader.load(Path.of("src/test/resources/plus/" + name + ".json"));
+    }
+
+    /**
+     * Flies {@code s} under MBCAP-e, checks it collides hard there, then under MBCAP-e+,
+     * checks it keeps more than 7 m (ds less its margin), and returns the MBCAP-e+ run.
+     */
+    private static SimulationResult collidesUnderMbcapEOnly(Scenario s) {
+        SimulationResult paper = fly(s.withProtocol(Protocol.MBCAP_E));
+        SimulationResult plus = fly(s.withProtocol(Protocol.MBCAP_E_PLUS));
+        assertThat(hardCollisions(paper)).isPositive();
+        assertThat(paper.minSeparation()).isLessThan(HARD);
+        assertThat(hardCollisions(plus)).isZero();
+        assertThat(plus.minSeparation()).isGreaterThan(7.0);
+        return plus;
     }
 
     private static SimulationResult fly(Scenario s) {
