@@ -46,7 +46,8 @@ class SitlTlogTest {
                 }
             }
         }
-        long after = System.currentTimeMillis() * 1000;
+        // The end of this millisecond: frames of the same millisecond carry its microseconds.
+        long after = (System.currentTimeMillis() + 1) * 1000;
         Path tlog = dir.resolve("copter-1.tlog");
 
         // The format by hand: 8-byte big-endian microseconds, then one whole frame: MAVLink1
